@@ -1,0 +1,20 @@
+# Examples (short CGAL-style tutorial programs) and the qmp command-line tool.
+
+# qmp_add_example(<name>): builds <name>.cpp into bin/<name>.
+function(qmp_add_example name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Quad_mesh_processing)
+endfunction()
+
+qmp_add_example(quad_mesh_statistics_example)
+qmp_add_example(linear_quad_split_example)
+
+# qmp: every qmp/cmd_*.cpp registers one subcommand.
+file(GLOB QMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/qmp/cmd_*.cpp)
+list(SORT QMP_COMMAND_SOURCES)
+add_executable(qmp qmp/main.cpp ${QMP_COMMAND_SOURCES})
+target_link_libraries(qmp PRIVATE CGAL::Quad_mesh_processing)
+target_include_directories(qmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/qmp)
+if(QMP_CGAL_DATA_DIR)
+  target_compile_definitions(qmp PRIVATE "QMP_DEFAULT_DATA_DIR=\"${QMP_CGAL_DATA_DIR}\"")
+endif()

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// The mesh types every test runs on, and conversion to an index soup.
+
+#ifndef QMP_TEST_MESH_TYPES_H
+#define QMP_TEST_MESH_TYPES_H
+
+#include "test_util.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <map>
+
+namespace qmp_test {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> SM;
+typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
+
+template <class Mesh> const char* mesh_name();
+template <> inline const char* mesh_name<SM>() { return "Surface_mesh"; }
+template <> inline const char* mesh_name<Polyhedron>() { return "Polyhedron_3"; }
+
+/// Element counts that skip the removed elements of a Surface_mesh (num_faces() does not).
+template <class Mesh> std::size_t count_vertices(const Mesh& m) { return std::size_t(std::distance(vertices(m).begin(), vertices(m).end())); }
+template <class Mesh> std::size_t count_edges(const Mesh& m) { return std::size_t(std::distance(edges(m).begin(), edges(m).end())); }
+template <class Mesh> std::size_t count_faces(const Mesh& m) { return std::size_t(std::distance(faces(m).begin(), faces(m).end())); }
+
+/// Copies a BGL mesh into an index soup (vertex order of vertices(), face corners from source(halfedge(f))).
+template <class Mesh>
+Soup to_soup(const Mesh& m)
+{
+  Soup s;
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> id;
+  auto vpm = get(CGAL::vertex_point, m);
+  for(auto v : vertices(m))
+  {
+    id.emplace(v, s.points.size());
+    const auto& p = get(vpm, v);
+    s.points.push_back({ p.x(), p.y(), p.z() });
+  }
+  for(auto f : faces(m))
+  {
+    std::vector<std::size_t> F;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) F.push_back(id[source(h, m)]);
+    s.faces.push_back(F);
+  }
+  return s;
+}
+
+} // namespace qmp_test
+
+#endif // QMP_TEST_MESH_TYPES_H

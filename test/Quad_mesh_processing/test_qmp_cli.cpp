@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The qmp command-line contract (DESIGN.md section 5): exit codes, one-line
+// messages naming the problem, and `qmp stats --json` against an independent
+// computation of the measurements from the raw OFF file.
+
+#include "test_util.h"
+
+#include <cstdlib>
+#include <unistd.h>
+
+using namespace qmp_test;
+
+std::string g_qmp, g_tmp, g_data;
+
+std::string tmp(const std::string& name) { return g_tmp + "/" + name; }
+
+void write_file(const std::string& path, const std::string& text)
+{
+  std::ofstream out(path);
+  out << text;
+}
+
+int qmp(const std::string& args, std::string& out, std::string& err)
+{
+  return run_command(g_qmp + " " + args, out, err, tmp("run"));
+}
+
+void expect_bad_input(const std::string& args, const std::string& needle)
+{
+  std::string out, err;
+  const int rc = qmp(args, out, err);
+  QMP_EXPECT_EQ(rc, 1, "qmp " << args << " -> exit 1; stderr: " << err);
+  QMP_EXPECT(err.find(needle) != std::string::npos, "qmp " << args << ": message names '" << needle << "': " << err);
+  QMP_EXPECT(std::count(err.begin(), err.end(), '\n') == 1, "one-line message: " << err);
+}
+
+void expect_usage_error(const std::string& args)
+{
+  std::string out, err;
+  const int rc = qmp(args, out, err);
+  QMP_EXPECT_EQ(rc, 2, "qmp " << args << " -> exit 2; stderr: " << err);
+}
+
+void check_stats_json(const std::string& file, const std::string& what)
+{
+  std::string out, err;
+  const int rc = qmp("stats " + file + " --json", out, err);
+  QMP_EXPECT_EQ(rc, 0, what << ": " << err);
+  const Flat_json j(out);
+  QMP_EXPECT(j.ok(), what << ": JSON parses");
+  Soup s;
+  QMP_EXPECT(read_off(file, s), what << ": independent reader");
+  const Independent_stats r = independent_stats(s);
+  QMP_EXPECT_EQ(j.str("vertices"), std::to_string(r.vertices), what);
+  QMP_EXPECT_EQ(j.str("edges"), std::to_string(r.edges), what);
+  QMP_EXPECT_EQ(j.str("faces"), std::to_string(r.faces), what);
+  QMP_EXPECT_EQ(j.str("quad_only"), std::string(r.quad_only ? "true" : "false"), what);
+  QMP_EXPECT_EQ(j.str("boundary_loops"), std::to_string(r.boundary_loops), what);
+  QMP_EXPECT_EQ(j.str("euler_characteristic"), std::to_string(r.euler), what);
+  QMP_EXPECT_EQ(j.str("manifold"), std::string("true"), what);
+  QMP_EXPECT_NEAR(j.num("valence.percent_ideal"), r.percent_ideal, 1e-12, what);
+  QMP_EXPECT_EQ(j.str("valence.extraordinary"), std::to_string(r.extraordinary), what);
+  QMP_EXPECT_EQ(j.str("valence.worst"), std::to_string(r.worst), what);
+  QMP_EXPECT_EQ(j.str("valence.boundary_extraordinary"), std::to_string(r.boundary_extraordinary), what);
+  QMP_EXPECT_EQ(j.str("valence.boundary_worst"), std::to_string(r.boundary_worst), what);
+  if(r.quad_only)
+  {
+    QMP_EXPECT_NEAR(j.num("scaled_jacobian.min"), r.sj_min, 1e-12, what);
+    QMP_EXPECT_NEAR(j.num("scaled_jacobian.median"), r.sj_median, 1e-12, what);
+    QMP_EXPECT_NEAR(j.num("scaled_jacobian.mean"), r.sj_mean, 1e-12, what);
+    QMP_EXPECT_NEAR(j.num("scaled_jacobian.inverted_fraction"), r.inverted_fraction, 1e-12, what);
+    QMP_EXPECT_EQ(j.str("polychords.count"), std::to_string(r.polychords), what);
+    QMP_EXPECT_EQ(j.str("polychords.open"), std::to_string(r.open), what);
+    QMP_EXPECT_EQ(j.str("polychords.closed"), std::to_string(r.closed), what);
+    QMP_EXPECT_EQ(j.str("polychords.self_intersecting"), std::to_string(r.self_intersecting), what);
+  }
+  else
+    QMP_EXPECT_EQ(j.str("polychords"), std::string("null"), what << ": polychords of a non-quad mesh");
+  QMP_EXPECT_NEAR(j.num("angles.mean"), r.angle_mean, 1e-9, what);
+  QMP_EXPECT_NEAR(j.num("angles.stddev"), r.angle_stddev, 1e-9, what);
+}
+
+int main()
+{
+  const char* bin = std::getenv("QMP_BIN_DIR");
+  const char* data = std::getenv("QMP_CGAL_DATA_DIR");
+  if(!bin || !data) { std::cerr << "QMP_BIN_DIR and QMP_CGAL_DATA_DIR must be set" << std::endl; return EXIT_FAILURE; }
+  g_qmp = std::string(bin) + "/qmp";
+  g_data = data;
+  char dir[] = "/tmp/qmp_cli_XXXXXX";
+  if(!mkdtemp(dir)) { std::cerr << "mkdtemp failed" << std::endl; return EXIT_FAILURE; }
+  g_tmp = dir;
+
+  // usage errors
+  expect_usage_error("");
+  expect_usage_error("no-such-command");
+  expect_usage_error("stats");
+  expect_usage_error("stats a.off b.off");
+  expect_usage_error("stats " + g_data + "/meshes/cube_quad.off --bogus");
+  expect_usage_error("split " + g_data + "/meshes/cube_quad.off");
+  expect_usage_error("hausdorff " + g_data + "/meshes/cube_quad.off " + g_data + "/meshes/cube_quad.off --samples x");
+
+  // bad input
+  expect_bad_input("stats " + tmp("missing.off"), "cannot open");
+  write_file(tmp("garbage.off"), "this is not a mesh\n");
+  expect_bad_input("stats " + tmp("garbage.off"), "cannot read");
+  write_file(tmp("empty.off"), "OFF\n0 0 0\n");
+  expect_bad_input("stats " + tmp("empty.off"), "empty");
+  write_file(tmp("nan.off"), "OFF\n4 1 0\n0 0 0\n1 0 0\nnan 1 0\n0 1 0\n4 0 1 2 3\n");
+  expect_bad_input("stats " + tmp("nan.off"), "non-finite");
+  write_file(tmp("inf.off"), "OFF\n4 1 0\n0 0 0\n1 0 0\n1 inf 0\n0 1 0\n4 0 1 2 3\n");
+  expect_bad_input("split " + tmp("inf.off") + " " + tmp("out.off"), "non-finite");
+  // three triangles on one edge
+  write_file(tmp("nm_edge.off"), "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  expect_bad_input("stats " + tmp("nm_edge.off"), "non-manifold");
+  // two triangles sharing only a vertex
+  write_file(tmp("nm_vertex.off"), "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n");
+  expect_bad_input("stats " + tmp("nm_vertex.off"), "non-manifold");
+  write_file(tmp("degenerate.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 1 2\n");
+  expect_bad_input("stats " + tmp("degenerate.off"), "degenerate");
+  write_file(tmp("outofrange.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  {
+    std::string out, err;
+    const int rc = qmp("stats " + tmp("outofrange.off"), out, err);
+    QMP_EXPECT_EQ(rc, 1, "face index out of range: " << err);
+  }
+  expect_bad_input("hausdorff " + tmp("empty.off") + " " + g_data + "/meshes/cube_quad.off", "empty");
+
+  // stats on a non-quad mesh still reports what applies
+  {
+    std::string out, err;
+    QMP_EXPECT_EQ(qmp("stats " + g_data + "/meshes/fandisk.off --json", out, err), 0, err);
+    const Flat_json j(out);
+    QMP_EXPECT_EQ(j.str("quad_only"), std::string("false"), "fandisk is triangles");
+    QMP_EXPECT_EQ(j.str("faces"), std::string("12946"), "fandisk faces");
+  }
+  // stats --json against the independent computation
+  check_stats_json(g_data + "/meshes/cube_quad.off", "cube_quad.off");
+  check_stats_json(g_data + "/meshes/fandisk.off", "fandisk.off");
+  {
+    std::string out, err;
+    const std::string split = tmp("fandisk-quad.off");
+    QMP_EXPECT_EQ(qmp("split " + g_data + "/meshes/fandisk.off " + split + " --json", out, err), 0, err);
+    const Flat_json j(out);
+    QMP_EXPECT(j.ok(), "split JSON parses");
+    QMP_EXPECT_EQ(j.str("output.faces"), std::string("38838"), "3 quads per triangle");
+    QMP_EXPECT_EQ(j.str("output.quad_only"), std::string("true"), "split is quad-only");
+    QMP_EXPECT_EQ(j.str("input.faces"), std::string("12946"), "split input");
+    check_stats_json(split, "split fandisk written by qmp split");
+    // hausdorff of a mesh and its split is 0 up to rounding: the split is on the surface
+    QMP_EXPECT_EQ(qmp("hausdorff " + g_data + "/meshes/fandisk.off " + split + " --json --samples 20000", out, err), 0, err);
+    const Flat_json h(out);
+    QMP_EXPECT(h.num("hausdorff.relative") < 1e-9, "split lies on the input: " << out);
+    QMP_EXPECT(h.num("hausdorff.bbox_diagonal") > 0., "bbox diagonal");
+    std::remove(split.c_str());
+  }
+  {
+    // hausdorff between fandisk and a translated copy: relative = |t| / d_B
+    Soup s;
+    QMP_EXPECT(read_off(g_data + "/meshes/cube_quad.off", s), "cube_quad");
+    std::ofstream out(tmp("moved.off"));
+    out.precision(17);
+    out << "OFF\n" << s.points.size() << " " << s.faces.size() << " 0\n";
+    for(const auto& p : s.points) out << p[0] << " " << p[1] << " " << p[2] + 0.05 << "\n";
+    for(const auto& f : s.faces) { out << f.size(); for(auto i : f) out << " " << i; out << "\n"; }
+    out.close();
+    std::string o, e;
+    QMP_EXPECT_EQ(qmp("hausdorff " + g_data + "/meshes/cube_quad.off " + tmp("moved.off") + " --json", o, e), 0, e);
+    const Flat_json h(o);
+    QMP_EXPECT_NEAR(h.num("hausdorff.symmetric"), 0.05, 1e-9, "translated cube: " << o);
+    QMP_EXPECT_NEAR(h.num("hausdorff.relative"), 0.05 / std::sqrt(12.), 1e-9, "cube of side 2 has d_B = sqrt(12)");
+  }
+  for(const char* f : { "garbage.off", "empty.off", "nan.off", "inf.off", "nm_edge.off", "nm_vertex.off", "degenerate.off",
+                        "outofrange.off", "moved.off", "out.off" })
+    std::remove(tmp(f).c_str());
+  rmdir(g_tmp.c_str());
+  return qmp_test::report("test_qmp_cli");
+}
