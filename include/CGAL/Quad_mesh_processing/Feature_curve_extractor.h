@@ -1,0 +1,452 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_FEATURE_CURVE_EXTRACTOR_H
+#define CGAL_QUAD_MESH_PROCESSING_FEATURE_CURVE_EXTRACTOR_H
+
+#include <CGAL/Quad_mesh_processing/Bad_input_error.h>
+#include <CGAL/Quad_mesh_processing/Bspline_curve_3.h>
+#include <CGAL/Quad_mesh_processing/feature_curve_parameters.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Bspline_fitting.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Parallel.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Polylines.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Rmls.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * The output of the feature curve extraction: one cubic B-spline per
+ * feature curve, the completed polyline that guided it, the corners where
+ * curves meet, and what each stage did.
+ */
+template <class GeomTraits>
+struct Feature_curves_3
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef std::vector<Point_3> Polyline;
+
+  /// the feature curves, cubic B-splines over `[0, 1]` (arc-length parameterized).
+  std::vector<Bspline_curve_3<GeomTraits>> curves;
+  /// `polylines[i]` is the completed feature polyline that guided `curves[i]` (seed 3.2.3-3.2.4).
+  std::vector<Polyline> polylines;
+  /// `curve_corners[i]` holds the corner indices at the start and end of curve `i`, -1 for a free end.
+  std::vector<std::array<int, 2>> curve_corners;
+  /// `true` for closed curves (first point = last point, no corner).
+  std::vector<bool> closed;
+  /// the corners (junctions of three or more curves, or of two at an angle).
+  std::vector<Point_3> corners;
+
+  /// \name Diagnostics
+  /// @{
+  double average_spacing = 0;   ///< mean distance to the 6 nearest neighbours
+  double rmls_radius = 0;       ///< R
+  double max_segment_length = 0;///< s_max
+  double tau = 0;               ///< the residual threshold used
+  std::size_t candidates = 0;   ///< |F|, the potential feature points
+  std::size_t edge_points = 0;  ///< |E| after projection and culling
+  std::size_t upsampled = 0;    ///< points added by upsampling
+  std::size_t grown_polylines = 0;
+  std::size_t gaps_bridged = 0, corners_created = 0, edges_split = 0, darts = 0;
+  /// wall-clock seconds of the stages: identification, projection (incl. upsampling),
+  /// polyline growing, completion, spline fitting.
+  std::array<double, 5> stage_seconds = {{0, 0, 0, 0, 0}};
+  /// `true` when the callback asked to stop; the result is then incomplete.
+  bool cancelled = false;
+  /// @}
+
+  /// samples every curve with points at most `step` apart (arc length).
+  std::vector<Polyline> sampled_curves(double step) const
+  {
+    std::vector<Polyline> out;
+    for(const auto& c : curves)
+    {
+      double l = c.approximate_length(100);
+      std::size_t n = std::size_t(std::ceil(l / (step > 0 ? step : 1.))) + 1;
+      out.push_back(c.sample((std::max)(std::size_t(2), (std::min)(n, std::size_t(100000)))));
+    }
+    return out;
+  }
+};
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * Runs the five stages of the feature curve extraction of seed chapter 3
+ * one at a time on an unorganized point set (no normals, no connectivity).
+ * `extract_feature_curves()` calls them all in order; use this class to
+ * inspect or replace intermediate results.
+ *
+ * \tparam GeomTraits a model of `Kernel` with `FT` convertible to `double`.
+ * \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+ *         `CGAL::Parallel_if_available_tag`: the per-point stages
+ *         (residuals, RMLS projection, neighbourhood PCA, fitting) run with
+ *         TBB in parallel. The results do not depend on the tag.
+ */
+template <class GeomTraits, class ConcurrencyTag = CGAL::Sequential_tag>
+class Feature_curve_extractor
+{
+public:
+  /// \name Types
+  /// @{
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef Feature_curves_3<GeomTraits> Result;
+  /// @}
+
+  /*!
+   * copies the points and sets the parameters.
+   *
+   * \param points a range of points
+   * \param np optional named parameters among the ones listed below
+   *
+   * \cgalNamedParamsBegin
+   *   \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
+   *   \cgalParamNBegin{rmls_radius} R \cgalParamDefault{6 x average spacing} \cgalParamNEnd
+   *   \cgalParamNBegin{rmls_gaussian_scale} h \cgalParamDefault{R/2} \cgalParamNEnd
+   *   \cgalParamNBegin{residual_threshold} tau \cgalParamDefault{automatic: mean residual} \cgalParamNEnd
+   *   \cgalParamNBegin{max_segment_length} s_max \cgalParamDefault{R} \cgalParamNEnd
+   *   \cgalParamNBegin{upsampling_step} alpha \cgalParamDefault{0.75} \cgalParamNEnd
+   *   \cgalParamNBegin{upsampling_correlation} beta \cgalParamDefault{0.7} \cgalParamNEnd
+   *   \cgalParamNBegin{growth_angle} degrees \cgalParamDefault{30} \cgalParamNEnd
+   *   \cgalParamNBegin{completion_aperture} degrees \cgalParamDefault{60} \cgalParamNEnd
+   *   \cgalParamNBegin{completion_range} in units of s_max \cgalParamDefault{1.5} \cgalParamNEnd
+   *   \cgalParamNBegin{spline_tolerance} \cgalParamDefault{s_max / 4} \cgalParamNEnd
+   *   \cgalParamNBegin{spline_falloff} \cgalParamDefault{s_max / 2} \cgalParamNEnd
+   *   \cgalParamNBegin{minimal_polyline_vertices} \cgalParamDefault{3} \cgalParamNEnd
+   *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
+   *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
+   *                    returning `false` stops the extraction \cgalParamDefault{none} \cgalParamNEnd
+   * \cgalNamedParamsEnd
+   *
+   * \throws Bad_input_error with reason `EMPTY` for fewer than 10 points,
+   *         `NON_FINITE` for a NaN or infinite coordinate, `DEGENERATE` when
+   *         all points coincide or a parameter is not positive.
+   */
+  template <class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Feature_curve_extractor(const PointRange& points,
+                                   const NamedParameters& np = CGAL::parameters::default_values())
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+    typename NP_helper::Const_point_map pm = NP_helper::get_const_point_map(points, np);
+    for(const auto& v : points)
+    {
+      const auto& p = get(pm, v);
+      double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
+      if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+        throw Bad_input_error(Bad_input_error::NON_FINITE,
+                              "feature curves: point " + std::to_string(points_.size()) + " has a non-finite coordinate");
+      points_.emplace_back(x, y, z);
+    }
+    if(points_.size() < 10)
+      throw Bad_input_error(Bad_input_error::EMPTY, "feature curves: need at least 10 points, got " +
+                                                      std::to_string(points_.size()));
+    spacing_ = average_spacing(points_);
+    if(!(spacing_ > 0))
+      throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: all points coincide (average spacing 0)");
+
+    result_.average_spacing = spacing_;
+    R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius), 6. * spacing_);
+    double h = choose_parameter(get_parameter(np, internal_np::rmls_gaussian_scale), 0.5 * R_);
+    tau_ = choose_parameter(get_parameter(np, internal_np::residual_threshold), 0.);
+    smax_ = choose_parameter(get_parameter(np, internal_np::max_segment_length), R_);
+    alpha_ = choose_parameter(get_parameter(np, internal_np::upsampling_step), 0.75);
+    beta_ = choose_parameter(get_parameter(np, internal_np::upsampling_correlation), 0.7);
+    growth_angle_ = choose_parameter(get_parameter(np, internal_np::growth_angle), 30.);
+    aperture_ = choose_parameter(get_parameter(np, internal_np::completion_aperture), 60.);
+    range_ = choose_parameter(get_parameter(np, internal_np::completion_range), 1.5);
+    tolerance_ = choose_parameter(get_parameter(np, internal_np::spline_tolerance), 0.25 * smax_);
+    falloff_ = choose_parameter(get_parameter(np, internal_np::spline_falloff), 0.5 * smax_);
+    min_vertices_ = choose_parameter(get_parameter(np, internal_np::minimal_polyline_vertices), std::size_t(3));
+    seed_ = std::uint64_t(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));
+    callback_ = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
+    for(double v : {R_, h, smax_, alpha_, tolerance_, falloff_, growth_angle_, aperture_, range_})
+      if(!(v > 0) || !std::isfinite(v))
+        throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: parameters must be positive and finite");
+    if(!(beta_ > 0 && beta_ < 1))
+      throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: upsampling_correlation must be in (0, 1)");
+    result_.rmls_radius = R_;
+    result_.max_segment_length = smax_;
+    internal::Feature_curves::Rmls_options o;
+    o.radius = R_;
+    o.gaussian_scale = h / R_;
+    o.seed = seed_;
+    rmls_.reset(new Engine(points_, o));
+  }
+
+  /// the average spacing of the input (mean distance to the 6 nearest neighbours).
+  double average_spacing() const { return spacing_; }
+
+  /// Stage 1 (seed 3.2.1): computes the residual r(p) of every point and
+  /// returns the indices of the potential feature points F = {p | r(p) > tau}.
+  const std::vector<std::size_t>& select_candidates()
+  {
+    Timer t(result_.stage_seconds[0]);
+    residuals_.assign(points_.size(), 0.);
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(points_.size(), [&](std::size_t i) {
+      residuals_[i] = rmls_->residual(i);
+    });
+    double tau = tau_;
+    if(!(tau > 0))
+    {
+      double s = 0;
+      for(double r : residuals_) s += r;
+      tau = s / double(residuals_.size());
+    }
+    result_.tau = tau;
+    candidates_.clear();
+    // a residual at rounding level is no feature (flat or empty input)
+    const double floor = 1e-9 * R_;
+    for(std::size_t i = 0; i < points_.size(); ++i)
+      if(residuals_[i] > tau && residuals_[i] > floor) candidates_.push_back(i);
+    result_.candidates = candidates_.size();
+    return candidates_;
+  }
+
+  /// the residuals r(p), after `select_candidates()`.
+  const std::vector<double>& residuals() const { return residuals_; }
+
+  /// Stage 2 (seed 3.2.2): projects every candidate onto the intersection of
+  /// the two RMLS surfaces closest to it and keeps the projection e when
+  /// |p - e| < R; then upsamples the edge cloud along its major eigenvector.
+  /// Returns the edge cloud E.
+  std::vector<Point_3> project_candidates()
+  {
+    Timer t(result_.stage_seconds[1]);
+    const std::vector<Vec3>& P = rmls_->points();
+    std::vector<Vec3> e(candidates_.size());
+    std::vector<unsigned char> ok(candidates_.size(), 0);
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
+      const std::size_t i = candidates_[k];
+      std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i);
+      Vec3 x;
+      if(rmls_->project_to_edge(P[i], sf, x) && (x - P[i]).norm() < R_) { e[k] = x; ok[k] = 1; }
+    });
+    E_.clear();
+    for(std::size_t k = 0; k < e.size(); ++k)
+      if(ok[k]) E_.push_back(e[k]);
+    result_.edge_points = E_.size();
+    result_.upsampled = E_.empty() ? 0 :
+      internal::Feature_curves::upsample_edge_cloud<ConcurrencyTag, GeomTraits>(E_, smax_, alpha_, beta_);
+    return internal::Feature_curves::to_points<GeomTraits>(E_);
+  }
+
+  /// Stage 3 (seed 3.2.3): grows polylines through the edge cloud, seeded in
+  /// decreasing order of neighbourhood correlation.
+  std::size_t grow_polylines()
+  {
+    Timer t(result_.stage_seconds[2]);
+    polys_.clear();
+    for(auto& pl : internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_))
+    {
+      internal::Feature_curves::Feature_polyline f;
+      f.pts = pl;
+      polys_.push_back(f);
+    }
+    result_.grown_polylines = polys_.size();
+    return polys_.size();
+  }
+
+  /// Stage 4 (seed 3.2.4): bridges gaps, creates corners (Newton projection
+  /// onto three RMLS surfaces) and splits polylines, with a search cone
+  /// that widens up to `completion_range * s_max`.
+  void complete_polylines()
+  {
+    Timer t(result_.stage_seconds[3]);
+    corners_.clear();
+    std::uint64_t stream = points_.size();
+    auto corner_of = [&](const Vec3& x, Vec3& c) {
+      std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(x, ++stream, 1.5);
+      return rmls_->project_to_corner(x, sf, c);
+    };
+    internal::Feature_curves::Completion_stats st =
+      internal::Feature_curves::complete_polylines(polys_, corners_, smax_, aperture_, range_, growth_angle_, corner_of);
+    result_.gaps_bridged = st.gaps;
+    result_.corners_created = st.corners;
+    result_.edges_split = st.splits;
+    result_.darts = st.darts;
+  }
+
+  /// Stage 5 (seed 3.2.5): assigns every edge point to its nearest polyline
+  /// (within s_max), parameterizes it by relative arc length and fits a cubic
+  /// B-spline with knot insertion. Returns the result.
+  const Result& fit_curves()
+  {
+    Timer t(result_.stage_seconds[4]);
+    using namespace internal::Feature_curves;
+    result_.curves.clear();
+    result_.polylines.clear();
+    result_.curve_corners.clear();
+    result_.closed.clear();
+    result_.corners = to_points<GeomTraits>(corners_);
+    // drop degenerate polylines
+    std::vector<Feature_polyline> polys;
+    for(const Feature_polyline& f : polys_)
+      if(f.pts.size() >= 2 && f.length() > 0) polys.push_back(f);
+    // vertices of all polylines, with (polyline, vertex) ids
+    std::vector<Vec3> V;
+    std::vector<std::pair<std::size_t, std::size_t>> id;
+    std::vector<std::vector<double>> arc(polys.size());
+    for(std::size_t i = 0; i < polys.size(); ++i)
+    {
+      arc[i].assign(polys[i].pts.size(), 0.);
+      for(std::size_t k = 0; k < polys[i].pts.size(); ++k)
+      {
+        if(k > 0) arc[i][k] = arc[i][k - 1] + (polys[i].pts[k] - polys[i].pts[k - 1]).norm();
+        V.push_back(polys[i].pts[k]);
+        id.push_back(std::make_pair(i, k));
+      }
+    }
+    std::vector<std::size_t> owner(E_.size(), std::size_t(-1));
+    std::vector<double> param(E_.size(), 0.);
+    if(!V.empty())
+    {
+      Point_search<GeomTraits> search(to_points<GeomTraits>(V));
+      parallel_for_index<ConcurrencyTag>(E_.size(), [&](std::size_t j) {
+        std::vector<std::size_t> nb;
+        search.k_nearest(Point_3(E_[j].x(), E_[j].y(), E_[j].z()), 6, nb);
+        double best = smax_;
+        for(std::size_t v : nb)
+        {
+          const std::size_t i = id[v].first, k = id[v].second;
+          const std::vector<Vec3>& pts = polys[i].pts;
+          for(std::size_t s = (k > 0 ? k - 1 : 0); s < k + 1 && s + 1 < pts.size(); ++s)
+          {
+            Vec3 a = pts[s], d = pts[s + 1] - a;
+            double l2 = d.squaredNorm();
+            double t = l2 > 0 ? (std::min)(1., (std::max)(0., (E_[j] - a).dot(d) / l2)) : 0.;
+            double dist = (a + t * d - E_[j]).norm();
+            if(dist < best || (dist == best && i < owner[j]))
+            {
+              best = dist;
+              owner[j] = i;
+              param[j] = (arc[i][s] + t * std::sqrt(l2)) / arc[i].back();
+            }
+          }
+        }
+      });
+    }
+    std::vector<std::vector<Vec3>> data(polys.size());
+    std::vector<std::vector<double>> u(polys.size());
+    for(std::size_t j = 0; j < E_.size(); ++j)
+      if(owner[j] != std::size_t(-1)) { data[owner[j]].push_back(E_[j]); u[owner[j]].push_back(param[j]); }
+    std::vector<Bspline_fit> fits(polys.size());
+    std::vector<unsigned char> ok(polys.size(), 0);
+    parallel_for_index<ConcurrencyTag>(polys.size(), [&](std::size_t i) {
+      const double L = arc[i].back();
+      ok[i] = fit_cubic_bspline(data[i], u[i], polys[i].pts.front(), polys[i].pts.back(), tolerance_,
+                                falloff_ / L, 30, fits[i]) ? 1 : 0;
+    });
+    for(std::size_t i = 0; i < polys.size(); ++i)
+    {
+      if(!ok[i]) continue;
+      result_.curves.emplace_back(3, fits[i].knots, to_points<GeomTraits>(fits[i].control_points));
+      result_.polylines.push_back(to_points<GeomTraits>(polys[i].pts));
+      result_.curve_corners.push_back({{polys[i].node[0], polys[i].node[1]}});
+      result_.closed.push_back(polys[i].closed);
+    }
+    return result_;
+  }
+
+  /// runs the five stages in order (reporting progress to the callback) and returns the result.
+  const Result& run()
+  {
+    result_.cancelled = false;
+    const double share[5] = {0.3, 0.55, 0.8, 0.9, 1.0};
+    select_candidates();
+    if(!progress(share[0])) return cancel();
+    project_candidates();
+    if(!progress(share[1])) return cancel();
+    grow_polylines();
+    if(!progress(share[2])) return cancel();
+    complete_polylines();
+    if(!progress(share[3])) return cancel();
+    fit_curves();
+    progress(share[4]);
+    return result_;
+  }
+
+  /// the result of the last stage run.
+  const Result& result() const { return result_; }
+
+  /// the current feature polylines (after stage 3 or 4).
+  std::vector<std::vector<Point_3>> polylines() const
+  {
+    std::vector<std::vector<Point_3>> out;
+    for(const auto& f : polys_) out.push_back(internal::Feature_curves::to_points<GeomTraits>(f.pts));
+    return out;
+  }
+
+private:
+  typedef internal::Feature_curves::Vec3 Vec3;
+  typedef internal::Feature_curves::Rmls_engine<GeomTraits> Engine;
+
+  struct Timer
+  {
+    double& out;
+    std::chrono::steady_clock::time_point start;
+    explicit Timer(double& o) : out(o), start(std::chrono::steady_clock::now()) {}
+    ~Timer() { out = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+  };
+
+  bool progress(double f) { return !callback_ || callback_(f); }
+  const Result& cancel() { result_.cancelled = true; return result_; }
+
+  static double average_spacing(const std::vector<Point_3>& pts)
+  {
+    internal::Feature_curves::Point_search<GeomTraits> search(pts);
+    const std::size_t stride = (std::max)(std::size_t(1), pts.size() / 20000);
+    double sum = 0;
+    std::size_t count = 0;
+    std::vector<std::size_t> nb;
+    std::vector<typename GeomTraits::FT> d2;
+    for(std::size_t i = 0; i < pts.size(); i += stride)
+    {
+      search.k_nearest(pts[i], 7, nb, &d2);
+      double s = 0;
+      std::size_t c = 0;
+      for(std::size_t k = 0; k < nb.size(); ++k)
+        if(nb[k] != i) { s += std::sqrt(CGAL::to_double(d2[k])); ++c; }
+      if(c > 0) { sum += s / double(c); ++count; }
+    }
+    return count > 0 ? sum / double(count) : 0.;
+  }
+
+  std::vector<Point_3> points_;
+  double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,
+         range_ = 0, tolerance_ = 0, falloff_ = 0;
+  std::size_t min_vertices_ = 3;
+  std::uint64_t seed_ = 0;
+  std::function<bool(double)> callback_;
+  std::unique_ptr<Engine> rmls_;
+  std::vector<double> residuals_;
+  std::vector<std::size_t> candidates_;
+  std::vector<Vec3> E_;
+  std::vector<internal::Feature_curves::Feature_polyline> polys_;
+  std::vector<Vec3> corners_;
+  Result result_;
+};
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_FEATURE_CURVE_EXTRACTOR_H

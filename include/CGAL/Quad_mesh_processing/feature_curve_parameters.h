@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_FEATURE_CURVE_PARAMETERS_H
+#define CGAL_QUAD_MESH_PROCESSING_FEATURE_CURVE_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+// CGAL's list of named parameters is closed, so the options of the feature
+// curve extraction that have no CGAL name get their own tag here and a free
+// function in `Quad_mesh_processing::parameters` that wraps an existing
+// parameter pack:
+//
+//   namespace QMP = CGAL::Quad_mesh_processing;
+//   auto np = QMP::parameters::max_segment_length(0.02,
+//             QMP::parameters::rmls_radius(0.04)).random_seed(7);
+//
+// The result is an ordinary CGAL parameter pack: CGAL's own options
+// (`point_map`, `geom_traits`, `random_seed`, `callback`) chain on it with
+// the usual member functions.
+namespace internal_np {
+using namespace CGAL::internal_np;
+#define CGAL_QMP_FC_TAG(NAME) enum NAME##_t { NAME };
+CGAL_QMP_FC_TAG(rmls_radius)
+CGAL_QMP_FC_TAG(rmls_gaussian_scale)
+CGAL_QMP_FC_TAG(residual_threshold)
+CGAL_QMP_FC_TAG(max_segment_length)
+CGAL_QMP_FC_TAG(upsampling_step)
+CGAL_QMP_FC_TAG(upsampling_correlation)
+CGAL_QMP_FC_TAG(growth_angle)
+CGAL_QMP_FC_TAG(completion_aperture)
+CGAL_QMP_FC_TAG(completion_range)
+CGAL_QMP_FC_TAG(spline_tolerance)
+CGAL_QMP_FC_TAG(spline_falloff)
+CGAL_QMP_FC_TAG(segmentation_radius)
+CGAL_QMP_FC_TAG(minimal_polyline_vertices)
+#undef CGAL_QMP_FC_TAG
+} // namespace internal_np
+
+namespace parameters {
+using namespace CGAL::parameters;
+
+#define CGAL_QMP_FC_PARAM(NAME, TYPE)                                                        \
+  template <typename NP = CGAL::parameters::Default_named_parameters>                        \
+  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>                           \
+  NAME(const TYPE& value, const NP& np = CGAL::parameters::default_values())                 \
+  {                                                                                          \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>(value, np);      \
+  }
+
+/// \ingroup PkgQuadMeshProcessingRef
+/// radius `R` of the robust MLS neighbourhoods (seed 3.1, 3.2.1, 3.2.2).
+/// Default: 6 times the average point spacing (mean distance to the 6 nearest neighbours).
+CGAL_QMP_FC_PARAM(rmls_radius, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// spatial scale `h` of the Gaussian MLS weights `exp(-s^2/h^2)`. Default: `R / 2`.
+CGAL_QMP_FC_PARAM(rmls_gaussian_scale, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// residual threshold `tau` of seed 3.2.1; a value `<= 0` (the default) selects
+/// the automatic threshold, the mean residual over all points.
+CGAL_QMP_FC_PARAM(residual_threshold, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// maximal polyline segment length `s_max` (seed 3.2.3). Default: `R`.
+CGAL_QMP_FC_PARAM(max_segment_length, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// upsampling offset `alpha`, in units of `s_max` (seed 3.2.2). Default: 0.75.
+CGAL_QMP_FC_PARAM(upsampling_step, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// upsampling correlation threshold `beta` (seed 3.2.2). Default: 0.7.
+CGAL_QMP_FC_PARAM(upsampling_correlation, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// maximal angle in degrees between a growth step and the growth vector (seed 3.2.3). Default: 30.
+CGAL_QMP_FC_PARAM(growth_angle, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// half aperture in degrees of the completion search cone (seed 3.2.4). Default: 60.
+CGAL_QMP_FC_PARAM(completion_aperture, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// largest cone length of the completion search, in units of `s_max`; the
+/// search widens over `(0, completion_range]` (seed 3.2.4). Default: 1.5.
+CGAL_QMP_FC_PARAM(completion_range, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// knot insertion tolerance of the B-spline fit (seed 3.2.5). Default: `s_max / 4` (the seed uses `s_max`, which leaves visible chord errors on curved features).
+CGAL_QMP_FC_PARAM(spline_tolerance, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// fall-off `alpha` of the Gaussian data average of the B-spline fit, as an
+/// arc length (converted to parameter units per curve). Default: `s_max / 2`.
+CGAL_QMP_FC_PARAM(spline_falloff, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// radius `r` of the feature-aligned segmentation (seed 3.3.1). Default: the mean distance to the 20th nearest neighbour.
+CGAL_QMP_FC_PARAM(segmentation_radius, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// grown polylines with fewer vertices are discarded as noise. Default: 3.
+CGAL_QMP_FC_PARAM(minimal_polyline_vertices, std::size_t)
+
+#undef CGAL_QMP_FC_PARAM
+} // namespace parameters
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_FEATURE_CURVE_PARAMETERS_H

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// Internal: index-returning k-nearest-neighbour and radius queries over a
+// vector of points, on top of CGAL::Kd_tree. The tree is built eagerly in
+// the constructor so that const queries may run concurrently.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_INTERNAL_FEATURE_CURVES_POINT_SEARCH_H
+#define CGAL_QUAD_MESH_PROCESSING_INTERNAL_FEATURE_CURVES_POINT_SEARCH_H
+
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/property_map.h>
+
+#include <boost/tuple/tuple.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+namespace internal {
+namespace Feature_curves {
+
+template <class GeomTraits>
+class Point_search
+{
+public:
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef boost::tuple<Point_3, std::size_t> Entry;
+  typedef CGAL::Nth_of_tuple_property_map<0, Entry> Entry_point_map;
+  typedef CGAL::Search_traits_3<GeomTraits> Base_traits;
+  typedef CGAL::Search_traits_adapter<Entry, Entry_point_map, Base_traits> Traits;
+  typedef CGAL::Euclidean_distance<Base_traits> Base_distance;
+  typedef CGAL::Distance_adapter<Entry, Entry_point_map, Base_distance> Distance;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Knn;
+  typedef typename Knn::Tree Tree;
+  typedef CGAL::Fuzzy_sphere<Traits> Sphere;
+
+  static constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
+
+  Point_search() {}
+
+  explicit Point_search(const std::vector<Point_3>& points) { reset(points); }
+
+  void reset(const std::vector<Point_3>& points)
+  {
+    entries_.clear();
+    entries_.reserve(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      entries_.push_back(Entry(points[i], i));
+    tree_.reset(new Tree(entries_.begin(), entries_.end()));
+    if(!entries_.empty())
+      tree_->build();
+  }
+
+  std::size_t size() const { return entries_.size(); }
+
+  /// indices of the (at most) k nearest points of q, nearest first;
+  /// `sq_dist` receives the squared distances.
+  void k_nearest(const Point_3& q, std::size_t k, std::vector<std::size_t>& out,
+                 std::vector<FT>* sq_dist = nullptr) const
+  {
+    out.clear();
+    if(sq_dist) sq_dist->clear();
+    if(entries_.empty() || k == 0) return;
+    Knn search(*tree_, q, unsigned(k), FT(0), true, Distance());
+    for(typename Knn::iterator it = search.begin(); it != search.end(); ++it)
+    {
+      out.push_back(boost::get<1>(it->first));
+      if(sq_dist) sq_dist->push_back(it->second);
+    }
+  }
+
+  /// indices of all points within distance r of q, in increasing index order
+  /// (deterministic, independent of the tree traversal).
+  void in_ball(const Point_3& q, FT r, std::vector<std::size_t>& out) const
+  {
+    out.clear();
+    if(entries_.empty()) return;
+    std::vector<Entry> found;
+    Sphere sphere(Entry(q, no_index), r, FT(0));
+    tree_->search(std::back_inserter(found), sphere);
+    out.reserve(found.size());
+    for(const Entry& e : found)
+      out.push_back(boost::get<1>(e));
+    std::sort(out.begin(), out.end());
+  }
+
+  /// index of the nearest point of q, or `no_index` when the set is empty.
+  std::size_t nearest(const Point_3& q) const
+  {
+    std::vector<std::size_t> out;
+    k_nearest(q, 1, out);
+    return out.empty() ? no_index : out.front();
+  }
+
+private:
+  std::vector<Entry> entries_;
+  std::unique_ptr<Tree> tree_;
+};
+
+} // namespace Feature_curves
+} // namespace internal
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_INTERNAL_FEATURE_CURVES_POINT_SEARCH_H

@@ -1,0 +1,437 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// Internal: upsampling of the edge cloud (seed 3.2.2), polyline growing
+// (seed 3.2.3) and completion by gap bridging, corner creation and edge
+// splitting (seed 3.2.4).
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_INTERNAL_FEATURE_CURVES_POLYLINES_H
+#define CGAL_QUAD_MESH_PROCESSING_INTERNAL_FEATURE_CURVES_POLYLINES_H
+
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Local_fit.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Parallel.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Point_search.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Rmls.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+namespace internal {
+namespace Feature_curves {
+
+template <class GeomTraits>
+std::vector<typename GeomTraits::Point_3> to_points(const std::vector<Vec3>& v)
+{
+  std::vector<typename GeomTraits::Point_3> out;
+  out.reserve(v.size());
+  for(const Vec3& x : v) out.emplace_back(x.x(), x.y(), x.z());
+  return out;
+}
+
+/// PCA of the radius-r neighbourhood of every point of E.
+template <class ConcurrencyTag, class GeomTraits>
+void neighborhood_pca(const std::vector<Vec3>& E, const Point_search<GeomTraits>& search, double r,
+                      std::vector<Pca_3>& pca)
+{
+  pca.assign(E.size(), Pca_3());
+  parallel_for_index<ConcurrencyTag>(E.size(), [&](std::size_t i) {
+    std::vector<std::size_t> nb;
+    search.in_ball(typename GeomTraits::Point_3(E[i].x(), E[i].y(), E[i].z()), r, nb);
+    if(nb.size() >= 3) pca[i] = compute_pca(E, nb);
+  });
+}
+
+/// Upsampling of seed 3.2.2: adds e +- alpha s_max v0 for points whose
+/// neighbourhood correlation exceeds beta. A new point is only added where
+/// E has no point within alpha s_max / 2 (it fills a gap, it does not
+/// thicken a dense region). Returns the number of points added.
+template <class ConcurrencyTag, class GeomTraits>
+std::size_t upsample_edge_cloud(std::vector<Vec3>& E, double smax, double alpha, double beta)
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  Point_search<GeomTraits> search(to_points<GeomTraits>(E));
+  std::vector<Pca_3> pca;
+  neighborhood_pca<ConcurrencyTag>(E, search, smax, pca);
+  std::vector<std::array<Vec3, 2>> added(E.size());
+  std::vector<unsigned char> count(E.size(), 0);
+  const double step = alpha * smax;
+  parallel_for_index<ConcurrencyTag>(E.size(), [&](std::size_t i) {
+    if(!pca[i].valid || !(pca[i].correlation() > beta)) return;
+    for(int sgn = -1; sgn <= 1; sgn += 2)
+    {
+      Vec3 q = E[i] + double(sgn) * step * pca[i].axis[0];
+      std::size_t j = search.nearest(Point_3(q.x(), q.y(), q.z()));
+      if(j == search.no_index || !((E[j] - q).norm() > 0.5 * step)) continue;
+      // only inside a gap: the cloud must go on beyond q (no extension past a curve end)
+      std::vector<std::size_t> nb;
+      search.in_ball(Point_3(q.x(), q.y(), q.z()), smax, nb);
+      const Vec3 dir = double(sgn) * pca[i].axis[0];
+      bool beyond = false;
+      for(std::size_t k : nb)
+        if((E[k] - q).dot(dir) > 0.25 * step) { beyond = true; break; }
+      if(beyond) added[i][count[i]++] = q;
+    }
+  });
+  std::size_t n0 = E.size();
+  for(std::size_t i = 0; i < n0; ++i)
+    for(unsigned char k = 0; k < count[i]; ++k) E.push_back(added[i][k]);
+  return E.size() - n0;
+}
+
+/// Polyline growing of seed 3.2.3.
+template <class ConcurrencyTag, class GeomTraits>
+std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double smax, double growth_angle_deg,
+                                              std::size_t min_vertices)
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  std::vector<std::vector<Vec3>> result;
+  if(E.size() < 2) return result;
+  Point_search<GeomTraits> search(to_points<GeomTraits>(E));
+  std::vector<Pca_3> pca;
+  neighborhood_pca<ConcurrencyTag>(E, search, smax, pca);
+  std::vector<std::size_t> queue(E.size());
+  std::iota(queue.begin(), queue.end(), 0);
+  std::stable_sort(queue.begin(), queue.end(), [&](std::size_t a, std::size_t b) {
+    return pca[a].correlation() > pca[b].correlation();
+  });
+  const double cos_growth = std::cos(growth_angle_deg * 3.14159265358979323846 / 180.);
+  std::vector<unsigned char> removed(E.size(), 0);
+  std::vector<std::size_t> nb;
+  auto ball = [&](const Vec3& c, double r) { search.in_ball(Point_3(c.x(), c.y(), c.z()), r, nb); };
+
+  auto grow = [&](Vec3 c, Vec3 vg, std::vector<Vec3>& out) {
+    for(std::size_t steps = 0; steps <= E.size(); ++steps)
+    {
+      ball(c, smax);
+      Vec3 vc = Vec3::Zero();
+      double tmax = 0;
+      bool any = false;
+      for(std::size_t j : nb)
+      {
+        if(removed[j]) continue;
+        Vec3 d = E[j] - c;
+        double t = d.dot(vg);
+        if(t <= 1e-9 * smax) continue;
+        any = true;
+        vc += std::exp(-t * t / (smax * smax)) * d / d.norm();
+        tmax = (std::max)(tmax, t);
+      }
+      if(!any || !(vc.norm() > 0)) break;
+      vc.normalize();
+      if(vc.dot(vg) < cos_growth) break;
+      for(std::size_t j : nb)
+        if((E[j] - c).dot(vg) >= 0) removed[j] = 1;
+      double step = (std::min)(smax, tmax);
+      if(step < 0.05 * smax) break;
+      c = c + step * vc;
+      // lateral re-centring: move the new vertex across the growth direction
+      // to the centroid of the edge points around it (reduces drift)
+      ball(c, 0.5 * smax);
+      if(nb.size() >= 3)
+      {
+        Vec3 m = Vec3::Zero();
+        for(std::size_t j : nb) m += E[j];
+        m /= double(nb.size());
+        Vec3 d = m - c;
+        c += d - d.dot(vc) * vc;
+      }
+      out.push_back(c);
+      vg = (vg + vc).normalized();
+    }
+  };
+
+  for(std::size_t seed : queue)
+  {
+    if(removed[seed] || !pca[seed].valid) continue;
+    const Vec3 v0 = pca[seed].axis[0];
+    std::vector<Vec3> fwd, bwd;
+    grow(E[seed], v0, fwd);
+    grow(E[seed], -v0, bwd);
+    std::vector<Vec3> poly(bwd.rbegin(), bwd.rend());
+    poly.push_back(E[seed]);
+    poly.insert(poly.end(), fwd.begin(), fwd.end());
+    for(const Vec3& v : poly)
+    {
+      ball(v, smax);
+      for(std::size_t j : nb) removed[j] = 1;
+    }
+    removed[seed] = 1;
+    if(poly.size() >= min_vertices) result.push_back(poly);
+  }
+  return result;
+}
+
+/// A polyline of the feature graph; `node[k]` is the corner index at its
+/// start (k = 0) or end (k = 1), or -1 for a free end.
+struct Feature_polyline
+{
+  std::vector<Vec3> pts;
+  int node[2] = {-1, -1};
+  bool closed = false;
+  double length() const
+  {
+    double l = 0;
+    for(std::size_t i = 1; i < pts.size(); ++i) l += (pts[i] - pts[i - 1]).norm();
+    return l;
+  }
+};
+
+/// Outward unit tangent at an end, from the cubic interpolating the last
+/// four vertices (chord-length parameters), as in seed 3.2.4.
+inline Vec3 end_tangent(const std::vector<Vec3>& pts, int end)
+{
+  const std::size_t n = pts.size();
+  const std::size_t k = (std::min)(n, std::size_t(4));
+  std::vector<Vec3> P(k);
+  for(std::size_t i = 0; i < k; ++i)
+    P[i] = (end == 1) ? pts[n - k + i] : pts[k - 1 - i];   // P[k-1] is the end point
+  Vec3 chord = P[k - 1] - P[0];
+  if(k < 3) return chord.normalized();
+  std::vector<double> t(k, 0.);
+  for(std::size_t i = 1; i < k; ++i) t[i] = t[i - 1] + (std::max)(1e-12, (P[i] - P[i - 1]).norm());
+  const double x = t[k - 1];
+  Vec3 d = Vec3::Zero();
+  for(std::size_t j = 0; j < k; ++j)
+  {
+    double lj = 0;   // L_j'(x)
+    for(std::size_t m = 0; m < k; ++m)
+    {
+      if(m == j) continue;
+      double prod = 1. / (t[j] - t[m]);
+      for(std::size_t l = 0; l < k; ++l)
+        if(l != j && l != m) prod *= (x - t[l]) / (t[j] - t[l]);
+      lj += prod;
+    }
+    d += lj * P[j];
+  }
+  if(!(d.norm() > 0) || !d.allFinite() || d.normalized().dot(chord.normalized()) < 0.5)
+    return chord.normalized();
+  return d.normalized();
+}
+
+/// The point closest (least squares) to a set of lines (point, unit direction).
+inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>& t, Vec3& x)
+{
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Vec3 b = Vec3::Zero();
+  for(std::size_t i = 0; i < p.size(); ++i)
+  {
+    Eigen::Matrix3d M = Eigen::Matrix3d::Identity() - t[i] * t[i].transpose();
+    A += M;
+    b += M * p[i];
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(A);
+  if(es.eigenvalues()(0) < 1e-3 * es.eigenvalues()(2)) return false;  // (nearly) parallel lines
+  x = A.ldlt().solve(b);
+  return x.allFinite();
+}
+
+struct Completion_stats
+{
+  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0;
+};
+
+/// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the
+/// intersection of three RMLS surfaces and returns false when it cannot.
+template <class CornerFunction>
+Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::vector<Vec3>& corners,
+                                    double smax, double aperture_deg, double range, double growth_angle_deg,
+                                    const CornerFunction& corner_of)
+{
+  Completion_stats stats;
+  const double pi = 3.14159265358979323846;
+  const double cos_aperture = std::cos(aperture_deg * pi / 180.);
+  const double cos_oppose = std::cos(growth_angle_deg * pi / 180.);
+  const int steps = 6;
+  auto in_cone = [&](const Vec3& p, const Vec3& t, const Vec3& q, double r) {
+    Vec3 d = q - p;
+    double l = d.norm();
+    if(l > r) return false;
+    if(l < 1e-12 * smax) return true;
+    return d.dot(t) / l >= cos_aperture;
+  };
+  auto end_point = [&](const Feature_polyline& f, int e) -> const Vec3& { return e == 0 ? f.pts.front() : f.pts.back(); };
+
+  // ---- pass 1: gap bridging (merge two free ends facing each other)
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
+      for(int ei = 0; ei < 2 && !changed; ++ei)
+      {
+        Feature_polyline& A = polys[i];
+        if(A.closed || A.node[ei] >= 0 || A.pts.size() < 2) continue;
+        const Vec3 p = end_point(A, ei), t = end_tangent(A.pts, ei);
+        for(int s = 1; s <= steps && !changed; ++s)
+        {
+          const double r = range * smax * double(s) / double(steps);
+          double best = r;
+          std::size_t bj = 0;
+          int be = -1;
+          for(std::size_t j = 0; j < polys.size(); ++j)
+            for(int ej = 0; ej < 2; ++ej)
+            {
+              const Feature_polyline& B = polys[j];
+              if(B.closed || B.node[ej] >= 0 || B.pts.size() < 2) continue;
+              if(j == i && (ej == ei || A.pts.size() < 4)) continue;
+              const Vec3& q = end_point(B, ej);
+              if(!in_cone(p, t, q, r)) continue;
+              if(t.dot(end_tangent(B.pts, ej)) > -cos_oppose) continue;
+              double d = (q - p).norm();
+              if(d <= best) { best = d; bj = j; be = ej; }
+            }
+          if(be < 0) continue;
+          if(bj == i)
+          {
+            A.pts.push_back(A.pts.front());
+            A.closed = true;
+          }
+          else
+          {
+            Feature_polyline a = polys[i], b = polys[bj];
+            if(ei == 0) { std::reverse(a.pts.begin(), a.pts.end()); std::swap(a.node[0], a.node[1]); }
+            if(be == 1) { std::reverse(b.pts.begin(), b.pts.end()); std::swap(b.node[0], b.node[1]); }
+            a.pts.insert(a.pts.end(), b.pts.begin(), b.pts.end());
+            a.node[1] = b.node[1];
+            polys[i] = a;
+            polys.erase(polys.begin() + std::ptrdiff_t(bj));
+          }
+          ++stats.gaps;
+          changed = true;
+        }
+      }
+  }
+
+  // ---- pass 2: corners (several ends meeting) and splits (an end hitting a polyline)
+  auto connect = [&](std::size_t i, int e, int node) {
+    Feature_polyline& f = polys[i];
+    if(e == 0) f.pts.insert(f.pts.begin(), corners[std::size_t(node)]);
+    else f.pts.push_back(corners[std::size_t(node)]);
+    f.node[e] = node;
+  };
+  for(std::size_t i = 0; i < polys.size(); ++i)
+    for(int ei = 0; ei < 2; ++ei)
+    {
+      if(polys[i].closed || polys[i].node[ei] >= 0 || polys[i].pts.size() < 2) continue;
+      const Vec3 p = end_point(polys[i], ei), t = end_tangent(polys[i].pts, ei);
+      bool done = false;
+      for(int s = 1; s <= steps && !done; ++s)
+      {
+        const double r = range * smax * double(s) / double(steps);
+        // (a) an existing corner
+        int bn = -1;
+        double bd = r;
+        for(std::size_t c = 0; c < corners.size(); ++c)
+          if((corners[c] - p).dot(t) >= 0 && (corners[c] - p).norm() <= bd) { bd = (corners[c] - p).norm(); bn = int(c); }
+        if(bn >= 0) { connect(i, ei, bn); ++stats.corners; done = true; break; }
+        // (b) free ends of other polylines converging to the same place
+        std::vector<std::pair<std::size_t, int>> group;
+        for(std::size_t j = 0; j < polys.size(); ++j)
+        {
+          if(j == i) continue;
+          int pick = -1;
+          double pd = r;
+          for(int ej = 0; ej < 2; ++ej)
+          {
+            const Feature_polyline& B = polys[j];
+            if(B.closed || B.node[ej] >= 0 || B.pts.size() < 2) continue;
+            const Vec3& q = end_point(B, ej);
+            if(!in_cone(p, t, q, r)) continue;
+            if(end_tangent(B.pts, ej).dot(p - q) < 0) continue;   // not converging
+            if((q - p).norm() <= pd) { pd = (q - p).norm(); pick = ej; }
+          }
+          if(pick >= 0) group.push_back(std::make_pair(j, pick));
+        }
+        if(!group.empty())
+        {
+          group.insert(group.begin(), std::make_pair(i, ei));
+          std::vector<Vec3> lp, lt;
+          Vec3 centroid = Vec3::Zero();
+          for(const auto& g : group)
+          {
+            lp.push_back(end_point(polys[g.first], g.second));
+            lt.push_back(end_tangent(polys[g.first].pts, g.second));
+            centroid += lp.back();
+          }
+          centroid /= double(group.size());
+          Vec3 c;
+          bool ok = corner_of(centroid, c) && (c - centroid).norm() <= 2 * r;
+          if(!ok) ok = closest_to_lines(lp, lt, c) && (c - centroid).norm() <= 2 * r;
+          if(!ok) c = centroid;
+          corners.push_back(c);
+          for(const auto& g : group) connect(g.first, g.second, int(corners.size()) - 1);
+          ++stats.corners;
+          done = true;
+          break;
+        }
+        // (c) an interior vertex of another polyline: split it there
+        std::size_t bj = 0, bk = 0;
+        bool found = false;
+        bd = r;
+        for(std::size_t j = 0; j < polys.size(); ++j)
+        {
+          if(j == i) continue;
+          const Feature_polyline& B = polys[j];
+          for(std::size_t k = 1; k + 1 < B.pts.size(); ++k)
+            if(in_cone(p, t, B.pts[k], r) && (B.pts[k] - p).norm() <= bd)
+            { bd = (B.pts[k] - p).norm(); bj = j; bk = k; found = true; }
+        }
+        if(found)
+        {
+          Vec3 v = polys[bj].pts[bk];
+          Vec3 c;
+          if(!(corner_of(0.5 * (p + v), c) && (c - v).norm() <= r)) c = v;
+          corners.push_back(c);
+          const int node = int(corners.size()) - 1;
+          Feature_polyline B = polys[bj];
+          if(B.closed)
+          {
+            Feature_polyline o;
+            o.pts.push_back(c);
+            for(std::size_t k = bk + 1; k + 1 < B.pts.size(); ++k) o.pts.push_back(B.pts[k]);
+            for(std::size_t k = 0; k < bk; ++k) o.pts.push_back(B.pts[k]);
+            o.pts.push_back(c);
+            o.node[0] = o.node[1] = node;
+            polys[bj] = o;
+          }
+          else
+          {
+            Feature_polyline b1, b2;
+            b1.pts.assign(B.pts.begin(), B.pts.begin() + std::ptrdiff_t(bk));
+            b1.pts.push_back(c);
+            b1.node[0] = B.node[0];
+            b1.node[1] = node;
+            b2.pts.push_back(c);
+            b2.pts.insert(b2.pts.end(), B.pts.begin() + std::ptrdiff_t(bk) + 1, B.pts.end());
+            b2.node[0] = node;
+            b2.node[1] = B.node[1];
+            polys[bj] = b1;
+            polys.push_back(b2);
+          }
+          connect(i, ei, node);
+          ++stats.splits;
+          done = true;
+          break;
+        }
+      }
+    }
+  for(const Feature_polyline& f : polys)   // free ends left: dissipating features (darts)
+    if(!f.closed)
+      for(int e = 0; e < 2; ++e)
+        if(f.node[e] < 0) ++stats.darts;
+  return stats;
+}
+
+} // namespace Feature_curves
+} // namespace internal
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_INTERNAL_FEATURE_CURVES_POLYLINES_H

@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature curves from analytic point sets (seed chapter 3): a cube, two
+// planes at 90 and 135 degrees, a closed cylinder with sharp rims, a sphere
+// and a smooth blob; plus the feature-aligned segmentation of the cube.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Quad_mesh_processing/extract_feature_curves.h>
+#include <CGAL/Quad_mesh_processing/feature_aligned_segmentation.h>
+#include <CGAL/Quad_mesh_processing/feature_curve_accuracy.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef std::vector<Point> Polyline;
+namespace QMP = CGAL::Quad_mesh_processing;
+
+static int failures = 0;
+static void expect(bool ok, const std::string& what)
+{
+  if(!ok) { ++failures; std::cerr << "FAILED: " << what << std::endl; }
+  else std::cout << "ok: " << what << std::endl;
+}
+static std::string str(double v) { return std::to_string(v); }
+
+struct Sampler
+{
+  std::mt19937 gen;
+  std::uniform_real_distribution<double> u{0., 1.};
+  double noise;
+  Sampler(unsigned seed, double noise_) : gen(seed), noise(noise_) {}
+  double operator()() { return u(gen); }
+  // uniform in the ball of radius `noise`
+  Point jitter(double x, double y, double z)
+  {
+    if(noise <= 0) return Point(x, y, z);
+    double a, b, c;
+    do { a = 2 * u(gen) - 1; b = 2 * u(gen) - 1; c = 2 * u(gen) - 1; } while(a * a + b * b + c * c > 1);
+    return Point(x + noise * a, y + noise * b, z + noise * c);
+  }
+};
+
+static std::vector<Point> cube_points(std::size_t n, double noise, unsigned seed)
+{
+  Sampler s(seed, noise);
+  std::vector<Point> pts;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    int f = int(s() * 6) % 6;
+    double c[3];
+    c[f / 2] = double(f % 2);
+    c[(f / 2 + 1) % 3] = s();
+    c[(f / 2 + 2) % 3] = s();
+    pts.push_back(s.jitter(c[0], c[1], c[2]));
+  }
+  return pts;
+}
+
+static std::vector<Polyline> cube_edges(std::vector<Point>& corners)
+{
+  std::vector<Polyline> edges;
+  for(int a = 0; a < 3; ++a)
+    for(int i = 0; i < 2; ++i)
+      for(int j = 0; j < 2; ++j)
+      {
+        double p[3], q[3];
+        p[a] = 0; q[a] = 1;
+        p[(a + 1) % 3] = q[(a + 1) % 3] = i;
+        p[(a + 2) % 3] = q[(a + 2) % 3] = j;
+        edges.push_back({Point(p[0], p[1], p[2]), Point(q[0], q[1], q[2])});
+      }
+  for(int c = 0; c < 8; ++c) corners.push_back(Point(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+  return edges;
+}
+
+static std::vector<Point> all_samples(const QMP::Feature_curves_3<K>& r, double step)
+{
+  std::vector<Point> out;
+  for(const Polyline& pl : r.sampled_curves(step)) out.insert(out.end(), pl.begin(), pl.end());
+  return out;
+}
+
+static double max_corner_error(const std::vector<Point>& found, const std::vector<Point>& truth)
+{
+  double worst = 0;
+  for(const Point& t : truth)
+  {
+    double best = 1e300;
+    for(const Point& f : found) best = (std::min)(best, std::sqrt(CGAL::squared_distance(t, f)));
+    worst = (std::max)(worst, best);
+  }
+  return worst;
+}
+
+static void test_cube(double noise, double corner_tol, double max_tol)
+{
+  const std::string tag = "cube noise " + str(noise) + ": ";
+  std::vector<Point> pts = cube_points(24000, noise, 7);
+  QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts);
+  std::vector<Point> truth_corners;
+  std::vector<Polyline> truth = cube_edges(truth_corners);
+  expect(r.curves.size() == 12, tag + "12 curves, got " + std::to_string(r.curves.size()));
+  expect(r.corners.size() == 8, tag + "8 corners, got " + std::to_string(r.corners.size()));
+  double ce = max_corner_error(r.corners, truth_corners);
+  expect(ce < corner_tol, tag + "every true corner has a corner within " + str(corner_tol) + ", worst " + str(ce));
+  std::size_t free_ends = 0;
+  for(const auto& cc : r.curve_corners) free_ends += (cc[0] < 0) + (cc[1] < 0);
+  expect(free_ends == 0, tag + "every curve ends at corners, free ends: " + std::to_string(free_ends));
+  const double dB = std::sqrt(3.);
+  QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), r.corners, truth, truth_corners, dB);
+  expect(acc.max * dB < max_tol, tag + "max curve-to-edge distance < " + str(max_tol) + ", got " + str(acc.max * dB));
+  expect(acc.coverage[1] > 0.98, tag + "coverage at 0.01 d_B > 0.98, got " + str(acc.coverage[1]));
+  expect(acc.precision[1] > 0.98, tag + "precision at 0.01 d_B > 0.98, got " + str(acc.precision[1]));
+  expect(acc.corner_recall == 1. && acc.corner_precision == 1.,
+         tag + "corner precision/recall 1, got " + str(acc.corner_precision) + "/" + str(acc.corner_recall));
+  std::cout << tag << "mean " << acc.mean << " rms " << acc.rms << " max " << acc.max << " (d_B)" << std::endl;
+
+  if(noise == 0)
+  {
+    // segmentation: the six faces
+    std::vector<std::size_t> region;
+    std::size_t n = QMP::segment_along_feature_curves(pts, r.sampled_curves(0.01), region);
+    expect(n == 6, "cube segmentation: 6 regions, got " + std::to_string(n));
+    // each region is one face: points with the same label share the face
+    std::vector<std::set<int>> faces(n);
+    for(std::size_t i = 0; i < pts.size(); ++i)
+    {
+      const Point& p = pts[i];
+      int f = -1;
+      for(int a = 0; a < 3 && f < 0; ++a)
+        for(int s = 0; s < 2; ++s)
+          if(std::abs(p[a] - s) < 1e-12 && std::abs(p[(a + 1) % 3] - 0.5) < 0.45 && std::abs(p[(a + 2) % 3] - 0.5) < 0.45)
+            f = 2 * a + s;
+      if(f >= 0 && region[i] < n) faces[region[i]].insert(f);
+    }
+    bool one_face_each = true;
+    for(const auto& s : faces) one_face_each = one_face_each && s.size() == 1;
+    expect(one_face_each, "cube segmentation: each region holds points of exactly one face (away from edges)");
+  }
+}
+
+static void test_two_planes(double angle_deg)
+{
+  const std::string tag = "two planes at " + str(angle_deg) + " degrees: ";
+  const double t = angle_deg * 3.14159265358979323846 / 180.;
+  Sampler s(11, 0.);
+  std::vector<Point> pts;
+  for(int i = 0; i < 16000; ++i)
+  {
+    double x = s(), v = s();
+    if(s() < 0.5) pts.push_back(Point(x, v, 0));
+    else pts.push_back(Point(x, v * std::cos(t), v * std::sin(t)));
+  }
+  QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts);
+  expect(r.curves.size() == 1, tag + "1 curve, got " + std::to_string(r.curves.size()));
+  std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
+  std::vector<Point> none;
+  const double dB = std::sqrt(1. + 1. + 1.);
+  QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
+  expect(acc.max * dB < 0.005, tag + "max distance to the crease < 0.005, got " + str(acc.max * dB));
+  expect(acc.coverage[1] > 0.9, tag + "coverage at 0.01 d_B > 0.9, got " + str(acc.coverage[1]));
+}
+
+static void test_cylinder()
+{
+  const std::string tag = "cylinder with sharp rims: ";
+  const double rho = 0.5, H = 1.;
+  Sampler s(5, 0.);
+  std::vector<Point> pts;
+  const double side = 2 * M_PI * rho * H, cap = M_PI * rho * rho;
+  for(int i = 0; i < 24000; ++i)
+  {
+    double w = s() * (side + 2 * cap);
+    if(w < side)
+    {
+      double a = 2 * M_PI * s();
+      pts.push_back(Point(rho * std::cos(a), rho * std::sin(a), H * s()));
+    }
+    else
+    {
+      double a = 2 * M_PI * s(), rr = rho * std::sqrt(s());
+      pts.push_back(Point(rr * std::cos(a), rr * std::sin(a), w < side + cap ? 0. : H));
+    }
+  }
+  // the default knot insertion tolerance is s_max / 4: check that bound, then a tight one
+  QMP::Feature_curves_3<K> r0 = QMP::extract_feature_curves(pts);
+  double worst0 = 0;
+  auto rim_distance = [&](const Point& p) {
+    double d0 = std::hypot(std::hypot(p.x(), p.y()) - rho, p.z()), d1 = std::hypot(std::hypot(p.x(), p.y()) - rho, p.z() - H);
+    return (std::min)(d0, d1);
+  };
+  for(const Point& p : all_samples(r0, 0.002)) worst0 = (std::max)(worst0, rim_distance(p));
+  expect(r0.curves.size() == 2 && worst0 < 0.25 * r0.max_segment_length,
+         tag + "default tolerance: 2 curves within s_max/4 = " + str(0.25 * r0.max_segment_length) + ", got " +
+         std::to_string(r0.curves.size()) + " curves, max " + str(worst0));
+  QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts, QMP::parameters::spline_tolerance(0.002));
+  std::size_t closed = 0;
+  for(bool c : r.closed) closed += c;
+  expect(r.curves.size() == 2, tag + "2 curves, got " + std::to_string(r.curves.size()));
+  expect(closed == 2, tag + "both closed, got " + std::to_string(closed));
+  expect(r.corners.empty(), tag + "no corners, got " + std::to_string(r.corners.size()));
+  double worst = 0;
+  for(const Point& p : all_samples(r, 0.002)) worst = (std::max)(worst, rim_distance(p));
+  expect(worst < 0.005, tag + "spline_tolerance(0.002): max distance to the rims < 0.005, got " + str(worst));
+}
+
+static void test_smooth(const std::string& name, const std::function<double(double, double, double)>& radius)
+{
+  Sampler s(3, 0.);
+  std::vector<Point> pts;
+  std::normal_distribution<double> g;
+  for(int i = 0; i < 16000; ++i)
+  {
+    double x = g(s.gen), y = g(s.gen), z = g(s.gen), l = std::sqrt(x * x + y * y + z * z);
+    x /= l; y /= l; z /= l;
+    double rr = radius(x, y, z);
+    pts.push_back(Point(rr * x, rr * y, rr * z));
+  }
+  QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts);
+  expect(r.curves.empty(), name + ": no feature curve, got " + std::to_string(r.curves.size()));
+  std::vector<std::size_t> region;
+  std::size_t n = QMP::segment_along_feature_curves(pts, r.sampled_curves(0.01), region);
+  expect(n == 1, name + ": segmentation without curves gives 1 region, got " + std::to_string(n));
+}
+
+int main()
+{
+  test_cube(0., 0.01, 0.005);
+  test_cube(0.003, 0.04, 0.035);
+  test_two_planes(90.);
+  test_two_planes(135.);
+  test_cylinder();
+  test_smooth("sphere", [](double, double, double) { return 1.; });
+  test_smooth("smooth blob", [](double x, double y, double z) { return 1. + 0.15 * std::sin(2 * x) * std::cos(3 * y) + 0.1 * z * z; });
+  if(failures) { std::cerr << failures << " check(s) failed" << std::endl; return EXIT_FAILURE; }
+  std::cout << "all checks passed" << std::endl;
+  return EXIT_SUCCESS;
+}
