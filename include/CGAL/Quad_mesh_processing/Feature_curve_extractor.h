@@ -160,7 +160,7 @@ public:
     if(points_.size() < 10)
       throw Bad_input_error(Bad_input_error::EMPTY, "feature curves: need at least 10 points, got " +
                                                       std::to_string(points_.size()));
-    spacing_ = average_spacing(points_);
+    spacing_ = estimate_average_spacing(points_);
     if(!(spacing_ > 0))
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: all points coincide (average spacing 0)");
 
@@ -411,7 +411,11 @@ private:
   bool progress(double f) { return !callback_ || callback_(f); }
   const Result& cancel() { result_.cancelled = true; return result_; }
 
-  static double average_spacing(const std::vector<Point_3>& pts)
+public:
+  /// the average spacing as used for the defaults: the mean distance to the
+  /// 6 nearest neighbours, averaged over at most 20000 points (every
+  /// `n / 20000`-th point).
+  static double estimate_average_spacing(const std::vector<Point_3>& pts)
   {
     internal::Feature_curves::Point_search<GeomTraits> search(pts);
     const std::size_t stride = (std::max)(std::size_t(1), pts.size() / 20000);
@@ -430,6 +434,8 @@ private:
     }
     return count > 0 ? sum / double(count) : 0.;
   }
+
+private:
 
   std::vector<Point_3> points_;
   double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,

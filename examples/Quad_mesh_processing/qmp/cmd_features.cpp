@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// qmp features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S]
+//              [--spline-tol T] [--seg-radius R] [--sequential] [--json]
+// Feature curves of a point cloud (seed chapter 3). Writes
+//   OUT_PREFIX.polylines.txt  sampled curves, CGAL polylines format (n x1 y1 z1 ... per line)
+//   OUT_PREFIX.curves.json    degree, knots, control points of every B-spline, corners
+//   OUT_PREFIX.segments.ply   the input points with a feature-aligned region id
+
+#include "qmp_common.h"
+
+#include <CGAL/Quad_mesh_processing/extract_feature_curves.h>
+#include <CGAL/Quad_mesh_processing/feature_aligned_segmentation.h>
+#include <CGAL/Quad_mesh_processing/internal/json.h>
+
+#include <CGAL/IO/read_points.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+
+namespace {
+
+const char* const synopsis =
+  "features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S] [--spline-tol T] "
+  "[--seg-radius R] [--sequential] [--json]";
+
+void read_points(const std::string& path, std::vector<qmp::Point_3>& points)
+{
+  {
+    std::ifstream probe(path);
+    if(!probe) throw qmp::Bad_input(path + ": cannot open file");
+  }
+  bool ok = false;
+  try { ok = CGAL::IO::read_points(path, std::back_inserter(points)); }
+  catch(const std::exception& e) { throw qmp::Bad_input(path + ": cannot read points (" + e.what() + ")"); }
+  if(!ok) throw qmp::Bad_input(path + ": cannot read points (unknown format or malformed file; a 'nan' stops CGAL's readers)");
+  if(points.empty()) throw qmp::Bad_input(path + ": no point");
+}
+
+std::ofstream open_out(const std::string& path)
+{
+  std::ofstream out(path);
+  if(!out) throw qmp::Bad_input(path + ": cannot write");
+  out.precision(17);
+  return out;
+}
+
+template <class Tag>
+QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3>& points, double R, double smax,
+                                                  double tau, unsigned seed, double tol, qmp::Progress& bar)
+{
+  auto cb = [&bar](double f) { bar.update(f); return true; };
+  // The options the user did not give take the library defaults, derived
+  // from the average spacing the same way as the library does.
+  typedef QMP::Feature_curve_extractor<qmp::Kernel, Tag> Extractor;
+  if(points.size() < 10) throw qmp::Bad_input("need at least 10 points, got " + std::to_string(points.size()));
+  const double spacing = Extractor::estimate_average_spacing(points);
+  if(!(spacing > 0)) throw qmp::Bad_input("all points coincide");
+  if(!(R > 0)) R = 6. * spacing;
+  if(!(smax > 0)) smax = R;
+  if(!(tol > 0)) tol = 0.25 * smax;
+  Extractor fx(
+    points, QMP::parameters::rmls_radius(R, QMP::parameters::max_segment_length(smax,
+              QMP::parameters::spline_tolerance(tol, QMP::parameters::residual_threshold(tau))))
+              .random_seed(seed)
+              .callback(cb));
+  return fx.run();
+}
+
+int run(int argc, char** argv)
+{
+  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius"},
+                 {"--json", "--sequential"});
+  args.require_positional(2, 2, synopsis);
+  const std::string in = args.positional()[0], prefix = args.positional()[1];
+  double tau = 0;   // automatic
+  if(args.has("--tau") && args.get("--tau") != "auto")
+  {
+    tau = args.get_double("--tau", 0);
+    if(!(tau > 0)) throw qmp::Usage_error("--tau must be positive or 'auto'");
+  }
+  const double smax = args.get_double("--smax", 0), R = args.get_double("--radius", 0),
+               tol = args.get_double("--spline-tol", 0), seg_r = args.get_double("--seg-radius", 0);
+  for(const char* o : {"--smax", "--radius", "--spline-tol", "--seg-radius"})
+    if(args.has(o) && !(args.get_double(o, 0) > 0)) throw qmp::Usage_error(std::string(o) + " must be positive");
+  const long seed = args.get_long("--seed", 0);
+  if(seed < 0) throw qmp::Usage_error("--seed must be non-negative");
+
+  std::vector<qmp::Point_3> points;
+  read_points(in, points);
+  qmp::Timer timer;
+  qmp::Progress bar("features");
+  QMP::Feature_curves_3<qmp::Kernel> r =
+    args.flag("--sequential")
+      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, bar)
+      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, bar);
+  bar.done();
+  const double t_extract = timer.seconds();
+
+  // segmentation
+  qmp::Timer tseg;
+  const std::vector<std::vector<qmp::Point_3>> sampled = r.sampled_curves(0.25 * r.max_segment_length);
+  std::vector<std::size_t> region;
+  std::size_t nregions = seg_r > 0
+    ? QMP::segment_along_feature_curves<CGAL::Parallel_if_available_tag>(points, sampled, region,
+                                                                         QMP::parameters::segmentation_radius(seg_r))
+    : QMP::segment_along_feature_curves<CGAL::Parallel_if_available_tag>(points, sampled, region);
+  const double t_seg = tseg.seconds();
+
+  // outputs
+  {
+    std::ofstream out = open_out(prefix + ".polylines.txt");
+    for(const auto& pl : sampled)
+    {
+      out << pl.size();
+      for(const auto& p : pl) out << " " << p.x() << " " << p.y() << " " << p.z();
+      out << "\n";
+    }
+  }
+  {
+    using QMP::internal::json_number;
+    std::ofstream out = open_out(prefix + ".curves.json");
+    out << "{\n  \"curves\": [";
+    for(std::size_t i = 0; i < r.curves.size(); ++i)
+    {
+      const auto& c = r.curves[i];
+      out << (i ? "," : "") << "\n    {\"degree\": " << c.degree() << ", \"closed\": " << (r.closed[i] ? "true" : "false")
+          << ", \"corners\": [" << r.curve_corners[i][0] << ", " << r.curve_corners[i][1] << "],\n     \"knots\": [";
+      for(std::size_t k = 0; k < c.knots().size(); ++k) out << (k ? ", " : "") << json_number(c.knots()[k]);
+      out << "],\n     \"control_points\": [";
+      for(std::size_t k = 0; k < c.control_points().size(); ++k)
+      {
+        const auto& p = c.control_points()[k];
+        out << (k ? ", " : "") << "[" << json_number(p.x()) << ", " << json_number(p.y()) << ", " << json_number(p.z()) << "]";
+      }
+      out << "]}";
+    }
+    out << "\n  ],\n  \"corners\": [";
+    for(std::size_t k = 0; k < r.corners.size(); ++k)
+    {
+      const auto& p = r.corners[k];
+      out << (k ? ", " : "") << "[" << json_number(p.x()) << ", " << json_number(p.y()) << ", " << json_number(p.z()) << "]";
+    }
+    out << "]\n}\n";
+  }
+  {
+    std::ofstream out = open_out(prefix + ".segments.ply");
+    out << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+        << "\nproperty double x\nproperty double y\nproperty double z\nproperty int region\nend_header\n";
+    for(std::size_t i = 0; i < points.size(); ++i)
+      out << points[i].x() << " " << points[i].y() << " " << points[i].z() << " " << region[i] << "\n";
+  }
+
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "features(%s): %zu points, tau %.4g, %zu candidates, %zu edge points, %zu curves, %zu corners, "
+                "%zu regions in %.2f s",
+                in.c_str(), points.size(), r.tau, r.candidates, r.edge_points, r.curves.size(), r.corners.size(),
+                nregions, t_extract + t_seg);
+  std::cerr << line << "\n";
+  if(args.flag("--json"))
+  {
+    using QMP::internal::json_number;
+    const char* stage[5] = {"identification", "projection", "growing", "completion", "fitting"};
+    std::cout << "{\n  \"input\": " << qmp::json_string(in) << ",\n  \"points\": " << points.size()
+              << ",\n  \"average_spacing\": " << json_number(r.average_spacing)
+              << ",\n  \"rmls_radius\": " << json_number(r.rmls_radius)
+              << ",\n  \"max_segment_length\": " << json_number(r.max_segment_length)
+              << ",\n  \"tau\": " << json_number(r.tau) << ",\n  \"candidates\": " << r.candidates
+              << ",\n  \"edge_points\": " << r.edge_points << ",\n  \"upsampled\": " << r.upsampled
+              << ",\n  \"grown_polylines\": " << r.grown_polylines << ",\n  \"gaps_bridged\": " << r.gaps_bridged
+              << ",\n  \"corners_created\": " << r.corners_created << ",\n  \"edges_split\": " << r.edges_split
+              << ",\n  \"darts\": " << r.darts << ",\n  \"curves\": " << r.curves.size()
+              << ",\n  \"corners\": " << r.corners.size() << ",\n  \"regions\": " << nregions
+              << ",\n  \"stage_seconds\": {";
+    for(int s = 0; s < 5; ++s) std::cout << (s ? ", " : "") << "\"" << stage[s] << "\": " << json_number(r.stage_seconds[std::size_t(s)]);
+    std::cout << ", \"segmentation\": " << json_number(t_seg) << "},\n  \"time_seconds\": " << json_number(t_extract + t_seg)
+              << ",\n  \"outputs\": {\"polylines\": " << qmp::json_string(prefix + ".polylines.txt")
+              << ", \"curves\": " << qmp::json_string(prefix + ".curves.json")
+              << ", \"segments\": " << qmp::json_string(prefix + ".segments.ply") << "}\n}\n";
+  }
+  return 0;
+}
+
+qmp::Register_command reg{{"features", synopsis, &run}};
+
+} // namespace
