@@ -1,0 +1,305 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_COLLAPSE_DIAGONAL_H
+#define CGAL_QUAD_MESH_PROCESSING_COLLAPSE_DIAGONAL_H
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <array>
+#include <sstream>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * The default vertex placement of `collapse_diagonal()`: the midpoint of the
+ * two merged vertices. A placement is a functor called as
+ * `placement(h, pmesh, vpm)`, where `h` is the halfedge given to the operator
+ * (`source(h)` and `target(next(h))` are merged) and `vpm` the vertex point
+ * map; it returns the new point (by value).
+ */
+struct Midpoint_placement
+{
+  /// returns the midpoint of `source(h)` and `target(next(h))`.
+  template <typename PolygonMesh, typename VertexPointMap>
+  typename boost::property_traits<VertexPointMap>::value_type
+  operator()(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& pmesh,
+             const VertexPointMap& vpm) const
+  {
+    // copies, never references into the map (a Surface_mesh may reallocate)
+    const auto p = get(vpm, source(h, pmesh));
+    const auto q = get(vpm, target(next(h, pmesh), pmesh));
+    return CGAL::midpoint(p, q);
+  }
+};
+
+namespace internal {
+namespace Operators {
+
+// Everything collapse_diagonal needs to commit, computed by the check.
+template <typename PolygonMesh, typename Point>
+struct Diagonal_collapse_plan
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typename GTr::halfedge_descriptor h;
+  typename GTr::vertex_descriptor a, b, c, d;
+  Point position;
+  bool feature_ab = false, feature_cb = false, feature_ad = false, feature_cd = false;
+};
+
+// Decides whether merging source(h) with target(next(h)) is valid; fills `plan`.
+// Does not modify the mesh.
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Placement>
+Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                         const PolygonMesh& pm, const VPM& vpm, const ECM& ecm, const GT& gt,
+                                         const Placement& placement,
+                                         Diagonal_collapse_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+
+  if(h == GTr::null_halfedge() || is_border(h, pm))
+    return refuse(Operation_status::invalid_input, "collapse_diagonal: the halfedge is null or a border halfedge");
+  const face_descriptor f = face(h, pm);
+  if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "collapse_diagonal: face(h) is not a quad");
+
+  const vertex_descriptor a = source(h, pm), b = target(h, pm), c = target(next(h, pm), pm),
+                          d = target(next(next(h, pm), pm), pm);
+  if(a == b || a == c || a == d || b == c || b == d || c == d)
+    return refuse(Operation_status::invalid_input, "collapse_diagonal: face(h) visits a vertex twice");
+
+  // The faces around a and c; all must be quads.
+  std::vector<face_descriptor> fa, fc;
+  std::unordered_set<vertex_descriptor> na; // virtual one-ring of a (all corners of its faces)
+  for(halfedge_descriptor g : CGAL::halfedges_around_target(a, pm))
+  {
+    if(is_border(g, pm)) continue;
+    if(degree_of_face(face(g, pm), pm) != 4)
+      return refuse(Operation_status::not_quad, "collapse_diagonal: a face around source(h) is not a quad");
+    if(face(g, pm) != f) fa.push_back(face(g, pm));
+    for(halfedge_descriptor k : CGAL::halfedges_around_face(g, pm))
+      if(target(k, pm) != a) na.insert(target(k, pm));
+  }
+  for(halfedge_descriptor g : CGAL::halfedges_around_target(c, pm))
+  {
+    if(is_border(g, pm)) continue;
+    if(degree_of_face(face(g, pm), pm) != 4)
+      return refuse(Operation_status::not_quad, "collapse_diagonal: a face around the opposite vertex is not a quad");
+    if(face(g, pm) != f) fc.push_back(face(g, pm));
+  }
+
+  // Boundary and feature rules: a boundary or feature vertex is pinned.
+  const bool ba = is_border_vertex(a, pm), bc = is_border_vertex(c, pm);
+  if(ba && bc) return refuse(Operation_status::boundary, "collapse_diagonal: both merged vertices are on the boundary");
+  const bool fta = is_feature_vertex(a, pm, ecm), ftc = is_feature_vertex(c, pm, ecm);
+  if((fta || ba) && (ftc || bc))
+    return refuse(Operation_status::feature_violation,
+                  "collapse_diagonal: both merged vertices are constrained (feature or boundary vertices)");
+
+  // Valences after the merge: b and d lose one edge, the merged vertex has val(a) + val(c) - 2.
+  const std::size_t min_b = is_border_vertex(b, pm) ? 2 : 3, min_d = is_border_vertex(d, pm) ? 2 : 3;
+  if(valence(b, pm) - 1 < min_b || valence(d, pm) - 1 < min_d)
+    return refuse(Operation_status::degenerate, "collapse_diagonal: the merge would create a doublet or a dangling vertex");
+  if(valence(a, pm) + valence(c, pm) - 2 < ((ba || bc) ? 2u : 3u))
+    return refuse(Operation_status::degenerate, "collapse_diagonal: the merged vertex would have too low a valence");
+
+  // Link condition of the virtual diagonal edge (a, c): the virtual one-rings
+  // (all corners of the incident quads, i.e. the quads triangulated from a and c)
+  // share exactly b and d, and no face other than face(h) holds both a and c.
+  for(face_descriptor g : fc)
+  {
+    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
+    {
+      const vertex_descriptor w = target(k, pm);
+      if(w == a)
+        return refuse(Operation_status::topology_change, "collapse_diagonal: another face holds both merged vertices");
+      if(w != c && w != b && w != d && na.count(w))
+        return refuse(Operation_status::topology_change,
+                      "collapse_diagonal: the merged vertices have a common neighbour outside face(h) (Link condition)");
+    }
+  }
+
+  // Placement: a constrained vertex does not move.
+  Point p;
+  if(fta || ba) p = get(vpm, a);
+  else if(ftc || bc) p = get(vpm, c);
+  else p = placement(h, pm, vpm);
+  if(!is_finite_point(p)) return refuse(Operation_status::invalid_input, "collapse_diagonal: the placement is not finite");
+
+  // Geometry: every quad of the new one-ring keeps positive corner triangles
+  // against the reference normal of the quad it replaces (exact predicates).
+  auto check_faces = [&](const std::vector<face_descriptor>& fs) {
+    for(face_descriptor g : fs)
+    {
+      std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q;
+      std::array<double, 3> n;
+      if(!quad_reference_normal(old_q, n)) return false;
+      int i = 0;
+      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
+      {
+        const vertex_descriptor w = source(k, pm);
+        new_q[i] = (w == a || w == c) ? p : old_q[i];
+        ++i;
+      }
+      if(!quad_corners_positive(new_q, n, gt)) return false;
+    }
+    return true;
+  };
+  if(!check_faces(fa) || !check_faces(fc))
+    return refuse(Operation_status::inversion,
+                  "collapse_diagonal: a quad of the new one-ring would not be positively oriented against its reference normal");
+
+  plan.h = h;
+  plan.a = a; plan.b = b; plan.c = c; plan.d = d;
+  plan.position = p;
+  plan.feature_ab = get(ecm, edge(h, pm));
+  plan.feature_cb = get(ecm, edge(next(h, pm), pm));
+  plan.feature_cd = get(ecm, edge(next(next(h, pm), pm), pm));
+  plan.feature_ad = get(ecm, edge(prev(h, pm), pm));
+  return Operation_result();
+}
+
+// Commits a plan accepted by check_collapse_diagonal; returns the merged vertex.
+template <typename PolygonMesh, typename VPM, typename ECM, typename Point>
+typename boost::graph_traits<PolygonMesh>::vertex_descriptor
+apply_collapse_diagonal(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, PolygonMesh& pm, VPM vpm, ECM ecm)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+
+  const halfedge_descriptor h = plan.h;
+  // Split the quad along the diagonal (a, c) into two triangles, then collapse
+  // that triangle edge: the Link condition checked above implies CGAL's.
+  const halfedge_descriptor hd = CGAL::Euler::split_face(prev(h, pm), next(h, pm), pm);
+  CGAL_assertion(source(hd, pm) == plan.a || target(hd, pm) == plan.a);
+  CGAL_assertion(CGAL::Euler::does_satisfy_link_condition(edge(hd, pm), pm));
+  const vertex_descriptor v = CGAL::Euler::collapse_edge(edge(hd, pm), pm);
+  put(vpm, v, plan.position);
+  const std::pair<halfedge_descriptor, bool> vb = halfedge(v, plan.b, pm), vd = halfedge(v, plan.d, pm);
+  CGAL_assertion(vb.second && vd.second);
+  put(ecm, edge(vb.first, pm), plan.feature_ab || plan.feature_cb);
+  put(ecm, edge(vd.first, pm), plan.feature_ad || plan.feature_cd);
+  return v;
+}
+
+template <typename PolygonMesh, typename NP>
+struct Operator_parameters
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GetVertexPointMap<PolygonMesh, NP>::type VPM;
+  typedef typename GetGeomTraits<PolygonMesh, NP>::type GT;
+  typedef Static_boolean_property_map<typename GTr::edge_descriptor, false> Default_ECM;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::edge_is_constrained_t, NP, Default_ECM>::type ECM;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::get_placement_policy_t, NP, Midpoint_placement>::type Placement;
+
+  VPM vpm;
+  GT gt;
+  ECM ecm;
+  Placement placement;
+
+  Operator_parameters(PolygonMesh& pm, const NP& np)
+    : vpm(parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                       get_property_map(CGAL::vertex_point, pm))),
+      gt(parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits))),
+      ecm(parameters::choose_parameter<Default_ECM>(parameters::get_parameter(np, internal_np::edge_is_constrained))),
+      placement(parameters::choose_parameter<Midpoint_placement>(parameters::get_parameter(np, internal_np::get_placement_policy)))
+  {}
+};
+
+} // namespace Operators
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * quad vertex merge ("quMerge", seed section 4.2.1.2): merges `source(h)`
+ * with the vertex opposite to it in `face(h)`, which removes `face(h)`.
+ * Seen on the virtual triangulation that splits `face(h)` along that
+ * diagonal, it is the collapse of the diagonal edge.
+ *
+ * The operation is transactional: it is validated completely before the mesh
+ * is touched, and a refused call leaves the mesh, its points and the
+ * constrained-edge map unchanged. It is refused when
+ * - `h` is null or a border halfedge, or `face(h)` visits a vertex twice (`invalid_input`);
+ * - `face(h)` or a face around one of the merged vertices is not a quad (`not_quad`);
+ * - both merged vertices are on the boundary (`boundary`);
+ * - both merged vertices are constrained, i.e. each is on the boundary or on a
+ *   feature edge (`feature_violation`); a single constrained vertex stays where it is
+ *   and the other one moves onto it, so the feature graph keeps its topology;
+ * - the Link condition of the virtual diagonal fails: the merged vertices have a common
+ *   neighbour (corner of an incident quad) other than the two remaining corners of
+ *   `face(h)`, or another face holds both of them (`topology_change`);
+ * - one of the two remaining corners would become an interior vertex of valence 2
+ *   (a doublet) or a border vertex of valence 1 (`degenerate`);
+ * - a quad of the new one-ring of the merged vertex would have a corner triangle
+ *   `(q[i], q[i+1], q[i-1])` that is not positively oriented against the reference
+ *   normal of the quad before the merge (`inversion`). The reference normal is
+ *   `cross(p2 - p0, p3 - p1)` of the old quad, computed in double precision, and the
+ *   test is `orientation(q[i], q[i+1], q[i-1], q[i] + n) == POSITIVE`, evaluated with
+ *   the exact (filtered) predicate of the traits.
+ *
+ * On success the merged vertex is one of the two old vertices, moved to the
+ * placement; the two pairs of edges that become one edge each are merged and the
+ * result is marked constrained if either was.
+ * The cost is proportional to the size of the one-rings of the merged vertices.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph`
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param h a halfedge of the quad to remove; `source(h)` is merged with `target(next(h))`
+ * \param pmesh the quad mesh
+ * \param np optional named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class providing `Orientation_3`,
+ *                           `Construct_translated_point_3` and `Vector_3`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
+ *     \cgalParamDefault{no edge is constrained}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{get_placement}
+ *     \cgalParamDescription{the placement of the merged vertex when neither vertex is constrained,
+ *                           a functor with the signature of `Midpoint_placement`}
+ *     \cgalParamDefault{`Midpoint_placement()`}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns an `Operation_result` that converts to `true` iff the merge was applied.
+ */
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Operation_result collapse_diagonal(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                   PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  typedef internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
+  P prm(pmesh, np);
+  internal::Operators::Diagonal_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
+  Operation_result r = internal::Operators::check_collapse_diagonal(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
+  if(!r) return r;
+  internal::Operators::apply_collapse_diagonal(plan, pmesh, prm.vpm, prm.ecm);
+  return r;
+}
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_COLLAPSE_DIAGONAL_H

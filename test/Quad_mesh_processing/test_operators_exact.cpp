@@ -1,0 +1,420 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// Exact expectations on the transactional operators (collapse_diagonal,
+// remove_doublet(s)): counts and valences before / after on constructed
+// cases, and every refusal reason triggered with the mesh verified unchanged
+// (vertices, positions, faces and feature flags), on Surface_mesh and Polyhedron_3.
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/remove_doublets.h>
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+using namespace qmp_test;
+typedef QMP::Operation_status Status;
+
+// Everything a refusal must leave unchanged: ordered vertices with positions,
+// faces with their corner order, and the constrained edges.
+struct Full_state
+{
+  Soup soup;
+  std::vector<std::pair<std::size_t, std::size_t>> features;
+  bool operator==(const Full_state& o) const
+  {
+    return soup.points == o.soup.points && soup.faces == o.soup.faces && features == o.features;
+  }
+};
+
+template <class Mesh, class ECM>
+Full_state full_state(const Mesh& m, const ECM& ecm)
+{
+  Full_state s;
+  s.soup = to_soup(m);
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> id;
+  for(auto v : vertices(m)) id.emplace(v, id.size());
+  for(auto e : edges(m))
+    if(get(ecm, e)) s.features.emplace_back(id[source(e, m)], id[target(e, m)]);
+  return s;
+}
+
+// A canonical form independent of the descriptor order: faces as cycles of
+// positions rotated to start at the smallest, sorted.
+typedef std::array<double, 3> P3;
+std::vector<std::vector<P3>> canonical(const Soup& s)
+{
+  std::vector<std::vector<P3>> r;
+  for(const auto& f : s.faces)
+  {
+    std::vector<P3> c;
+    for(std::size_t i : f) c.push_back(s.points[i]);
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    r.push_back(c);
+  }
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::face_descriptor face_near(const Mesh& m, double x, double y, double z)
+{
+  typename boost::graph_traits<Mesh>::face_descriptor best = boost::graph_traits<Mesh>::null_face();
+  double bd = 1e300;
+  for(auto f : faces(m))
+  {
+    double c[3] = { 0, 0, 0 }, n = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+    {
+      const Point_3 p = get(CGAL::vertex_point, m, target(h, m));
+      c[0] += p.x(); c[1] += p.y(); c[2] += p.z(); n += 1;
+    }
+    const double d = std::pow(c[0] / n - x, 2) + std::pow(c[1] / n - y, 2) + std::pow(c[2] / n - z, 2);
+    if(d < bd) { bd = d; best = f; }
+  }
+  return best;
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::vertex_descriptor vertex_at(const Mesh& m, double x, double y, double z)
+{
+  for(auto v : vertices(m))
+  {
+    const Point_3 p = get(CGAL::vertex_point, m, v);
+    if(std::fabs(p.x() - x) < 1e-12 && std::fabs(p.y() - y) < 1e-12 && std::fabs(p.z() - z) < 1e-12) return v;
+  }
+  return boost::graph_traits<Mesh>::null_vertex();
+}
+
+// The halfedge of f whose source is at (x, y, z).
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_from(typename boost::graph_traits<Mesh>::face_descriptor f,
+                                                                     const Mesh& m, double x, double y, double z)
+{
+  for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+  {
+    const Point_3 p = get(CGAL::vertex_point, m, source(h, m));
+    if(std::fabs(p.x() - x) < 1e-12 && std::fabs(p.y() - y) < 1e-12 && std::fabs(p.z() - z) < 1e-12) return h;
+  }
+  return boost::graph_traits<Mesh>::null_halfedge();
+}
+
+template <class Mesh>
+void move_vertex(Mesh& m, double x, double y, const Point_3& to)
+{
+  auto v = vertex_at(m, x, y, 0.);
+  QMP_EXPECT(v != boost::graph_traits<Mesh>::null_vertex(), "move_vertex: no vertex at " << x << " " << y);
+  put(get(CGAL::vertex_point, m), v, to);
+}
+
+// Inserts a doublet into face(h): splits it along (source(h), target(next(h)))
+// and splits that diagonal at `p`. Returns the doublet vertex.
+template <class Mesh>
+typename boost::graph_traits<Mesh>::vertex_descriptor insert_doublet(typename boost::graph_traits<Mesh>::halfedge_descriptor h,
+                                                                     Mesh& m, const Point_3& p)
+{
+  auto hd = CGAL::Euler::split_face(prev(h, m), next(h, m), m);
+  auto hv = CGAL::Euler::split_edge(hd, m);
+  put(get(CGAL::vertex_point, m), target(hv, m), p);
+  return target(hv, m);
+}
+
+template <class Mesh>
+std::size_t valence_of(typename boost::graph_traits<Mesh>::vertex_descriptor v, const Mesh& m)
+{
+  std::size_t n = 0;
+  for(auto h : CGAL::halfedges_around_target(v, m)) { (void)h; ++n; }
+  return n;
+}
+
+template <class Mesh>
+std::map<std::size_t, std::size_t> valence_histogram(const Mesh& m)
+{
+  std::map<std::size_t, std::size_t> r;
+  for(auto v : vertices(m)) ++r[valence_of(v, m)];
+  return r;
+}
+
+std::string hist_str(const std::map<std::size_t, std::size_t>& h)
+{
+  std::ostringstream os;
+  for(const auto& x : h) os << x.first << ":" << x.second << " ";
+  return os.str();
+}
+
+template <class Mesh>
+struct Features
+{
+  typedef typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type Map;
+  Map map;
+  explicit Features(Mesh& m) : map(get(CGAL::dynamic_edge_property_t<bool>(), m))
+  {
+    for(auto e : edges(m)) put(map, e, false);
+  }
+  std::size_t count(const Mesh& m) const
+  {
+    std::size_t n = 0;
+    for(auto e : edges(m)) n += get(map, e) ? 1 : 0;
+    return n;
+  }
+};
+
+// Runs op, expects a refusal with `reason`, and the mesh unchanged.
+template <class Mesh, class ECM, class Op>
+void expect_refusal(Mesh& m, const ECM& ecm, Status reason, const Op& op, const std::string& what)
+{
+  const Full_state before = full_state(m, ecm);
+  const QMP::Operation_result r = op();
+  QMP_EXPECT(!r, what << ": expected a refusal (" << QMP::to_string(reason) << ") but it was applied");
+  QMP_EXPECT_EQ(std::string(QMP::to_string(r.status())), std::string(QMP::to_string(reason)),
+                what << ": refusal reason (message: " << r.message() << ")");
+  QMP_EXPECT(!r.message().empty(), what << ": a refusal has no message");
+  QMP_EXPECT(full_state(m, ecm) == before, what << ": the refused operation modified the mesh");
+}
+
+struct Far_placement
+{
+  template <class Mesh, class VPM>
+  Point_3 operator()(typename boost::graph_traits<Mesh>::halfedge_descriptor, const Mesh&, const VPM&) const
+  {
+    return Point_3(5., 5., 0.);
+  }
+};
+
+template <class Mesh>
+void test_collapse_diagonal()
+{
+  const std::string T = mesh_name<Mesh>();
+  // 3 x 3 grid of [0,1]^2: the centre quad [1/3, 2/3]^2.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    const double t = 1. / 3., u = 2. / 3.;
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto h = halfedge_from(f, m, t, t, 0.);
+    QMP_EXPECT(h != boost::graph_traits<Mesh>::null_halfedge(), T << ": corner of the centre quad");
+    auto b = vertex_at(m, u, t, 0.), d = vertex_at(m, t, u, 0.);
+    QMP_EXPECT_EQ(valence_of(b, m), 4u, T);
+    const QMP::Operation_result r = QMP::collapse_diagonal(h, m);
+    QMP_EXPECT(bool(r), T << ": centre collapse refused: " << r);
+    QMP_EXPECT_EQ(count_vertices(m), 15u, T << ": vertices after the merge");
+    QMP_EXPECT_EQ(count_faces(m), 8u, T << ": faces after the merge");
+    QMP_EXPECT_EQ(count_edges(m), 22u, T << ": edges after the merge");
+    QMP_EXPECT_EQ(valence_of(b, m), 3u, T << ": valence of a remaining corner");
+    QMP_EXPECT_EQ(valence_of(d, m), 3u, T << ": valence of a remaining corner");
+    auto v = vertex_at(m, 0.5, 0.5, 0.);
+    QMP_EXPECT(v != boost::graph_traits<Mesh>::null_vertex(), T << ": merged vertex at the midpoint");
+    if(v != boost::graph_traits<Mesh>::null_vertex()) QMP_EXPECT_EQ(valence_of(v, m), 6u, T << ": merged valence 4 + 4 - 2");
+    const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+    QMP_EXPECT(mv.is_valid_quad_mesh(), T << ": " << mv.first_problem());
+    QMP_EXPECT_EQ(mv.euler_characteristic, 1L, T);
+    QMP_EXPECT_EQ(mv.boundary_loops, 1u, T);
+  }
+  // Boundary-interior merge on a corner quad: the boundary vertex stays in place.
+  // (On a straight boundary the neighbouring quads would get a 180 degree corner,
+  // which the exact test refuses; bend the boundary at the two neighbours.)
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    const double t = 1. / 3.;
+    {
+      Features<Mesh> ft(m);
+      auto f0 = face_near(m, t / 2, t / 2, 0.);
+      expect_refusal(m, ft.map, Status::inversion, [&] { return QMP::collapse_diagonal(halfedge_from(f0, m, t, t, 0.), m); },
+                     T + " 180 degree corner on a straight boundary");
+    }
+    move_vertex(m, t, 0., Point_3(t, -0.03, 0.));
+    move_vertex(m, 0., t, Point_3(-0.03, t, 0.));
+    auto f = face_near(m, t / 2, t / 2, 0.);
+    auto h = halfedge_from(f, m, t, t, 0.); // interior corner -> merged onto (0, 0)
+    const QMP::Operation_result r = QMP::collapse_diagonal(h, m);
+    QMP_EXPECT(bool(r), T << ": corner-quad collapse refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 8u, T);
+    auto v = vertex_at(m, 0., 0., 0.);
+    QMP_EXPECT(v != boost::graph_traits<Mesh>::null_vertex(), T << ": boundary vertex kept its position");
+    if(v != boost::graph_traits<Mesh>::null_vertex()) QMP_EXPECT_EQ(valence_of(v, m), 4u, T << ": merged valence 2 + 4 - 2");
+    QMP_EXPECT(vertex_at(m, t, t, 0.) == boost::graph_traits<Mesh>::null_vertex(), T << ": interior vertex moved");
+    const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+    QMP_EXPECT(mv.is_valid_quad_mesh(), T << ": " << mv.first_problem());
+    QMP_EXPECT_EQ(mv.boundary_loops, 1u, T);
+  }
+  // A feature vertex stays in place; the merged edge keeps its feature flag.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    Features<Mesh> ft(m);
+    const double t = 1. / 3., u = 2. / 3.;
+    // feature line y = 1/3 across the grid
+    for(auto e : edges(m))
+    {
+      const Point_3 p = get(CGAL::vertex_point, m, source(e, m)), q = get(CGAL::vertex_point, m, target(e, m));
+      if(std::fabs(p.y() - t) < 1e-12 && std::fabs(q.y() - t) < 1e-12) put(ft.map, e, true);
+    }
+    QMP_EXPECT_EQ(ft.count(m), 3u, T);
+    move_vertex(m, u, t, Point_3(u, 0.3, 0.)); // bend the feature line at (2/3, 1/3)
+    move_vertex(m, t, u, Point_3(0.3, u, 0.));
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto h = halfedge_from(f, m, u, u, 0.); // (2/3, 2/3) merged onto feature vertex (1/3, 1/3)
+    const QMP::Operation_result r = QMP::collapse_diagonal(h, m, CGAL::parameters::edge_is_constrained_map(ft.map));
+    QMP_EXPECT(bool(r), T << ": collapse onto a feature vertex refused: " << r);
+    QMP_EXPECT(vertex_at(m, t, t, 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": feature vertex moved");
+    QMP_EXPECT_EQ(ft.count(m), 3u, T << ": feature edges after the merge");
+    QMP_EXPECT(QMP::is_valid_quad_mesh(m), T);
+  }
+
+  // Refusals, each with the mesh unchanged.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    Features<Mesh> ft(m);
+    auto np = CGAL::parameters::edge_is_constrained_map(ft.map);
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto h = halfedge(f, m);
+    expect_refusal(m, ft.map, Status::invalid_input, [&] { return QMP::collapse_diagonal(opposite(h, m) == h ? h : [&] {
+        for(auto g : halfedges(m)) if(is_border(g, m)) return g; return h; }(), m, np); }, T + " border halfedge");
+    expect_refusal(m, ft.map, Status::inversion, [&] {
+        return QMP::collapse_diagonal(h, m, np.get_placement(Far_placement())); }, T + " far placement");
+    // features at both merged vertices
+    auto a = source(h, m), c = target(next(h, m), m);
+    for(auto g : CGAL::halfedges_around_target(a, m)) if(face(g, m) != f && face(opposite(g, m), m) != f) { put(ft.map, edge(g, m), true); break; }
+    for(auto g : CGAL::halfedges_around_target(c, m)) if(face(g, m) != f && face(opposite(g, m), m) != f) { put(ft.map, edge(g, m), true); break; }
+    QMP_EXPECT_EQ(ft.count(m), 2u, T);
+    expect_refusal(m, ft.map, Status::feature_violation, [&] { return QMP::collapse_diagonal(h, m, np); }, T + " two feature vertices");
+  }
+  {
+    Mesh m; // one row: every vertex is on the boundary
+    QMP::make_quad_grid(3, 1, m);
+    Features<Mesh> ft(m);
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    expect_refusal(m, ft.map, Status::boundary, [&] { return QMP::collapse_diagonal(halfedge(f, m), m); }, T + " two boundary vertices");
+  }
+  {
+    Mesh m; // cube: the corner between the two merged edge midpoints would get valence 2
+    QMP::make_quad_cube(2, m);
+    Features<Mesh> ft(m);
+    auto f = face_near(m, 0.25, 0.25, 0.);
+    auto h = halfedge_from(f, m, 0.5, 0., 0.);
+    if(target(h, m) != vertex_at(m, 0., 0., 0.)) h = halfedge_from(f, m, 0., 0.5, 0.);
+    QMP_EXPECT(target(h, m) == vertex_at(m, 0., 0., 0.), T << ": cube corner setup");
+    expect_refusal(m, ft.map, Status::degenerate, [&] { return QMP::collapse_diagonal(h, m); }, T + " doublet creation");
+  }
+  {
+    Mesh m; // 3 x 3 torus: the merged vertices share neighbours outside the quad
+    QMP::make_quad_torus(3, 3, m);
+    Features<Mesh> ft(m);
+    QMP_EXPECT(QMP::is_valid_quad_mesh(m), T);
+    expect_refusal(m, ft.map, Status::topology_change, [&] { return QMP::collapse_diagonal(halfedge(*faces(m).begin(), m), m); },
+                   T + " Link condition");
+  }
+  {
+    Mesh m; // a triangle next to the centre quad
+    QMP::make_quad_grid(3, 3, m);
+    Features<Mesh> ft(m);
+    const double t = 1. / 3.;
+    auto g = face_near(m, 0.5, t / 2, 0.);
+    auto hg = halfedge(g, m);
+    CGAL::Euler::split_face(hg, next(next(hg, m), m), m);
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto h = halfedge_from(f, m, t, t, 0.);
+    expect_refusal(m, ft.map, Status::not_quad, [&] { return QMP::collapse_diagonal(h, m); }, T + " triangle in the one-ring");
+  }
+}
+
+template <class Mesh>
+void test_doublets()
+{
+  const std::string T = mesh_name<Mesh>();
+  const double t = 1. / 3., u = 2. / 3.;
+  // Insert a doublet into the centre quad and remove it: back to the grid.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    const auto ref = canonical(to_soup(m));
+    const auto hist = valence_histogram(m);
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto v = insert_doublet(halfedge_from(f, m, t, t, 0.), m, Point_3(0.55, 0.45, 0.));
+    QMP_EXPECT_EQ(count_faces(m), 10u, T);
+    QMP_EXPECT_EQ(valence_of(v, m), 2u, T);
+    QMP_EXPECT(!QMP::is_valid_quad_mesh(m), T << ": a doublet is not a valid quad mesh");
+    const QMP::Operation_result r = QMP::remove_doublet(v, m);
+    QMP_EXPECT(bool(r), T << ": doublet removal refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 9u, T);
+    QMP_EXPECT_EQ(count_vertices(m), 16u, T);
+    QMP_EXPECT_EQ(count_edges(m), 24u, T);
+    QMP_EXPECT(canonical(to_soup(m)) == ref, T << ": the grid is not restored");
+    QMP_EXPECT_EQ(hist_str(valence_histogram(m)), hist_str(hist), T << ": valences");
+    QMP_EXPECT(QMP::is_valid_quad_mesh(m), T);
+  }
+  // remove_doublets on three doublets (one of them nested in another).
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    const auto ref = canonical(to_soup(m));
+    insert_doublet(halfedge_from(face_near(m, 0.5, 0.5, 0.), m, t, t, 0.), m, Point_3(0.55, 0.45, 0.));
+    insert_doublet(halfedge_from(face_near(m, t / 2, t / 2, 0.), m, 0., 0., 0.), m, Point_3(0.2, 0.15, 0.));
+    insert_doublet(halfedge_from(face_near(m, 0.5 + t, 0.5 + t, 0.), m, u, u, 0.), m, Point_3(0.85, 0.8, 0.));
+    QMP_EXPECT_EQ(count_faces(m), 12u, T);
+    QMP_EXPECT_EQ(QMP::remove_doublets(m), 3u, T << ": doublets removed");
+    QMP_EXPECT(canonical(to_soup(m)) == ref, T << ": the grid is not restored");
+    QMP_EXPECT(QMP::is_valid_quad_mesh(m), T);
+    QMP_EXPECT_EQ(QMP::remove_doublets(m), 0u, T << ": nothing left to remove");
+  }
+  // Feature doublet: the two doublet edges are features; the feature curve survives.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    Features<Mesh> ft(m);
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto h = halfedge_from(f, m, t, t, 0.);
+    auto v = insert_doublet(h, m, Point_3(0.55, 0.45, 0.));
+    for(auto g : CGAL::halfedges_around_target(v, m)) put(ft.map, edge(g, m), true);
+    QMP_EXPECT_EQ(ft.count(m), 2u, T);
+    const QMP::Operation_result r = QMP::remove_doublet(v, m, CGAL::parameters::edge_is_constrained_map(ft.map));
+    QMP_EXPECT(bool(r), T << ": feature doublet refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 9u, T << ": one quad of the doublet collapsed");
+    QMP_EXPECT_EQ(count_vertices(m), 16u, T);
+    QMP_EXPECT_EQ(ft.count(m), 2u, T << ": the two feature edges survive");
+    QMP_EXPECT(vertex_at(m, 0.55, 0.45, 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": the feature vertex stays");
+    const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+    QMP_EXPECT(mv.is_valid_quad_mesh(), T << ": " << mv.first_problem());
+    // the feature path is still (1/3,1/3) - doublet vertex - (2/3,2/3)
+    std::size_t at_v = 0;
+    for(auto g : CGAL::halfedges_around_target(vertex_at(m, 0.55, 0.45, 0.), m)) at_v += get(ft.map, edge(g, m)) ? 1 : 0;
+    QMP_EXPECT_EQ(at_v, 2u, T << ": feature degree of the doublet vertex");
+  }
+  // Refusals.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    Features<Mesh> ft(m);
+    expect_refusal(m, ft.map, Status::invalid_input, [&] { return QMP::remove_doublet(vertex_at(m, t, t, 0.), m); },
+                   T + " valence-4 vertex");
+    expect_refusal(m, ft.map, Status::invalid_input, [&] { return QMP::remove_doublet(vertex_at(m, 0., 0., 0.), m); },
+                   T + " boundary vertex");
+    // a doublet vertex outside its quad flips one of the doublet faces
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto v = insert_doublet(halfedge_from(f, m, t, t, 0.), m, Point_3(1.0, 0.0, 0.));
+    expect_refusal(m, ft.map, Status::inversion, [&] { return QMP::remove_doublet(v, m); }, T + " flipped doublet");
+    QMP_EXPECT_EQ(QMP::remove_doublets(m), 0u, T << ": remove_doublets skips the refused doublet");
+  }
+}
+
+int main()
+{
+  test_collapse_diagonal<SM>();
+  test_collapse_diagonal<Polyhedron>();
+  test_doublets<SM>();
+  test_doublets<Polyhedron>();
+  return report("test_operators_exact");
+}
