@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Evaluation harness of the feature curve extraction (seed chapter 3,
+// DESIGN.md section 4 "Feature accuracy"): ground truth from the sharp edges
+// of a CAD triangle mesh, N points sampled uniformly at random on its faces
+// (fixed seed), uniform (ball of radius l d_B) or Gaussian (sigma d_B per axis)
+// noise; then extract_feature_curves() and CGAL's vcm_is_on_feature_edge()
+// (flagged points as its output, radii swept over a small grid scaled by the
+// spacing, best F1 reported), each in its own forked process so that time
+// and peak memory are measured separately, in the same run.
+//
+// bench_feature_curves [--model FILE] [--points N] [--noise uniform|gaussian]
+//                      [--levels 0,0.01,...] [--seed S] [--angle DEG]
+//                      [--radius-factors 6,...] [--no-vcm] [--vcm-threshold T]
+//                      [--write-points PREFIX]
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/write_points.h>
+#include <CGAL/vcm_estimate_edges.h>
+#include <CGAL/bounding_box.h>
+
+#include <CGAL/Quad_mesh_processing/extract_feature_curves.h>
+#include <CGAL/Quad_mesh_processing/feature_curve_accuracy.h>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+namespace QMP = CGAL::Quad_mesh_processing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+struct Row
+{
+  double time = 0, peak_mb = 0, param = 0, param2 = 0, outputs = 0, corners = 0;
+  QMP::Feature_accuracy acc;
+  double stage[5] = {0, 0, 0, 0, 0};
+  double candidates = 0, tau = 0;
+};
+
+static double peak_mb()
+{
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.;
+}
+
+// runs f() in a child process and returns the Row it computed
+template <class F>
+static bool in_child(F f, Row& row)
+{
+  int fd[2];
+  if(pipe(fd) != 0) return false;
+  pid_t pid = fork();
+  if(pid < 0) return false;
+  if(pid == 0)
+  {
+    close(fd[0]);
+    Row r = f();
+    r.peak_mb = peak_mb();
+    ssize_t w = write(fd[1], &r, sizeof(Row));
+    (void)w;
+    close(fd[1]);
+    _exit(0);
+  }
+  close(fd[1]);
+  ssize_t got = 0, n;
+  char* buf = reinterpret_cast<char*>(&row);
+  while(got < ssize_t(sizeof(Row)) && (n = read(fd[0], buf + got, sizeof(Row) - std::size_t(got))) > 0) got += n;
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return got == ssize_t(sizeof(Row)) && WIFEXITED(status);
+}
+
+static std::vector<double> parse_list(const std::string& s)
+{
+  std::vector<double> out;
+  std::stringstream ss(s);
+  std::string item;
+  while(std::getline(ss, item, ',')) out.push_back(std::atof(item.c_str()));
+  return out;
+}
+
+static void print_row(const char* method, double level, std::size_t n, const Row& r, const char* note)
+{
+  const QMP::Feature_accuracy& a = r.acc;
+  std::printf("%-6s %6.3f %7zu %8.2f %7.0f | %.5f %.5f %.5f | %.3f %.3f %.3f | %.3f %.3f %.3f | %.3f %.3f %.3f | %.2f %.2f | %5.0f | %s\n",
+              method, level, n, r.time, r.peak_mb, a.mean, a.rms, a.max, a.coverage[0], a.coverage[1], a.coverage[2],
+              a.precision[0], a.precision[1], a.precision[2], a.f1[0], a.f1[1], a.f1[2], a.corner_precision,
+              a.corner_recall, r.outputs, note);
+  std::fflush(stdout);
+}
+
+int main(int argc, char** argv)
+{
+  std::string model = std::string(QMP_CGAL_DATA_DIR) + "/meshes/fandisk.off";
+  std::size_t npoints = 100000;
+  std::string noise_kind = "uniform";
+  std::vector<double> levels = {0., 0.01, 0.02, 0.04};
+  std::vector<double> radius_factors = {6.};
+  unsigned seed = 1;
+  double angle = 30., vcm_threshold = 0.16;
+  bool vcm = true;
+  std::string write_points;
+  for(int i = 1; i < argc; ++i)
+  {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if(i + 1 >= argc) { std::cerr << a << " needs a value\n"; std::exit(2); }
+      return argv[++i];
+    };
+    if(a == "--model") model = next();
+    else if(a == "--points") npoints = std::size_t(std::atol(next().c_str()));
+    else if(a == "--noise") noise_kind = next();
+    else if(a == "--levels") levels = parse_list(next());
+    else if(a == "--seed") seed = unsigned(std::atol(next().c_str()));
+    else if(a == "--angle") angle = std::atof(next().c_str());
+    else if(a == "--radius-factors") radius_factors = parse_list(next());
+    else if(a == "--no-vcm") vcm = false;
+    else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
+    else if(a == "--write-points") write_points = next();
+    else { std::cerr << "unknown option " << a << "\n"; return 2; }
+  }
+  if(noise_kind != "uniform" && noise_kind != "gaussian") { std::cerr << "--noise uniform|gaussian\n"; return 2; }
+
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(model, mesh) || mesh.is_empty()) { std::cerr << "cannot read " << model << "\n"; return 1; }
+  PMP::triangulate_faces(mesh);
+  std::vector<Point> vertices(mesh.points().begin(), mesh.points().end());
+  K::Iso_cuboid_3 box = CGAL::bounding_box(vertices.begin(), vertices.end());
+  const double dB = std::sqrt(CGAL::squared_distance(box.min(), box.max()));
+  std::vector<Point> truth_corners;
+  std::vector<std::vector<Point>> truth = QMP::sharp_edge_polylines(mesh, angle, truth_corners);
+  double truth_length = 0;
+  for(const auto& pl : truth)
+    for(std::size_t i = 1; i < pl.size(); ++i) truth_length += std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
+
+  std::vector<Point> clean;
+  PMP::sample_triangle_mesh(mesh, std::back_inserter(clean),
+                            CGAL::parameters::number_of_points_on_faces(npoints).do_sample_vertices(false)
+                              .do_sample_edges(false).random_seed(seed));
+  const double spacing = QMP::Feature_curve_extractor<K>::estimate_average_spacing(clean);
+
+  std::printf("# model %s: %zu vertices, d_B %.6g; truth: %zu polylines (length %.4g d_B), %zu corners (angle %.0f deg)\n",
+              model.c_str(), std::size_t(mesh.number_of_vertices()), dB, truth.size(), truth_length / dB,
+              truth_corners.size(), angle);
+  std::printf("# %zu points sampled on faces (seed %u), average spacing %.4g = %.5f d_B, %s noise\n", clean.size(), seed,
+              spacing, spacing / dB, noise_kind.c_str());
+  std::printf("# distances in d_B; cov/prec/F1 at delta = 0.005 0.01 0.02; corners matched within 0.02 d_B; "
+              "time s, peak RSS MB of the method's own process\n");
+  std::printf("%-6s %6s %7s %8s %7s | %-23s | %-17s | %-17s | %-17s | %-9s | %5s | %s\n", "method", "noise", "points",
+              "time", "peakMB", "mean rms max", "coverage", "precision", "F1", "cornerP/R", "out", "parameters");
+
+  for(double level : levels)
+  {
+    std::mt19937 gen(seed * 7919u + unsigned(level * 1e6));
+    std::uniform_real_distribution<double> U(-1., 1.);
+    std::normal_distribution<double> N(0., 1.);
+    std::vector<Point> pts;
+    pts.reserve(clean.size());
+    for(const Point& p : clean)
+    {
+      double x = 0, y = 0, z = 0;
+      if(level > 0)
+      {
+        if(noise_kind == "uniform")
+          do { x = U(gen); y = U(gen); z = U(gen); } while(x * x + y * y + z * z > 1.);
+        else { x = N(gen); y = N(gen); z = N(gen); }
+      }
+      pts.push_back(Point(p.x() + level * dB * x, p.y() + level * dB * y, p.z() + level * dB * z));
+    }
+    if(!write_points.empty())
+    {
+      std::string f = write_points + "_" + std::to_string(level) + ".xyz";
+      CGAL::IO::write_points(f, pts, CGAL::parameters::stream_precision(17));
+      std::printf("# wrote %s\n", f.c_str());
+    }
+
+    // ---- ours
+    for(double factor : radius_factors)
+    {
+      Row r;
+      bool ok = in_child([&]() {
+        Row row;
+        auto t0 = std::chrono::steady_clock::now();
+        QMP::Feature_curves_3<K> res = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+          pts, QMP::parameters::rmls_radius(factor * spacing));
+        row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::vector<Point> samples;
+        for(const auto& pl : res.sampled_curves(0.001 * dB)) samples.insert(samples.end(), pl.begin(), pl.end());
+        row.acc = QMP::feature_accuracy<K>(samples, res.corners, truth, truth_corners, dB);
+        row.outputs = double(res.curves.size());
+        row.corners = double(res.corners.size());
+        for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];
+        row.candidates = double(res.candidates);
+        row.tau = res.tau;
+        row.param = factor;
+        return row;
+      }, r);
+      if(!ok) { std::printf("ours   %6.3f failed\n", level); continue; }
+      char note[256];
+      std::snprintf(note, sizeof(note), "R=%.1f*spacing curves (tau %.3g, |F| %.0f, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
+                    factor, r.tau, r.candidates, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
+      print_row("ours", level, pts.size(), r, note);
+    }
+
+    // ---- CGAL VCM: flagged points, radius grid, best F1 at delta 0.01
+    if(vcm)
+    {
+      Row best;
+      bool have = false;
+      const double Rf[2] = {5., 10.}, rf[2] = {3., 6.};
+      for(double Rk : Rf)
+        for(double rk : rf)
+        {
+          Row r;
+          bool ok = in_child([&]() {
+            Row row;
+            auto t0 = std::chrono::steady_clock::now();
+            std::vector<std::array<double, 6>> cov;
+            CGAL::compute_vcm(pts, cov, Rk * spacing, rk * spacing, CGAL::parameters::geom_traits(K()));
+            std::vector<Point> flagged;
+            for(std::size_t i = 0; i < pts.size(); ++i)
+              if(CGAL::vcm_is_on_feature_edge(cov[i], vcm_threshold)) flagged.push_back(pts[i]);
+            row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            row.acc = QMP::feature_accuracy<K>(flagged, std::vector<Point>(), truth, truth_corners, dB);
+            row.outputs = double(flagged.size());
+            row.param = Rk;
+            row.param2 = rk;
+            return row;
+          }, r);
+          if(!ok) continue;
+          char note[128];
+          std::snprintf(note, sizeof(note), "VCM R=%.0f r=%.0f (x spacing) threshold %.2f, flagged points", Rk, rk, vcm_threshold);
+          print_row("  vcm", level, pts.size(), r, note);
+          if(!have || r.acc.f1[1] > best.acc.f1[1]) { best = r; have = true; }
+        }
+      if(have)
+      {
+        char note[128];
+        std::snprintf(note, sizeof(note), "best VCM by F1@0.01: R=%.0f r=%.0f (x spacing)", best.param, best.param2);
+        print_row("vcm", level, pts.size(), best, note);
+      }
+    }
+  }
+  return EXIT_SUCCESS;
+}
