@@ -153,7 +153,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
         new_q[i] = (w == a || w == c) ? p : old_q[i];
         ++i;
       }
-      if(!quad_corners_positive(new_q, n, gt)) return false;
+      if(!is_valid_new_quad(new_q, n, gt)) return false;
     }
     return true;
   };
@@ -246,10 +246,14 @@ struct Operator_parameters
  *   (a doublet) or a border vertex of valence 1 (`degenerate`);
  * - a quad of the new one-ring of the merged vertex would have a corner triangle
  *   `(q[i], q[i+1], q[i-1])` that is not positively oriented against the reference
- *   normal of the quad before the merge (`inversion`). The reference normal is
- *   `cross(p2 - p0, p3 - p1)` of the old quad, computed in double precision, and the
- *   test is `orientation(q[i], q[i+1], q[i-1], q[i] + n) == POSITIVE`, evaluated with
- *   the exact (filtered) predicate of the traits.
+ *   normal of the quad before the merge, or against its own reference normal (`inversion`).
+ *   The reference normal of a quad `p0..p3` is `n = cross(p2 - p0, p3 - p1)`, computed in
+ *   double precision and scaled to the length of the longer diagonal; the test is
+ *   `orientation(q[i], q[i+1], q[i-1], q[i] + n) == POSITIVE` for the four corners,
+ *   evaluated with the exact (filtered) `Orientation_3` predicate of the traits on
+ *   those points, without any tolerance. Passing it against its own normal means the
+ *   quad has a positive scaled Jacobian; passing it against the old normal means it did
+ *   not flip.
  *
  * On success the merged vertex is one of the two old vertices, moved to the
  * placement; the two pairs of edges that become one edge each are merged and the

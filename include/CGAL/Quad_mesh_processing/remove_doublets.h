@@ -93,7 +93,7 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
   for(face_descriptor g : { f1, f2 })
   {
     std::array<double, 3> n;
-    if(!quad_reference_normal(quad_points<VPM>(g, pm, vpm), n) || !quad_corners_positive(nq, n, gt))
+    if(!quad_reference_normal(quad_points<VPM>(g, pm, vpm), n) || !is_valid_new_quad(nq, n, gt))
       return refuse(Operation_status::inversion,
                     "remove_doublet: the merged quad would not be positively oriented against the replaced quads");
   }
@@ -126,8 +126,8 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
  * is refused when `v` is not an interior vertex of valence 2 (`invalid_input`),
  * a face of the doublet is not a quad (`not_quad`), the merged quad would visit
  * a vertex twice (`degenerate`), or the merged quad is not positively oriented
- * against the reference normals of both replaced quads (`inversion`, same exact
- * test as `collapse_diagonal()`). In the feature case, the refusal of
+ * against the reference normals of both replaced quads and its own
+ * (`inversion`, same exact test as `collapse_diagonal()`). In the feature case, the refusal of
  * `collapse_diagonal()` on the first quad is returned.
  *
  * The merged quad may itself form a new doublet with a neighbour (when a

@@ -107,6 +107,18 @@ bool quad_corners_positive(const std::array<Point, 4>& q, const std::array<doubl
   return true;
 }
 
+/// The full inversion test of the operators for a new or modified quad `q`
+/// replacing a quad of reference normal `n_old`: `q` is positive against
+/// `n_old` (it did not flip) and against its own reference normal (its scaled
+/// Jacobian, as defined in DESIGN section 4, is positive).
+template <typename GT, typename Point>
+bool is_valid_new_quad(const std::array<Point, 4>& q, const std::array<double, 3>& n_old, const GT& gt)
+{
+  std::array<double, 3> n_own;
+  if(!quad_reference_normal(q, n_own)) return false;
+  return quad_corners_positive(q, n_old, gt) && quad_corners_positive(q, n_own, gt);
+}
+
 /// Corners of a face, starting at `source(h)`.
 template <typename PolygonMesh>
 std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>

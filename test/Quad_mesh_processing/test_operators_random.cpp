@@ -1,0 +1,404 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// Randomized property test of the transactional operators: random operators
+// on random elements of generated meshes (genus 0, 1, 2, with boundary, with
+// and without feature edges), fixed seeds, on Surface_mesh and Polyhedron_3.
+//
+// After each applied operation: the mesh is a valid quad-only manifold
+// (check_mesh_validity), Euler characteristic, boundary loops and components
+// are unchanged, no quad has a corner triangle that is not positively oriented
+// against its reference normal before the operation (the exact test of the
+// operators), and the feature graph has the same topology (same number of
+// feature edges, same degree histogram of its non-degree-2 vertices, same
+// components and cycle rank). After each refusal the mesh (vertices,
+// positions, faces, feature flags) is identical to before.
+//
+// argv[1]: total number of attempts (default 20000).
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/remove_doublets.h>
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <functional>
+#include <memory>
+#include <iomanip>
+#include <map>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+namespace QOP = CGAL::Quad_mesh_processing::internal::Operators;
+using namespace qmp_test;
+typedef QMP::Operation_status Status;
+
+struct Op_stats
+{
+  std::size_t attempts = 0, applied = 0;
+  std::map<std::string, std::size_t> refusals;
+};
+std::map<std::string, Op_stats>& stats()
+{
+  static std::map<std::string, Op_stats> s;
+  return s;
+}
+std::size_t& violations()
+{
+  static std::size_t n = 0;
+  return n;
+}
+
+#define QMP_CHECK(cond, msg)                                                                                      \
+  do {                                                                                                            \
+    if(!(cond)) { ++violations(); if(violations() <= 20) { QMP_EXPECT(cond, msg); } else { ++::qmp_test::failures(); } } \
+  } while(0)
+
+template <class Mesh>
+struct World
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type Feature_map;
+
+  Mesh m;
+  Feature_map ft;
+  long euler = 0;
+  std::size_t loops = 0, components = 0, initial_faces = 0;
+  std::unordered_map<face_descriptor, std::array<double, 3>> ref;
+  std::string name;
+
+  std::vector<face_descriptor> face_list() const { return std::vector<face_descriptor>(faces(m).begin(), faces(m).end()); }
+};
+
+// Full state: ordered vertices with positions, faces with their corner order, constrained edges.
+template <class Mesh, class ECM>
+std::pair<Soup, std::vector<std::pair<std::size_t, std::size_t>>> full_state(const Mesh& m, const ECM& ecm)
+{
+  std::pair<Soup, std::vector<std::pair<std::size_t, std::size_t>>> s;
+  s.first = to_soup(m);
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> id;
+  for(auto v : vertices(m)) id.emplace(v, id.size());
+  for(auto e : edges(m))
+    if(get(ecm, e)) s.second.emplace_back(id[source(e, m)], id[target(e, m)]);
+  return s;
+}
+template <class S> bool same_state(const S& a, const S& b)
+{
+  return a.first.points == b.first.points && a.first.faces == b.first.faces && a.second == b.second;
+}
+
+// Topology of the feature graph: number of edges, degree histogram of the
+// vertices of degree != 2, number of components, cycle rank.
+template <class Mesh, class ECM>
+std::string feature_signature(const Mesh& m, const ECM& ecm)
+{
+  std::unordered_map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> deg, comp_id;
+  std::size_t ne = 0;
+  for(auto e : edges(m))
+    if(get(ecm, e)) { ++ne; ++deg[source(e, m)]; ++deg[target(e, m)]; }
+  std::map<std::size_t, std::size_t> hist;
+  for(const auto& d : deg) if(d.second != 2) ++hist[d.second];
+  // components by flood fill over feature edges
+  std::size_t comps = 0;
+  for(const auto& d : deg)
+  {
+    if(comp_id.count(d.first)) continue;
+    ++comps;
+    std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> st{ d.first };
+    comp_id[d.first] = comps;
+    while(!st.empty())
+    {
+      auto v = st.back(); st.pop_back();
+      for(auto h : CGAL::halfedges_around_target(v, m))
+        if(get(ecm, edge(h, m)) && !comp_id.count(source(h, m))) { comp_id[source(h, m)] = comps; st.push_back(source(h, m)); }
+    }
+  }
+  std::ostringstream os;
+  os << "E" << ne << " C" << comps << " rank" << (long(ne) - long(deg.size()) + long(comps)) << " deg{";
+  for(const auto& x : hist) os << x.first << ":" << x.second << ",";
+  os << "}";
+  return os.str();
+}
+
+template <class Mesh>
+std::array<Point_3, 4> corners(typename boost::graph_traits<Mesh>::face_descriptor f, const Mesh& m)
+{
+  return QOP::quad_points<typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>(f, m, get(CGAL::vertex_point, m));
+}
+
+template <class Mesh>
+void refresh_reference(World<Mesh>& w)
+{
+  w.ref.clear();
+  for(auto f : faces(w.m))
+  {
+    std::array<double, 3> n{ 0., 0., 0. };
+    QOP::quad_reference_normal(corners(f, w.m), n);
+    w.ref[f] = n;
+  }
+}
+
+// Marks the edges whose two quads' normals differ by more than 30 degrees.
+template <class Mesh>
+void detect_features(World<Mesh>& w)
+{
+  for(auto e : edges(w.m))
+  {
+    auto h = halfedge(e, w.m);
+    if(is_border_edge(h, w.m)) continue;
+    std::array<double, 3> a, b;
+    if(!QOP::quad_reference_normal(corners(face(h, w.m), w.m), a) ||
+       !QOP::quad_reference_normal(corners(face(opposite(h, w.m), w.m), w.m), b))
+      continue;
+    const double d = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) /
+                     std::sqrt((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
+    if(d < std::cos(30. * CGAL_PI / 180.)) put(w.ft, e, true);
+  }
+}
+
+template <class Mesh>
+void init_world(World<Mesh>& w, const std::function<void(Mesh&)>& make, bool features, const std::string& name)
+{
+  make(w.m);
+  w.name = name;
+  w.ft = get(CGAL::dynamic_edge_property_t<bool>(), w.m);
+  for(auto e : edges(w.m)) put(w.ft, e, false);
+  if(features) detect_features(w);
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
+  QMP_EXPECT(mv.is_valid_quad_mesh(), name << ": generated mesh invalid: " << mv.first_problem());
+  w.euler = mv.euler_characteristic;
+  w.loops = mv.boundary_loops;
+  w.components = mv.connected_components;
+  w.initial_faces = mv.number_of_faces;
+  refresh_reference(w);
+  for(auto f : faces(w.m))
+    QMP_EXPECT(QOP::quad_corners_positive(corners(f, w.m), w.ref[f], Kernel()), name << ": a generated quad fails the corner test");
+}
+
+// Checks the invariants after an applied operation; refreshes the references.
+template <class Mesh>
+void check_applied(World<Mesh>& w, const std::string& sig_before, const std::string& what)
+{
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
+  QMP_CHECK(mv.is_valid_quad_mesh(), what << ": invalid mesh after the operation: " << mv.first_problem());
+  QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
+  QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
+  QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
+  const std::string sig = feature_signature(w.m, w.ft);
+  QMP_CHECK(sig == sig_before, what << ": feature graph " << sig << " vs " << sig_before);
+  for(auto f : faces(w.m))
+  {
+    auto it = w.ref.find(f);
+    QMP_CHECK(it != w.ref.end(), what << ": a face appeared that was not there before");
+    if(it == w.ref.end()) continue;
+    std::array<double, 3> own_n{ 0, 0, 0 };
+    const bool own_ok = QOP::quad_reference_normal(corners(f, w.m), own_n) && QOP::quad_corners_positive(corners(f, w.m), own_n, Kernel());
+    QMP_CHECK(own_ok, what << ": a quad has a non-positive scaled Jacobian (exact corner test against its own normal)");
+    if(!QOP::quad_corners_positive(corners(f, w.m), it->second, Kernel()))
+    {
+      std::ostringstream os;
+      for(const auto& p : corners(f, w.m)) os << "(" << p << ") ";
+      std::array<double, 3> own{ 0, 0, 0 };
+      QOP::quad_reference_normal(corners(f, w.m), own);
+      os << " ref " << it->second[0] << " " << it->second[1] << " " << it->second[2] << " own " << own[0] << " " << own[1] << " " << own[2];
+      QMP_CHECK(false, what << ": a quad is not positively oriented against its reference normal before the operation: " << os.str());
+    }
+  }
+  refresh_reference(w);
+}
+
+template <class Mesh>
+void record(const std::string& op, const QMP::Operation_result& r)
+{
+  Op_stats& s = stats()[op];
+  ++s.attempts;
+  if(r) ++s.applied;
+  else ++s.refusals[QMP::to_string(r.status())];
+}
+
+template <class Mesh>
+void attempt_collapse_diagonal(World<Mesh>& w, std::mt19937& rng)
+{
+  auto fl = w.face_list();
+  auto f = fl[rng() % fl.size()];
+  auto h = halfedge(f, w.m);
+  for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
+  const auto before = full_state(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft);
+  const QMP::Operation_result r = QMP::collapse_diagonal(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
+  record<Mesh>("collapse_diagonal", r);
+  const std::string what = w.name + " collapse_diagonal";
+  if(r) check_applied(w, sig, what);
+  else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
+}
+
+// Canonical comparison (independent of descriptor order and face start).
+template <class Mesh>
+bool canonical_equal(const Mesh& m, const Soup& s0)
+{
+  auto canon = [](const Soup& s) {
+    std::vector<std::vector<std::array<double, 3>>> r;
+    for(const auto& f : s.faces)
+    {
+      std::vector<std::array<double, 3>> c;
+      for(std::size_t i : f) c.push_back(s.points[i]);
+      std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+      r.push_back(c);
+    }
+    std::sort(r.begin(), r.end());
+    return r;
+  };
+  return canon(to_soup(m)) == canon(s0);
+}
+
+// Inserts a doublet into a random quad (split along a diagonal, split the
+// diagonal at a point pulled towards a third corner), optionally marks its two
+// edges as features, then removes it with remove_doublet.
+template <class Mesh>
+void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doublet)
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  auto fl = w.face_list();
+  auto f = fl[rng() % fl.size()];
+  auto h = halfedge(f, w.m);
+  for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
+  auto vpm = get(CGAL::vertex_point, w.m);
+  const Point_3 a = get(vpm, source(h, w.m)), b = get(vpm, target(h, w.m)), c = get(vpm, target(next(h, w.m), w.m));
+  std::uniform_real_distribution<double> U(0.05, 0.4);
+  const Point_3 mid = CGAL::midpoint(a, c);
+  const Point_3 p = mid + U(rng) * (b - mid);
+  const std::string what = w.name + (feature_doublet ? " remove_doublet(feature)" : " remove_doublet");
+
+  const auto state0 = full_state(w.m, w.ft);
+  const std::string sig0 = feature_signature(w.m, w.ft);
+  // insert
+  auto hd = CGAL::Euler::split_face(prev(h, w.m), next(h, w.m), w.m);
+  put(w.ft, edge(hd, w.m), false);
+  auto hv = CGAL::Euler::split_edge(hd, w.m);
+  const typename GTr::vertex_descriptor v = target(hv, w.m);
+  put(vpm, v, p);
+  for(auto g : CGAL::halfedges_around_target(v, w.m)) put(w.ft, edge(g, w.m), feature_doublet);
+  // the two new faces get the reference normals of their own (positively oriented or not) geometry
+  const std::string sig1 = feature_signature(w.m, w.ft);
+  const auto state1 = full_state(w.m, w.ft);
+  // references of the doublet faces: their own normals
+  refresh_reference(w);
+
+  const QMP::Operation_result r = QMP::remove_doublet(v, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
+  record<Mesh>(feature_doublet ? "remove_doublet(feature)" : "remove_doublet", r);
+  if(r)
+  {
+    check_applied(w, sig1, what);
+    if(!feature_doublet)
+      QMP_CHECK(same_state(full_state(w.m, w.ft), state0) || canonical_equal(w.m, state0.first),
+                what << ": removing the inserted doublet did not restore the quad");
+  }
+  else
+  {
+    QMP_CHECK(same_state(full_state(w.m, w.ft), state1), what << ": refused (" << r << ") but the mesh changed");
+    // undo the insertion (test side): join v back, then join the two triangles
+    auto hj = halfedge(v, w.m); // some halfedge into v
+    CGAL::Euler::join_vertex(opposite(hj, w.m), w.m); // removes v, keeps the other endpoint
+    auto e = halfedge(source(h, w.m), target(next(h, w.m), w.m), w.m);
+    QMP_EXPECT(e.second, what << ": undo failed");
+    CGAL::Euler::join_face(e.first, w.m);
+    QMP_CHECK(QMP::is_valid_quad_mesh(w.m), what << ": undo left an invalid mesh");
+    QMP_CHECK(feature_signature(w.m, w.ft) == sig0, what << ": undo changed the features");
+    refresh_reference(w);
+  }
+}
+
+template <class Mesh>
+struct Mesh_case
+{
+  std::string name;
+  std::function<void(Mesh&)> make;
+  bool features;
+};
+
+template <class Mesh>
+std::vector<Mesh_case<Mesh>> cases()
+{
+  auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
+  auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
+  return {
+    { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
+    { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
+    { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
+    { "torus12x8+features", [](Mesh& m) { QMP::make_quad_torus(12, 8, m); }, true },
+    { "genus2", [](Mesh& m) { QMP::make_quad_genus2(1, m); }, false },
+    { "genus2x2+features", [](Mesh& m) { QMP::make_quad_genus2(2, m); }, true },
+    { "grid7x6", [](Mesh& m) { QMP::make_quad_grid(7, 6, m); }, false },
+    { "cylinder10x5", [](Mesh& m) { QMP::make_quad_open_cylinder(10, 5, m); }, false },
+    { "cylinder8x3+features", [](Mesh& m) { QMP::make_quad_open_cylinder(8, 3, m); }, true },
+    { "icosa1+features", [](Mesh& m) { QMP::make_split_icosahedron(1, m); }, true },
+    { "icosa2", [](Mesh& m) { QMP::make_split_icosahedron(2, m); }, false },
+    { "voxelL+features", [L](Mesh& m) { QMP::make_voxel_quad_surface(2, 2, 1, L, 2, m); }, true },
+    { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
+    { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
+  };
+}
+
+template <class Mesh>
+void run(std::size_t attempts, unsigned seed)
+{
+  const auto cs = cases<Mesh>();
+
+  for(std::size_t ci = 0; ci < cs.size(); ++ci)
+  {
+    std::mt19937 rng(seed + unsigned(ci) * 7919u);
+    // A fresh World per mesh: the feature map is a dynamic property of its mesh.
+    std::unique_ptr<World<Mesh>> wp(new World<Mesh>());
+    const std::string name = std::string(mesh_name<Mesh>()) + " " + cs[ci].name;
+    init_world(*wp, cs[ci].make, cs[ci].features, name);
+    const std::size_t per_case = attempts / cs.size() + (ci < attempts % cs.size() ? 1 : 0);
+    for(std::size_t k = 0; k < per_case; ++k)
+    {
+      if(count_faces(wp->m) * 3 < wp->initial_faces || count_faces(wp->m) < 8)
+      {
+        wp.reset(new World<Mesh>());
+        init_world(*wp, cs[ci].make, cs[ci].features, name);
+      }
+      World<Mesh>& w = *wp;
+      const unsigned op = rng() % 10;
+      if(op < 7) attempt_collapse_diagonal(w, rng);
+      else attempt_remove_doublet(w, rng, cs[ci].features && op == 9);
+    }
+  }
+}
+
+int main(int argc, char** argv)
+{
+  const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 20000;
+  run<SM>(attempts / 2, 12345u);
+  run<Polyhedron>(attempts - attempts / 2, 12345u);
+
+  std::size_t total = 0;
+  std::cout << std::left << std::setw(26) << "operator" << std::setw(10) << "attempts" << std::setw(10) << "applied"
+            << "refusals by reason" << std::endl;
+  for(const auto& s : stats())
+  {
+    total += s.second.attempts;
+    std::cout << std::left << std::setw(26) << s.first << std::setw(10) << s.second.attempts << std::setw(10)
+              << s.second.applied;
+    for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
+    std::cout << std::endl;
+  }
+  std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
+  QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
+  QMP_EXPECT_EQ(violations(), 0u, "property violations");
+  for(const auto& s : stats())
+    QMP_EXPECT(s.second.applied > 0, s.first << " was never applied: the test would not exercise it");
+  return report("test_operators_random");
+}
