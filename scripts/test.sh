@@ -17,10 +17,10 @@ cmake --build "$build" -j "$QMP_JOBS"
 echo "== tests"
 ctest --test-dir "$build" --output-on-failure -j "$QMP_JOBS" -LE long
 
-echo "== build (ASan + UBSan: tests and qmp)"
-cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DQMP_SANITIZE=ON \
+echo "== build (ASan + UBSan: the test programs and qmp)"
+cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DBUILD_TESTING=ON -DQMP_SANITIZE=ON \
       -DQMP_BUILD_BENCHMARKS=OFF "${QMP_CMAKE_LAUNCHER[@]}"
-cmake --build "$asan" -j "$QMP_JOBS"
+cmake --build "$asan" -j "$QMP_JOBS" --target qmp_tests
 echo "== tests under ASan + UBSan"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$asan" --output-on-failure -j "$QMP_JOBS" -LE "long|no_sanitizer"

@@ -9,6 +9,12 @@
 #   running it from this source directory. DATA: the test needs CGAL's data
 #   set; it is passed as the environment variable QMP_CGAL_DATA_DIR and the
 #   test is skipped at configure time when the data set is missing.
+# `qmp_tests` builds every test program and qmp (used by the sanitizer build).
+add_custom_target(qmp_tests)
+if(TARGET qmp)
+  add_dependencies(qmp_tests qmp)
+endif()
+
 function(qmp_add_test name)
   cmake_parse_arguments(T "DATA" "" "SOURCES;ARGS;LABELS" ${ARGN})
   if(T_DATA AND NOT QMP_CGAL_DATA_DIR)
@@ -22,6 +28,7 @@ function(qmp_add_test name)
     add_executable(${name} ${T_SOURCES})
     target_link_libraries(${name} PRIVATE CGAL::Quad_mesh_processing)
     target_compile_options(${name} PRIVATE -UNDEBUG)
+    add_dependencies(qmp_tests ${name})
     if(NOT QMP_SANITIZE)
       target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
     endif()

@@ -187,13 +187,35 @@ OutputIterator polychords(const PolygonMesh& pmesh, OutputIterator out)
     if(internal::face_degree(halfedge(f, pmesh), pmesh) != 4)
       throw Bad_input_error(Bad_input_error::NOT_QUAD, "polychords: the mesh has a face that is not a quad");
 
-  auto done = get(CGAL::dynamic_edge_property_t<bool>(), pmesh);
-  for(auto e : edges(pmesh)) put(done, e, false);
+  // Stamps (polychord number + 1) on faces and edges make the flags O(length):
+  // no hashing, one pass to stamp and one to test.
+  auto edge_stamp = get(CGAL::dynamic_edge_property_t<std::size_t>(), pmesh);
+  auto face_stamp = get(CGAL::dynamic_face_property_t<std::size_t>(), pmesh);
+  for(auto e : edges(pmesh)) put(edge_stamp, e, 0);
+  for(auto f : faces(pmesh)) put(face_stamp, f, 0);
+  std::size_t k = 0;
   for(auto e : edges(pmesh))
   {
-    if(get(done, e)) continue;
-    Polychord<PolygonMesh> p = polychord(halfedge(e, pmesh), pmesh);
-    for(auto h : p.halfedges) put(done, edge(h, pmesh), true);
+    if(get(edge_stamp, e) != 0) continue;
+    ++k;
+    Polychord<PolygonMesh> p;
+    internal::trace_polychord(halfedge(e, pmesh), pmesh, p);
+    for(auto h : p.halfedges) put(edge_stamp, edge(h, pmesh), k);
+    for(auto f : p.faces)
+    {
+      if(get(face_stamp, f) == k) p.is_self_intersecting = true;
+      put(face_stamp, f, k);
+    }
+    for(std::size_t i = 0; i < p.faces.size() && !p.is_self_adjacent; ++i)
+    {
+      const auto h = p.halfedges[i];
+      for(auto sd : { next(h, pmesh), prev(h, pmesh) })
+      {
+        if(get(edge_stamp, edge(sd, pmesh)) == k) continue; // crossed by the polychord
+        const auto g = face(opposite(sd, pmesh), pmesh);
+        if(g != boost::graph_traits<PolygonMesh>::null_face() && get(face_stamp, g) == k) { p.is_self_adjacent = true; break; }
+      }
+    }
     *out++ = std::move(p);
   }
   return out;

@@ -1,0 +1,2 @@
+# Benchmarks of the quad-mesh core.
+qmp_add_benchmark(bench_core)
