@@ -12,6 +12,8 @@
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/remove_doublets.h>
+#include <CGAL/Quad_mesh_processing/collapse_polychord.h>
+#include <CGAL/Quad_mesh_processing/polychords.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 
@@ -410,11 +412,198 @@ void test_doublets()
   }
 }
 
+// An edge whose endpoints are at the given points.
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor edge_between(const Mesh& m, const Point_3& p, const Point_3& q)
+{
+  for(auto h : halfedges(m))
+    if(get(CGAL::vertex_point, m, source(h, m)) == p && get(CGAL::vertex_point, m, target(h, m)) == q) return h;
+  return boost::graph_traits<Mesh>::null_halfedge();
+}
+
+template <class Mesh>
+void expect_valid(const Mesh& m, long euler, std::size_t loops, const std::string& what)
+{
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+  QMP_EXPECT(mv.is_valid_quad_mesh(), what << ": " << mv.first_problem());
+  QMP_EXPECT_EQ(mv.euler_characteristic, euler, what << ": Euler characteristic");
+  QMP_EXPECT_EQ(mv.boundary_loops, loops, what << ": boundary loops");
+}
+
+template <class Mesh>
+void test_polychord()
+{
+  const std::string T = mesh_name<Mesh>();
+  // Open polychord of a 4 x 3 grid (a column of 3 quads): becomes a 3 x 3 grid.
+  {
+    Mesh m;
+    QMP::make_quad_grid(4, 3, m, 4., 3.);
+    auto h = edge_between(m, Point_3(1, 1, 0), Point_3(2, 1, 0));
+    QMP_EXPECT(h != boost::graph_traits<Mesh>::null_halfedge(), T);
+    const QMP::Operation_result r = QMP::collapse_polychord(h, m);
+    QMP_EXPECT(bool(r), T << ": open polychord refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 9u, T);
+    QMP_EXPECT_EQ(count_vertices(m), 16u, T);
+    QMP_EXPECT_EQ(count_edges(m), 24u, T);
+    expect_valid(m, 1, 1, T + " open polychord");
+    std::map<std::size_t, std::size_t> expected{ { 2, 4 }, { 3, 8 }, { 4, 4 } };
+    QMP_EXPECT_EQ(hist_str(valence_histogram(m)), hist_str(expected), T << ": valences of a 3 x 3 grid");
+    QMP_EXPECT(vertex_at(m, 1.5, 0., 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": border edge collapsed to its midpoint");
+    QMP_EXPECT(vertex_at(m, 1.5, 1., 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": crossed edge collapsed to its midpoint");
+  }
+  // Closed polychord of a 6 x 4 torus: becomes a 5 x 4 torus.
+  {
+    Mesh m;
+    QMP::make_quad_torus(6, 4, m);
+    const QMP::Operation_result r = QMP::collapse_polychord(halfedge(*faces(m).begin(), m), m);
+    QMP_EXPECT(bool(r), T << ": closed polychord refused: " << r);
+    const std::size_t F = count_faces(m);
+    QMP_EXPECT(F == 20u || F == 18u, T << ": faces after collapsing a torus polychord: " << F);
+    expect_valid(m, 0, 0, T + " closed polychord");
+    std::map<std::size_t, std::size_t> expected{ { 4, F } };
+    QMP_EXPECT_EQ(hist_str(valence_histogram(m)), hist_str(expected), T << ": all valences 4");
+  }
+  // Open polychord of a cylinder (along the axis): one column fewer, two boundary loops.
+  {
+    Mesh m;
+    QMP::make_quad_open_cylinder(8, 3, m);
+    auto h = edge_between(m, get(CGAL::vertex_point, m, *vertices(m).begin()), Point_3(std::cos(2 * CGAL_PI / 8), std::sin(2 * CGAL_PI / 8), 0.));
+    if(h == boost::graph_traits<Mesh>::null_halfedge())
+      for(auto g : halfedges(m)) if(is_border(g, m)) { h = g; break; }
+    const QMP::Operation_result r = QMP::collapse_polychord(h, m);
+    QMP_EXPECT(bool(r), T << ": cylinder polychord refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 21u, T);
+    QMP_EXPECT_EQ(count_vertices(m), 28u, T);
+    expect_valid(m, 0, 2, T + " cylinder polychord");
+  }
+  // Feature edges along the side of the polychord stay; the merged side keeps the flag.
+  {
+    Mesh m;
+    QMP::make_quad_grid(4, 3, m, 4., 3.);
+    Features<Mesh> ft(m);
+    for(auto e : edges(m))
+    {
+      const Point_3 p = get(CGAL::vertex_point, m, source(e, m)), q = get(CGAL::vertex_point, m, target(e, m));
+      if(p.x() == 1. && q.x() == 1.) put(ft.map, e, true); // the line x = 1, a side of the column [1, 2]
+    }
+    QMP_EXPECT_EQ(ft.count(m), 3u, T);
+    auto h = edge_between(m, Point_3(1, 1, 0), Point_3(2, 1, 0));
+    const QMP::Operation_result r = QMP::collapse_polychord(h, m, CGAL::parameters::edge_is_constrained_map(ft.map));
+    QMP_EXPECT(bool(r), T << ": polychord along a feature refused: " << r);
+    QMP_EXPECT_EQ(ft.count(m), 3u, T << ": feature edges kept");
+    QMP_EXPECT(vertex_at(m, 1., 1., 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": feature vertex did not move");
+    expect_valid(m, 1, 1, T + " polychord along a feature");
+  }
+  // Refusals.
+  {
+    Mesh m; // the ring of a unit cube: every merged vertex would get valence 2
+    QMP::make_quad_cube(1, m);
+    Features<Mesh> ft(m);
+    expect_refusal(m, ft.map, Status::degenerate, [&] { return QMP::collapse_polychord(halfedge(*faces(m).begin(), m), m); },
+                   T + " cube ring");
+  }
+  {
+    Mesh m; // one row: the vertical edges join the two sides of the boundary
+    QMP::make_quad_grid(3, 1, m, 3., 1.);
+    Features<Mesh> ft(m);
+    auto h = edge_between(m, Point_3(1, 0, 0), Point_3(1, 1, 0));
+    expect_refusal(m, ft.map, Status::boundary, [&] { return QMP::collapse_polychord(h, m); }, T + " row of a one-row grid");
+    // the middle column (one quad, two border crossed edges) collapses: a 2 x 1 grid
+    auto g = edge_between(m, Point_3(1, 0, 0), Point_3(2, 0, 0));
+    const QMP::Operation_result r = QMP::collapse_polychord(g, m);
+    QMP_EXPECT(bool(r), T << ": one-quad column refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 2u, T);
+    QMP_EXPECT_EQ(count_vertices(m), 6u, T);
+    expect_valid(m, 1, 1, T + " one-quad column");
+    // a single quad left: its polychords are bridges (both sides on the border)
+    QMP::make_quad_grid(1, 1, m);
+    Features<Mesh> ft1(m);
+    expect_refusal(m, ft1.map, Status::topology_change, [&] { return QMP::collapse_polychord(halfedge(*faces(m).begin(), m), m); },
+                   T + " single quad");
+  }
+  {
+    Mesh m; // cube with its sharp edges as features: every polychord crosses a feature edge
+    QMP::make_quad_cube(2, m);
+    Features<Mesh> ft(m);
+    for(auto e : edges(m))
+    {
+      const Point_3 p = get(CGAL::vertex_point, m, source(e, m)), q = get(CGAL::vertex_point, m, target(e, m));
+      int on = 0;
+      for(int k = 0; k < 3; ++k) on += ((p[k] == 0. || p[k] == 1.) && p[k] == q[k]) ? 1 : 0;
+      if(on >= 2) put(ft.map, e, true);
+    }
+    QMP_EXPECT_EQ(ft.count(m), 24u, T << ": cube edges");
+    auto np = CGAL::parameters::edge_is_constrained_map(ft.map);
+    expect_refusal(m, ft.map, Status::feature_violation, [&] { return QMP::collapse_polychord(halfedge(*faces(m).begin(), m), m, np); },
+                   T + " polychord crossing features");
+  }
+  {
+    Mesh m; // 3 x 3 torus: collapsing a polychord leaves a 2 x 3 torus whose quads share two edges
+    QMP::make_quad_torus(3, 3, m);
+    Features<Mesh> ft(m);
+    expect_refusal(m, ft.map, Status::topology_change, [&] { return QMP::collapse_polychord(halfedge(*faces(m).begin(), m), m); },
+                   T + " 3 x 3 torus");
+  }
+  {
+    Mesh m; // a folded grid: collapsing the middle column flips the quads next to it
+    QMP::make_quad_grid(3, 1, m, 3., 1.);
+    Features<Mesh> ft(m);
+    move_vertex(m, 1., 0., Point_3(1., 0., 0.)); // (no-op, keeps the layout explicit)
+    put(get(CGAL::vertex_point, m), vertex_at(m, 2., 0., 0.), Point_3(2.9, 0., 0.));
+    put(get(CGAL::vertex_point, m), vertex_at(m, 2., 1., 0.), Point_3(2.9, 1., 0.));
+    put(get(CGAL::vertex_point, m), vertex_at(m, 1., 0., 0.), Point_3(0.1, 0., 0.));
+    put(get(CGAL::vertex_point, m), vertex_at(m, 1., 1., 0.), Point_3(0.1, 1., 0.));
+    // column [0.1, 2.9] collapses to x = 1.5: the left column [0, 0.1] keeps its shape, fine;
+    // but now make the left column's outer side lie beyond the midpoint
+    put(get(CGAL::vertex_point, m), vertex_at(m, 0., 0., 0.), Point_3(-0.0, 0., 0.));
+    put(get(CGAL::vertex_point, m), vertex_at(m, 0., 1., 0.), Point_3(1.7, 1., 0.));
+    auto g = edge_between(m, Point_3(0.1, 0, 0), Point_3(2.9, 0, 0));
+    QMP_EXPECT(g != boost::graph_traits<Mesh>::null_halfedge(), T);
+    expect_refusal(m, ft.map, Status::inversion, [&] { return QMP::collapse_polychord(g, m); }, T + " folded column");
+  }
+  {
+    Mesh m; // a polychord through a triangle
+    QMP::make_quad_grid(3, 3, m, 3., 3.);
+    Features<Mesh> ft(m);
+    auto f = face_near(m, 1.5, 2.5, 0.);
+    auto hf = halfedge(f, m);
+    CGAL::Euler::split_face(hf, next(next(hf, m), m), m);
+    auto h = edge_between(m, Point_3(1, 1, 0), Point_3(2, 1, 0));
+    expect_refusal(m, ft.map, Status::not_quad, [&] { return QMP::collapse_polychord(h, m); }, T + " triangle on the polychord");
+  }
+  // Self-intersecting polychords are refused (not supported). A quad vertex
+  // merge on a cube swaps two polychords and makes one of them self-intersecting.
+  {
+    Mesh m;
+    QMP::make_quad_cube(3, m);
+    bool found = false;
+    for(int k = 0; k < 10 && !found; ++k)
+    {
+      for(auto f : faces(m))
+        if(QMP::collapse_diagonal(halfedge(f, m), m)) break;
+      std::vector<QMP::Polychord<Mesh>> pcs;
+      QMP::polychords(m, std::back_inserter(pcs));
+      for(const auto& p : pcs)
+        if(p.is_self_intersecting)
+        {
+          Features<Mesh> ft(m);
+          expect_refusal(m, ft.map, Status::topology_change, [&] { return QMP::collapse_polychord(p.halfedges[0], m); },
+                         T + " self-intersecting polychord");
+          found = true;
+          break;
+        }
+    }
+    QMP_EXPECT(found, T << ": no self-intersecting polychord was produced");
+  }
+}
+
 int main()
 {
   test_collapse_diagonal<SM>();
   test_collapse_diagonal<Polyhedron>();
   test_doublets<SM>();
   test_doublets<Polyhedron>();
+  test_polychord<SM>();
+  test_polychord<Polyhedron>();
   return report("test_operators_exact");
 }

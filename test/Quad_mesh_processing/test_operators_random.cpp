@@ -22,6 +22,7 @@
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/remove_doublets.h>
+#include <CGAL/Quad_mesh_processing/collapse_polychord.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 
@@ -243,6 +244,28 @@ void attempt_collapse_diagonal(World<Mesh>& w, std::mt19937& rng)
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
 }
 
+template <class Mesh>
+void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
+{
+  auto fl = w.face_list();
+  auto f = fl[rng() % fl.size()];
+  auto h = halfedge(f, w.m);
+  for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
+  const auto before = full_state(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft);
+  const std::size_t faces_before = count_faces(w.m);
+  const std::size_t length = QMP::polychord(h, w.m).faces.size();
+  const QMP::Operation_result r = QMP::collapse_polychord(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
+  record<Mesh>("collapse_polychord", r);
+  const std::string what = w.name + " collapse_polychord";
+  if(r)
+  {
+    QMP_CHECK(count_faces(w.m) + length == faces_before, what << ": " << faces_before - count_faces(w.m) << " faces removed, polychord length " << length);
+    check_applied(w, sig, what);
+  }
+  else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
+}
+
 // Canonical comparison (independent of descriptor order and face start).
 template <class Mesh>
 bool canonical_equal(const Mesh& m, const Soup& s0)
@@ -371,9 +394,10 @@ void run(std::size_t attempts, unsigned seed)
         init_world(*wp, cs[ci].make, cs[ci].features, name);
       }
       World<Mesh>& w = *wp;
-      const unsigned op = rng() % 10;
-      if(op < 7) attempt_collapse_diagonal(w, rng);
-      else attempt_remove_doublet(w, rng, cs[ci].features && op == 9);
+      const unsigned op = rng() % 20;
+      if(op < 11) attempt_collapse_diagonal(w, rng);
+      else if(op < 15) attempt_collapse_polychord(w, rng);
+      else attempt_remove_doublet(w, rng, cs[ci].features && op >= 18);
     }
   }
 }

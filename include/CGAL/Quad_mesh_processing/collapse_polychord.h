@@ -1,0 +1,456 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_COLLAPSE_POLYCHORD_H
+#define CGAL_QUAD_MESH_PROCESSING_COLLAPSE_POLYCHORD_H
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/Bad_input_error.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/polychords.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+namespace internal {
+namespace Operators {
+
+// The result of a simulated polychord collapse, in local vertex ids.
+template <typename PolygonMesh, typename Point>
+struct Polychord_collapse_plan
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+
+  std::vector<halfedge_descriptor> crossed;          // all crossed halfedges, in order
+  std::vector<halfedge_descriptor> strip;            // halfedges[i] with face(strip[i]) = faces[i]
+  std::vector<vertex_descriptor> local;              // local id -> vertex
+  std::unordered_map<vertex_descriptor, std::size_t> id; // vertex -> local id
+  std::vector<std::size_t> rep;                      // local id -> representative (class) id
+  std::map<std::size_t, Point> position;             // class representative -> new point
+  std::map<std::pair<std::size_t, std::size_t>, bool> feature; // result edge (rep, rep) sorted -> flag
+};
+
+struct Small_union_find
+{
+  std::vector<std::size_t> p;
+  std::size_t add() { p.push_back(p.size()); return p.size() - 1; }
+  std::size_t find(std::size_t x) { while(p[x] != x) x = p[x] = p[p[x]]; return x; }
+  void unite(std::size_t a, std::size_t b) { a = find(a); b = find(b); if(a != b) p[(std::max)(a, b)] = (std::min)(a, b); }
+};
+
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT>
+Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                          const PolygonMesh& pm, const VPM& vpm, const ECM& ecm, const GT& gt,
+                                          Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename GTr::edge_descriptor edge_descriptor;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+  typedef std::pair<std::size_t, std::size_t> Key;
+
+  if(h == GTr::null_halfedge())
+    return refuse(Operation_status::invalid_input, "collapse_polychord: null halfedge");
+  if(is_border(h, pm) && is_border(opposite(h, pm), pm))
+    return refuse(Operation_status::invalid_input, "collapse_polychord: the edge has no incident face");
+
+  Polychord<PolygonMesh> pc;
+  try { pc = polychord(h, pm); }
+  catch(const Bad_input_error&) { return refuse(Operation_status::not_quad, "collapse_polychord: the polychord reaches a face that is not a quad"); }
+  if(pc.is_self_intersecting)
+    return refuse(Operation_status::topology_change, "collapse_polychord: the polychord is self-intersecting (not supported)");
+  if(pc.is_self_adjacent)
+    return refuse(Operation_status::topology_change, "collapse_polychord: the polychord is self-adjacent (not supported)");
+
+  const std::size_t n = pc.faces.size();
+  plan.crossed = pc.halfedges;
+  plan.strip.assign(pc.halfedges.begin(), pc.halfedges.begin() + n);
+  std::unordered_set<face_descriptor> strip_faces(pc.faces.begin(), pc.faces.end());
+  std::unordered_set<edge_descriptor> crossed_edges;
+  for(halfedge_descriptor c : pc.halfedges) crossed_edges.insert(edge(c, pm));
+
+  Small_union_find uf;
+  auto lid = [&](vertex_descriptor v) {
+    auto it = plan.id.find(v);
+    if(it != plan.id.end()) return it->second;
+    const std::size_t i = uf.add();
+    plan.id.emplace(v, i);
+    plan.local.push_back(v);
+    return i;
+  };
+
+  // Classes of merged vertices; feature / boundary rules on each crossed edge.
+  for(halfedge_descriptor c : pc.halfedges)
+  {
+    if(get(ecm, edge(c, pm)))
+      return refuse(Operation_status::feature_violation, "collapse_polychord: a crossed edge is a feature edge");
+    uf.unite(lid(source(c, pm)), lid(target(c, pm)));
+  }
+  const std::size_t n_members = plan.local.size();
+  std::map<std::size_t, std::vector<std::size_t>> classes;
+  for(std::size_t i = 0; i < n_members; ++i) classes[uf.find(i)].push_back(i);
+  std::unordered_set<edge_descriptor> border_crossed;
+  for(halfedge_descriptor c : pc.halfedges)
+    if(is_border_edge(c, pm)) border_crossed.insert(edge(c, pm));
+
+  for(const auto& cl : classes)
+  {
+    std::vector<std::size_t> fpin, bpin;
+    for(std::size_t i : cl.second)
+    {
+      if(is_feature_vertex(plan.local[i], pm, ecm)) fpin.push_back(i);
+      if(is_border_vertex(plan.local[i], pm)) bpin.push_back(i);
+    }
+    if(fpin.size() > 1)
+      return refuse(Operation_status::feature_violation, "collapse_polychord: two feature vertices would be merged");
+    if(bpin.size() > 1)
+    {
+      bool ok = false;
+      if(cl.second.size() == 2 && bpin.size() == 2)
+      {
+        auto e = halfedge(plan.local[cl.second[0]], plan.local[cl.second[1]], pm);
+        ok = e.second && border_crossed.count(edge(e.first, pm)) > 0;
+      }
+      if(!ok)
+        return refuse(Operation_status::boundary, "collapse_polychord: two boundary vertices not joined by a border edge of the polychord would be merged");
+    }
+    Point p;
+    if(!fpin.empty()) p = get(vpm, plan.local[fpin[0]]);
+    else if(bpin.size() == 1) p = get(vpm, plan.local[bpin[0]]);
+    else if(cl.second.size() == 2) p = CGAL::midpoint(get(vpm, plan.local[cl.second[0]]), get(vpm, plan.local[cl.second[1]]));
+    else
+    {
+      double c[3] = { 0., 0., 0. };
+      for(std::size_t i : cl.second)
+      {
+        const Point q = get(vpm, plan.local[i]);
+        for(int k = 0; k < 3; ++k) c[k] += CGAL::to_double(q[k]);
+      }
+      const double w = double(cl.second.size());
+      p = Point(c[0] / w, c[1] / w, c[2] / w);
+    }
+    if(!is_finite_point(p)) return refuse(Operation_status::invalid_input, "collapse_polychord: non-finite placement");
+    plan.position[cl.first] = p;
+  }
+
+  // Faces around merged vertices (the region R), their images, and the edges.
+  std::vector<face_descriptor> region;
+  std::unordered_set<face_descriptor> region_set;
+  std::map<Key, std::vector<edge_descriptor>> edge_groups; // result key -> original non-crossed edges
+  std::unordered_set<edge_descriptor> original_edges;       // edges incident to merged vertices
+  for(std::size_t i = 0; i < n_members; ++i)
+  {
+    for(halfedge_descriptor g : CGAL::halfedges_around_target(plan.local[i], pm))
+    {
+      original_edges.insert(edge(g, pm));
+      if(!is_border(g, pm) && !strip_faces.count(face(g, pm)) && region_set.insert(face(g, pm)).second)
+        region.push_back(face(g, pm));
+    }
+  }
+  for(face_descriptor f : region)
+  {
+    if(degree_of_face(f, pm) != 4)
+      return refuse(Operation_status::not_quad, "collapse_polychord: a face next to the polychord is not a quad");
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(f, pm), pm)) lid(source(g, pm));
+  }
+  plan.rep.resize(plan.local.size());
+  for(std::size_t i = 0; i < plan.local.size(); ++i) plan.rep[i] = uf.find(i);
+  auto R = [&](vertex_descriptor v) { return plan.rep[plan.id.at(v)]; };
+  auto key = [](std::size_t a, std::size_t b) { return a < b ? Key(a, b) : Key(b, a); };
+
+  for(edge_descriptor e : original_edges)
+  {
+    if(crossed_edges.count(e)) continue;
+    const std::size_t a = R(source(e, pm)), b = R(target(e, pm));
+    if(a == b) return refuse(Operation_status::topology_change, "collapse_polychord: an edge that is not crossed would collapse");
+    edge_groups[key(a, b)].push_back(e);
+  }
+  // Allowed coincidences: the two side edges of one quad of the strip, not both on the border.
+  for(const auto& grp : edge_groups)
+  {
+    if(grp.second.size() == 1) continue;
+    if(grp.second.size() > 2)
+      return refuse(Operation_status::topology_change, "collapse_polychord: three edges would become one");
+    const halfedge_descriptor e0 = halfedge(grp.second[0], pm), e1 = halfedge(grp.second[1], pm);
+    bool sides = false;
+    for(halfedge_descriptor s : { e0, opposite(e0, pm) })
+    {
+      if(is_border(s, pm) || !strip_faces.count(face(s, pm))) continue;
+      for(halfedge_descriptor t : { e1, opposite(e1, pm) })
+        if(!is_border(t, pm) && face(t, pm) == face(s, pm)) sides = true;
+    }
+    if(!sides)
+      return refuse(Operation_status::topology_change, "collapse_polychord: two edges that are not sides of one quad would become one (Link condition)");
+    // the merged edge keeps a face only if one of the two sides has a face outside the strip
+    std::size_t outside = 0;
+    for(halfedge_descriptor s : { e0, opposite(e0, pm), e1, opposite(e1, pm) })
+      if(!is_border(s, pm) && !strip_faces.count(face(s, pm))) ++outside;
+    if(outside == 0)
+      return refuse(Operation_status::topology_change, "collapse_polychord: the strip is a bridge (the merged side edges would have no face)");
+    if(get(ecm, grp.second[0]) && get(ecm, grp.second[1]))
+      return refuse(Operation_status::feature_violation, "collapse_polychord: two feature edges would be merged");
+  }
+  for(const auto& grp : edge_groups)
+  {
+    bool f = false;
+    for(edge_descriptor e : grp.second) f = f || get(ecm, e);
+    plan.feature[grp.first] = f;
+  }
+
+  // Result faces of the region, directed edges.
+  std::vector<std::array<std::size_t, 4>> result(region.size());
+  std::map<Key, std::size_t> directed; // (a, b) -> face index in result
+  for(std::size_t k = 0; k < region.size(); ++k)
+  {
+    int i = 0;
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(region[k], pm), pm)) result[k][i++] = R(source(g, pm));
+    for(int a = 0; a < 4; ++a)
+      for(int b = a + 1; b < 4; ++b)
+        if(result[k][a] == result[k][b])
+          return refuse(Operation_status::degenerate, "collapse_polychord: a quad next to the polychord would visit a vertex twice");
+    for(int a = 0; a < 4; ++a)
+      if(!directed.emplace(Key(result[k][a], result[k][(a + 1) % 4]), k).second)
+        return refuse(Operation_status::topology_change, "collapse_polychord: the result would have a non-manifold edge");
+  }
+
+  // Vertex links of every vertex of the region after the collapse: a single
+  // cycle (interior, valence >= 3) or a single path (boundary, valence >= 2).
+  std::unordered_set<std::size_t> checked;
+  for(std::size_t k = 0; k < region.size(); ++k)
+  {
+    for(int c = 0; c < 4; ++c)
+    {
+      const std::size_t x = result[k][c];
+      if(!checked.insert(x).second) continue;
+      // all result faces around x: region faces, plus unchanged faces if x is not merged
+      std::vector<std::array<std::size_t, 4>> around;
+      for(std::size_t j = 0; j < region.size(); ++j)
+        if(std::find(result[j].begin(), result[j].end(), x) != result[j].end()) around.push_back(result[j]);
+      if(x >= n_members || classes.count(x) == 0)
+      {
+        // x is not a merged vertex: add its faces that are outside the region and the strip
+        const vertex_descriptor xv = plan.local[x];
+        for(halfedge_descriptor g : CGAL::halfedges_around_target(xv, pm))
+        {
+          if(is_border(g, pm) || strip_faces.count(face(g, pm)) || region_set.count(face(g, pm))) continue;
+          std::array<std::size_t, 4> F;
+          int i = 0;
+          bool ok = true;
+          for(halfedge_descriptor q : CGAL::halfedges_around_face(halfedge(face(g, pm), pm), pm))
+          {
+            if(i >= 4) { ok = false; break; }
+            F[i++] = lid(source(q, pm));
+          }
+          if(!ok || i != 4) return refuse(Operation_status::not_quad, "collapse_polychord: a face next to the region is not a quad");
+          around.push_back(F);
+        }
+      }
+      std::map<std::size_t, std::size_t> nxt, indeg;
+      for(const auto& F : around)
+      {
+        const int pos = int(std::find(F.begin(), F.end(), x) - F.begin());
+        const std::size_t a = F[(pos + 1) % 4], b = F[(pos + 3) % 4];
+        if(!nxt.emplace(a, b).second)
+          return refuse(Operation_status::topology_change, "collapse_polychord: a vertex would become non-manifold");
+        if(++indeg[b] > 1)
+          return refuse(Operation_status::topology_change, "collapse_polychord: a vertex would become non-manifold");
+      }
+      std::size_t start = nxt.begin()->first;
+      std::size_t starts = 0;
+      for(const auto& e : nxt)
+        if(!indeg.count(e.first)) { start = e.first; ++starts; }
+      if(starts > 1) return refuse(Operation_status::topology_change, "collapse_polychord: a vertex would have two fans");
+      std::size_t walked = 0, cur = start;
+      while(nxt.count(cur) && walked <= nxt.size()) { cur = nxt[cur]; ++walked; if(cur == start) break; }
+      if(walked != nxt.size()) return refuse(Operation_status::topology_change, "collapse_polychord: a vertex would have two fans");
+      const bool interior = (starts == 0);
+      const std::size_t valence_after = interior ? nxt.size() : nxt.size() + 1;
+      if(valence_after < (interior ? 3u : 2u))
+        return refuse(Operation_status::degenerate, "collapse_polychord: the collapse would create a doublet or a valence-1 vertex");
+    }
+  }
+
+  // identity representatives for the vertices met only in unchanged faces
+  while(plan.rep.size() < plan.local.size()) plan.rep.push_back(plan.rep.size());
+
+  // Euler characteristic of the changed part: V, E, F before and after.
+  {
+    const long dV = long(classes.size()) - long(n_members);
+    const long dF = -long(n);
+    const long dE = long(edge_groups.size()) - long(original_edges.size());
+    if(dV - dE + dF != 0)
+      return refuse(Operation_status::topology_change, "collapse_polychord: the Euler characteristic would change");
+  }
+
+  // Geometry: every quad of the region keeps positive corners against its old
+  // reference normal and its own (exact predicates).
+  for(std::size_t k = 0; k < region.size(); ++k)
+  {
+    std::array<Point, 4> old_q = quad_points<VPM>(region[k], pm, vpm), new_q;
+    std::array<double, 3> nrm;
+    if(!quad_reference_normal(old_q, nrm))
+      return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord has no reference normal");
+    int i = 0;
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(region[k], pm), pm))
+    {
+      const std::size_t r = R(source(g, pm));
+      auto it = plan.position.find(r);
+      new_q[i] = (it != plan.position.end() && plan.id.at(source(g, pm)) < n_members) ? it->second : old_q[i];
+      ++i;
+    }
+    if(!is_valid_new_quad(new_q, nrm, gt))
+      return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord would not be positively oriented");
+  }
+  return Operation_result();
+}
+
+template <typename PolygonMesh, typename VPM, typename ECM, typename Point>
+void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, PolygonMesh& pm, VPM vpm, ECM ecm)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+
+  // 1. Split every quad of the strip into two triangles, along the diagonal
+  //    joining target(crossed[i]) and target(next(next(crossed[i]))).
+  std::vector<std::pair<halfedge_descriptor, halfedge_descriptor>> splits;
+  for(halfedge_descriptor s : plan.strip) splits.emplace_back(s, next(next(s, pm), pm));
+  for(const auto& s : splits) CGAL::Euler::split_face(s.first, s.second, pm);
+
+  // 2. Collapse every crossed edge (now between triangles, or a triangle and the border).
+  std::unordered_map<vertex_descriptor, vertex_descriptor> alias;
+  auto resolve = [&](vertex_descriptor v) {
+    for(auto it = alias.find(v); it != alias.end(); it = alias.find(v)) v = it->second;
+    return v;
+  };
+  for(halfedge_descriptor c : plan.crossed)
+  {
+    const vertex_descriptor p = source(c, pm), q = target(c, pm);
+    CGAL_assertion(CGAL::Euler::does_satisfy_link_condition(edge(c, pm), pm));
+    const vertex_descriptor k = CGAL::Euler::collapse_edge(edge(c, pm), pm);
+    alias[k == p ? q : p] = k;
+  }
+
+  // 3. Positions and feature flags around the merged vertices.
+  std::map<std::size_t, vertex_descriptor> final_vertex;
+  std::unordered_map<vertex_descriptor, std::size_t> final_rep;
+  for(std::size_t i = 0; i < plan.local.size(); ++i)
+  {
+    if(plan.position.count(plan.rep[i]) == 0) continue;
+    const vertex_descriptor v = resolve(plan.local[i]);
+    final_vertex[plan.rep[i]] = v;
+    final_rep[v] = plan.rep[i];
+  }
+  for(const auto& fv : final_vertex)
+  {
+    put(vpm, fv.second, plan.position[fv.first]);
+    for(halfedge_descriptor g : CGAL::halfedges_around_target(fv.second, pm))
+    {
+      const vertex_descriptor y = source(g, pm);
+      auto it = final_rep.find(y);
+      const std::size_t ry = (it != final_rep.end()) ? it->second : plan.rep[plan.id.at(y)];
+      const std::pair<std::size_t, std::size_t> k = fv.first < ry ? std::make_pair(fv.first, ry) : std::make_pair(ry, fv.first);
+      auto f = plan.feature.find(k);
+      CGAL_assertion(f != plan.feature.end());
+      if(f != plan.feature.end()) put(ecm, edge(g, pm), f->second);
+    }
+  }
+}
+
+} // namespace Operators
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * polychord collapse (seed sections 4.2.1.1 and 4.2.4.4): removes every quad
+ * of the polychord crossing `edge(h)` by collapsing all its crossed edges
+ * simultaneously. Each pair of side edges of a removed quad becomes one edge.
+ * Closed polychords and open (boundary-to-boundary) polychords are handled;
+ * at an open end the border edge is collapsed and the boundary loop becomes
+ * one edge shorter.
+ *
+ * The operation is transactional: it simulates the simultaneous collapse on
+ * the quads around the merged vertices and commits only if the result is
+ * valid; otherwise it leaves the mesh unchanged. It is refused when
+ * - `h` is null or its edge has no face (`invalid_input`);
+ * - the polychord or a quad next to it is not made of quads (`not_quad`);
+ * - the polychord is self-intersecting or self-adjacent (`topology_change`; these cases are not supported);
+ * - the simultaneous collapse violates the Link condition: an uncrossed edge
+ *   would collapse, two edges other than the two sides of one strip quad would
+ *   become one, a vertex would become non-manifold (its faces would not form a
+ *   single fan), the merged side edges of a quad would have no face left, or the
+ *   Euler characteristic of the changed part would change (`topology_change`);
+ * - a quad next to the polychord would visit a vertex twice, or a vertex would
+ *   become an interior vertex of valence 2 (a doublet) or a boundary vertex of valence 1
+ *   (`degenerate`): doublets are never created, so there is nothing to remove afterwards;
+ * - a crossed edge is a feature edge, two merged vertices are both feature vertices,
+ *   or two side edges that become one are both feature edges (`feature_violation`);
+ * - two boundary vertices would be merged other than through a crossed border
+ *   edge (`boundary`);
+ * - a quad next to the polychord would not be positively oriented against its
+ *   reference normal before the collapse or against its own (`inversion`, the exact test of
+ *   `collapse_diagonal()`).
+ *
+ * Placement of each merged vertex: the feature vertex if there is one, else the
+ * boundary vertex if there is one, else the midpoint of the crossed edge.
+ * The cost is proportional to the length of the polychord times the size of
+ * the one-rings involved.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph`
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param h a halfedge of an edge crossed by the polychord to collapse
+ * \param pmesh the quad mesh
+ * \param np optional named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class providing `Orientation_3`,
+ *                           `Construct_translated_point_3` and `Vector_3`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
+ *     \cgalParamDefault{no edge is constrained}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns an `Operation_result` that converts to `true` iff the polychord was collapsed.
+ */
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Operation_result collapse_polychord(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                    PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  typedef internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
+  P prm(pmesh, np);
+  internal::Operators::Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
+  Operation_result r = internal::Operators::check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, plan);
+  if(!r) return r;
+  internal::Operators::apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
+  return r;
+}
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_COLLAPSE_POLYCHORD_H
