@@ -494,6 +494,31 @@ void test_polychord()
     QMP_EXPECT(vertex_at(m, 1., 1., 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": feature vertex did not move");
     expect_valid(m, 1, 1, T + " polychord along a feature");
   }
+  // A collapse that creates a doublet removes it in the same transaction: two quad
+  // vertex merges leave the adjacent vertices (2,2) and (3,2) of a 6 x 6 grid with
+  // valence 3; collapsing the column [2,3] merges them into a valence-2 vertex.
+  {
+    Mesh m;
+    QMP::make_quad_grid(6, 6, m, 6., 6.);
+    QMP_EXPECT(bool(QMP::collapse_diagonal(edge_between(m, Point_3(1, 2, 0), Point_3(1, 1, 0)), m)), T);
+    QMP_EXPECT(bool(QMP::collapse_diagonal(edge_between(m, Point_3(3, 1, 0), Point_3(4, 1, 0)), m)), T);
+    move_vertex(m, 2., 3., Point_3(2, 3.4, 0)); // keeps the merged quad of the doublet convex
+    move_vertex(m, 3., 3., Point_3(3, 3.4, 0));
+    QMP_EXPECT_EQ(valence_of(vertex_at(m, 2., 2., 0.), m), 3u, T);
+    QMP_EXPECT_EQ(valence_of(vertex_at(m, 3., 2., 0.), m), 3u, T);
+    QMP_EXPECT_EQ(count_faces(m), 34u, T);
+    QMP_EXPECT_EQ(count_vertices(m), 47u, T);
+    auto h = edge_between(m, Point_3(2, 2, 0), Point_3(3, 2, 0));
+    QMP_EXPECT_EQ(QMP::polychord(h, m).faces.size(), 6u, T);
+    const QMP::Operation_result r = QMP::collapse_polychord(h, m);
+    QMP_EXPECT(bool(r), T << ": collapse with a doublet refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 27u, T << ": 6 quads of the polychord and one of the doublet");
+    QMP_EXPECT_EQ(count_vertices(m), 39u, T << ": 7 crossed edges and the doublet vertex");
+    QMP_EXPECT(vertex_at(m, 2.5, 2., 0.) == boost::graph_traits<Mesh>::null_vertex(), T << ": the doublet vertex is gone");
+    expect_valid(m, 1, 1, T + " polychord collapse with doublet removal");
+    for(auto v : vertices(m))
+      QMP_EXPECT(QMP::internal::Operators::is_border_vertex(v, m) || valence_of(v, m) >= 3, T << ": interior vertex of valence < 3 left");
+  }
   // Refusals.
   {
     Mesh m; // the ring of a unit cube: every merged vertex would get valence 2

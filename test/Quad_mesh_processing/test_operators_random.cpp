@@ -244,6 +244,12 @@ void attempt_collapse_diagonal(World<Mesh>& w, std::mt19937& rng)
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
 }
 
+std::size_t& doublets_removed_by_polychord()
+{
+  static std::size_t n = 0;
+  return n;
+}
+
 template <class Mesh>
 void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
 {
@@ -260,7 +266,10 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
   const std::string what = w.name + " collapse_polychord";
   if(r)
   {
-    QMP_CHECK(count_faces(w.m) + length == faces_before, what << ": " << faces_before - count_faces(w.m) << " faces removed, polychord length " << length);
+    // the polychord's quads, plus one quad per doublet removed (at most one per crossed edge)
+    const std::size_t removed = faces_before - count_faces(w.m);
+    QMP_CHECK(removed >= length && removed <= 2 * length + 1, what << ": " << removed << " faces removed, polychord length " << length);
+    if(removed > length) ++doublets_removed_by_polychord();
     check_applied(w, sig, what);
   }
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
@@ -419,6 +428,7 @@ int main(int argc, char** argv)
     for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
     std::cout << std::endl;
   }
+  std::cout << "polychord collapses that also removed doublets: " << doublets_removed_by_polychord() << std::endl;
   std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
   QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
   QMP_EXPECT_EQ(violations(), 0u, "property violations");

@@ -37,6 +37,7 @@ struct Polychord_collapse_plan
   std::vector<halfedge_descriptor> crossed;          // all crossed halfedges, in order
   std::vector<halfedge_descriptor> strip;            // halfedges[i] with face(strip[i]) = faces[i]
   std::vector<vertex_descriptor> local;              // local id -> vertex
+  std::vector<std::size_t> doublets;                 // class representatives removed as doublets
   std::unordered_map<vertex_descriptor, std::size_t> id; // vertex -> local id
   std::vector<std::size_t> rep;                      // local id -> representative (class) id
   std::map<std::size_t, Point> position;             // class representative -> new point
@@ -228,19 +229,57 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
         return refuse(Operation_status::topology_change, "collapse_polychord: the result would have a non-manifold edge");
   }
 
+  // Doublets created at merged vertices (interior vertices left with two quads)
+  // are removed as part of the operation: their two quads become one.
+  std::vector<std::array<std::size_t, 4>> final_faces;
+  std::vector<std::vector<std::size_t>> sources; // final face -> region faces it replaces
+  {
+    std::vector<bool> merged_away(region.size(), false);
+    std::map<std::size_t, std::vector<std::size_t>> faces_of;
+    for(std::size_t k = 0; k < region.size(); ++k)
+      for(int c = 0; c < 4; ++c)
+        if(classes.count(result[k][c])) faces_of[result[k][c]].push_back(k);
+    for(const auto& fo : faces_of)
+    {
+      if(fo.second.size() != 2) continue;
+      const std::size_t X = fo.first, k1 = fo.second[0], k2 = fo.second[1];
+      const auto& F1 = result[k1];
+      const auto& F2 = result[k2];
+      const int p1 = int(std::find(F1.begin(), F1.end(), X) - F1.begin());
+      const int p2 = int(std::find(F2.begin(), F2.end(), X) - F2.begin());
+      const std::size_t a = F1[(p1 + 1) % 4], p = F1[(p1 + 2) % 4], b = F1[(p1 + 3) % 4];
+      if(F2[(p2 + 1) % 4] != b || F2[(p2 + 3) % 4] != a) continue; // a boundary vertex with two quads
+      const std::size_t q = F2[(p2 + 2) % 4];
+      if(merged_away[k1] || merged_away[k2])
+        return refuse(Operation_status::degenerate, "collapse_polychord: two created doublets would share a quad");
+      if(p == q)
+        return refuse(Operation_status::degenerate, "collapse_polychord: a created doublet would leave a degenerate quad");
+      if(plan.feature[key(X, a)] || plan.feature[key(X, b)])
+        return refuse(Operation_status::feature_violation, "collapse_polychord: a created doublet lies on a feature edge");
+      merged_away[k1] = merged_away[k2] = true;
+      final_faces.push_back({ a, p, b, q });
+      sources.push_back({ k1, k2 });
+      plan.doublets.push_back(X);
+      plan.feature.erase(key(X, a));
+      plan.feature.erase(key(X, b));
+    }
+    for(std::size_t k = 0; k < region.size(); ++k)
+      if(!merged_away[k]) { final_faces.push_back(result[k]); sources.push_back({ k }); }
+  }
+
   // Vertex links of every vertex of the region after the collapse: a single
   // cycle (interior, valence >= 3) or a single path (boundary, valence >= 2).
   std::unordered_set<std::size_t> checked;
-  for(std::size_t k = 0; k < region.size(); ++k)
+  for(std::size_t k = 0; k < final_faces.size(); ++k)
   {
     for(int c = 0; c < 4; ++c)
     {
-      const std::size_t x = result[k][c];
+      const std::size_t x = final_faces[k][c];
       if(!checked.insert(x).second) continue;
       // all result faces around x: region faces, plus unchanged faces if x is not merged
       std::vector<std::array<std::size_t, 4>> around;
-      for(std::size_t j = 0; j < region.size(); ++j)
-        if(std::find(result[j].begin(), result[j].end(), x) != result[j].end()) around.push_back(result[j]);
+      for(std::size_t j = 0; j < final_faces.size(); ++j)
+        if(std::find(final_faces[j].begin(), final_faces[j].end(), x) != final_faces[j].end()) around.push_back(final_faces[j]);
       if(x >= n_members || classes.count(x) == 0)
       {
         // x is not a merged vertex: add its faces that are outside the region and the strip
@@ -281,7 +320,7 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
       const bool interior = (starts == 0);
       const std::size_t valence_after = interior ? nxt.size() : nxt.size() + 1;
       if(valence_after < (interior ? 3u : 2u))
-        return refuse(Operation_status::degenerate, "collapse_polychord: the collapse would create a doublet or a valence-1 vertex");
+        return refuse(Operation_status::degenerate, "collapse_polychord: the collapse would create a doublet that cannot be removed locally, or a valence-1 vertex");
     }
   }
 
@@ -290,31 +329,32 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
 
   // Euler characteristic of the changed part: V, E, F before and after.
   {
-    const long dV = long(classes.size()) - long(n_members);
-    const long dF = -long(n);
-    const long dE = long(edge_groups.size()) - long(original_edges.size());
+    const long d = long(plan.doublets.size());
+    const long dV = long(classes.size()) - long(n_members) - d;
+    const long dF = -long(n) - d;
+    const long dE = long(edge_groups.size()) - long(original_edges.size()) - 2 * d;
     if(dV - dE + dF != 0)
       return refuse(Operation_status::topology_change, "collapse_polychord: the Euler characteristic would change");
   }
 
-  // Geometry: every quad of the region keeps positive corners against its old
-  // reference normal and its own (exact predicates).
-  for(std::size_t k = 0; k < region.size(); ++k)
+  // Geometry: every quad of the result keeps positive corners against the old
+  // reference normal of every quad it replaces and against its own (exact predicates).
+  auto position_of = [&](std::size_t r) -> Point {
+    auto it = plan.position.find(r);
+    return it != plan.position.end() ? it->second : Point(get(vpm, plan.local[r]));
+  };
+  for(std::size_t k = 0; k < final_faces.size(); ++k)
   {
-    std::array<Point, 4> old_q = quad_points<VPM>(region[k], pm, vpm), new_q;
-    std::array<double, 3> nrm;
-    if(!quad_reference_normal(old_q, nrm))
-      return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord has no reference normal");
-    int i = 0;
-    for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(region[k], pm), pm))
+    std::array<Point, 4> new_q;
+    for(int i = 0; i < 4; ++i) new_q[i] = position_of(final_faces[k][i]);
+    for(std::size_t src : sources[k])
     {
-      const std::size_t r = R(source(g, pm));
-      auto it = plan.position.find(r);
-      new_q[i] = (it != plan.position.end() && plan.id.at(source(g, pm)) < n_members) ? it->second : old_q[i];
-      ++i;
+      std::array<double, 3> nrm;
+      if(!quad_reference_normal(quad_points<VPM>(region[src], pm, vpm), nrm))
+        return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord has no reference normal");
+      if(!is_valid_new_quad(new_q, nrm, gt))
+        return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord would not be positively oriented");
     }
-    if(!is_valid_new_quad(new_q, nrm, gt))
-      return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord would not be positively oriented");
   }
   return Operation_result();
 }
@@ -356,6 +396,15 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
     final_vertex[plan.rep[i]] = v;
     final_rep[v] = plan.rep[i];
   }
+  // 3a. The doublets created at merged vertices: merge their two quads.
+  for(std::size_t X : plan.doublets)
+  {
+    const vertex_descriptor v = final_vertex.at(X);
+    CGAL_assertion(valence(v, pm) == 2 && !is_border_vertex(v, pm));
+    CGAL::Euler::remove_center_vertex(halfedge(v, pm), pm);
+    final_rep.erase(v);
+    final_vertex.erase(X);
+  }
   for(const auto& fv : final_vertex)
   {
     put(vpm, fv.second, plan.position[fv.first]);
@@ -385,6 +434,12 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
  * at an open end the border edge is collapsed and the boundary loop becomes
  * one edge shorter.
  *
+ * Doublets (seed section 4.2.1.3): a merged interior vertex that is left with
+ * only two quads (e.g. two merged vertices of valence 3) is removed in the same
+ * transaction, its two quads being merged into one, as `remove_doublet()` does.
+ * The whole result, doublet removals included, is validated before the mesh is
+ * modified, so the mesh never holds a doublet after a successful call.
+ *
  * The operation is transactional: it simulates the simultaneous collapse on
  * the quads around the merged vertices and commits only if the result is
  * valid; otherwise it leaves the mesh unchanged. It is refused when
@@ -396,9 +451,11 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
  *   become one, a vertex would become non-manifold (its faces would not form a
  *   single fan), the merged side edges of a quad would have no face left, or the
  *   Euler characteristic of the changed part would change (`topology_change`);
- * - a quad next to the polychord would visit a vertex twice, or a vertex would
- *   become an interior vertex of valence 2 (a doublet) or a boundary vertex of valence 1
- *   (`degenerate`): doublets are never created, so there is nothing to remove afterwards;
+ * - a quad next to the polychord would visit a vertex twice, a doublet created at a
+ *   merged vertex cannot be removed locally (two such doublets share a quad, or removing
+ *   it would leave a degenerate quad or another doublet), or a vertex would become a
+ *   boundary vertex of valence 1 (`degenerate`);
+ * - a created doublet lies on a feature edge (`feature_violation`);
  * - a crossed edge is a feature edge, two merged vertices are both feature vertices,
  *   or two side edges that become one are both feature edges (`feature_violation`);
  * - two boundary vertices would be merged other than through a crossed border
