@@ -164,6 +164,7 @@ int main(int argc, char** argv)
               truth_corners.size(), angle);
   std::printf("# %zu points sampled on faces (seed %u), average spacing %.4g = %.5f d_B, %s noise\n", clean.size(), seed,
               spacing, spacing / dB, noise_kind.c_str());
+  std::printf("# radii of both methods are multiples of the average spacing of the noise-free sample\n");
   std::printf("# distances in d_B; cov/prec/F1 at delta = 0.005 0.01 0.02; corners matched within 0.02 d_B; "
               "time s, peak RSS MB of the method's own process\n");
   std::printf("%-6s %6s %7s %8s %7s | %-23s | %-17s | %-17s | %-17s | %-9s | %5s | %s\n", "method", "noise", "points",
@@ -194,7 +195,9 @@ int main(int argc, char** argv)
       std::printf("# wrote %s\n", f.c_str());
     }
 
-    // ---- ours
+    // ---- ours (RMLS radius swept like VCM's radii, best F1 reported)
+    Row best_ours;
+    bool have_ours = false;
     for(double factor : radius_factors)
     {
       Row r;
@@ -219,7 +222,14 @@ int main(int argc, char** argv)
       char note[256];
       std::snprintf(note, sizeof(note), "R=%.1f*spacing curves (tau %.3g, |F| %.0f, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
                     factor, r.tau, r.candidates, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
-      print_row("ours", level, pts.size(), r, note);
+      print_row(radius_factors.size() > 1 ? "  ours" : "ours", level, pts.size(), r, note);
+      if(!have_ours || r.acc.f1[1] > best_ours.acc.f1[1]) { best_ours = r; have_ours = true; }
+    }
+    if(have_ours && radius_factors.size() > 1)
+    {
+      char note[128];
+      std::snprintf(note, sizeof(note), "best ours by F1@0.01: R=%.1f*spacing", best_ours.param);
+      print_row("ours", level, pts.size(), best_ours, note);
     }
 
     // ---- CGAL VCM: flagged points, radius grid, best F1 at delta 0.01

@@ -190,7 +190,8 @@ static void test_cylinder()
       pts.push_back(Point(rr * std::cos(a), rr * std::sin(a), w < side + cap ? 0. : H));
     }
   }
-  // the default knot insertion tolerance is s_max / 4: check that bound, then a tight one
+  // the default knot insertion tolerance is s_max / 10, checked between nodal
+  // values only: expect twice that bound, then a tight explicit tolerance
   QMP::Feature_curves_3<K> r0 = QMP::extract_feature_curves(pts);
   double worst0 = 0;
   auto rim_distance = [&](const Point& p) {
@@ -198,8 +199,8 @@ static void test_cylinder()
     return (std::min)(d0, d1);
   };
   for(const Point& p : all_samples(r0, 0.002)) worst0 = (std::max)(worst0, rim_distance(p));
-  expect(r0.curves.size() == 2 && worst0 < 0.25 * r0.max_segment_length,
-         tag + "default tolerance: 2 curves within s_max/4 = " + str(0.25 * r0.max_segment_length) + ", got " +
+  expect(r0.curves.size() == 2 && worst0 < 0.2 * r0.max_segment_length,
+         tag + "default tolerance: 2 curves within s_max/5 = " + str(0.2 * r0.max_segment_length) + ", got " +
          std::to_string(r0.curves.size()) + " curves, max " + str(worst0));
   QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts, QMP::parameters::spline_tolerance(0.002));
   std::size_t closed = 0;

@@ -68,7 +68,7 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
   if(!(spacing > 0)) throw qmp::Bad_input("all points coincide");
   if(!(R > 0)) R = 6. * spacing;
   if(!(smax > 0)) smax = R;
-  if(!(tol > 0)) tol = 0.25 * smax;
+  if(!(tol > 0)) tol = 0.1 * smax;
   Extractor fx(
     points, QMP::parameters::rmls_radius(R, QMP::parameters::max_segment_length(smax,
               QMP::parameters::spline_tolerance(tol, QMP::parameters::residual_threshold(tau))))

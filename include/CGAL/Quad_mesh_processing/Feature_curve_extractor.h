@@ -128,7 +128,7 @@ public:
    *   \cgalParamNBegin{growth_angle} degrees \cgalParamDefault{30} \cgalParamNEnd
    *   \cgalParamNBegin{completion_aperture} degrees \cgalParamDefault{60} \cgalParamNEnd
    *   \cgalParamNBegin{completion_range} in units of s_max \cgalParamDefault{1.5} \cgalParamNEnd
-   *   \cgalParamNBegin{spline_tolerance} \cgalParamDefault{s_max / 4} \cgalParamNEnd
+   *   \cgalParamNBegin{spline_tolerance} \cgalParamDefault{s_max / 10} \cgalParamNEnd
    *   \cgalParamNBegin{spline_falloff} \cgalParamDefault{s_max / 2} \cgalParamNEnd
    *   \cgalParamNBegin{minimal_polyline_vertices} \cgalParamDefault{3} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
@@ -174,7 +174,7 @@ public:
     growth_angle_ = choose_parameter(get_parameter(np, internal_np::growth_angle), 30.);
     aperture_ = choose_parameter(get_parameter(np, internal_np::completion_aperture), 60.);
     range_ = choose_parameter(get_parameter(np, internal_np::completion_range), 1.5);
-    tolerance_ = choose_parameter(get_parameter(np, internal_np::spline_tolerance), 0.25 * smax_);
+    tolerance_ = choose_parameter(get_parameter(np, internal_np::spline_tolerance), 0.1 * smax_);
     falloff_ = choose_parameter(get_parameter(np, internal_np::spline_falloff), 0.5 * smax_);
     min_vertices_ = choose_parameter(get_parameter(np, internal_np::minimal_polyline_vertices), std::size_t(3));
     seed_ = std::uint64_t(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));

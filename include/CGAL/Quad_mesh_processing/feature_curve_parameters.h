@@ -83,7 +83,7 @@ CGAL_QMP_FC_PARAM(completion_aperture, double)
 /// search widens over `(0, completion_range]` (seed 3.2.4). Default: 1.5.
 CGAL_QMP_FC_PARAM(completion_range, double)
 /// \ingroup PkgQuadMeshProcessingRef
-/// knot insertion tolerance of the B-spline fit (seed 3.2.5). Default: `s_max / 4` (the seed uses `s_max`, which leaves visible chord errors on curved features).
+/// knot insertion tolerance of the B-spline fit (seed 3.2.5). Default: `s_max / 10` (the seed uses `s_max`, which leaves visible chord errors on curved features).
 CGAL_QMP_FC_PARAM(spline_tolerance, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// fall-off `alpha` of the Gaussian data average of the B-spline fit, as an

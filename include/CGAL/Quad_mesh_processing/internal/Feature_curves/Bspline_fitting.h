@@ -12,6 +12,7 @@
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Local_fit.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -147,9 +148,33 @@ inline bool fit_cubic_bspline(const std::vector<Vec3>& in_pts, const std::vector
   }
   const std::vector<double>& su = u;
   const double a2 = falloff * falloff;
+  // control points must stay near the data: a fit whose control polygon
+  // leaves the data's bounding box enlarged by its diagonal is rejected as
+  // ill-conditioned, and the previous knot vector is kept
+  Eigen::AlignedBox3d box;
+  box.extend(first);
+  box.extend(last);
+  for(const Vec3& p : pts) box.extend(p);
+  const double margin = (std::max)(box.diagonal().norm(), tolerance);
+  box.min().array() -= margin;
+  box.max().array() += margin;
+  auto sane = [&](const Bspline_fit& g) {
+    for(const Vec3& c : g.control_points)
+      if(!c.allFinite() || !box.contains(c)) return false;
+    return true;
+  };
+  Bspline_fit previous;
+  bool have_previous = false;
   for(;;)
   {
-    if(!solve_control_points(pts, u, first, last, f)) return false;
+    if(!solve_control_points(pts, u, first, last, f) || !sane(f))
+    {
+      if(!have_previous) return false;
+      f = previous;
+      return true;
+    }
+    previous = f;
+    have_previous = true;
     if(pts.empty() || f.refinements >= max_refinements) return true;
     const std::size_t n = f.knots.size() - 4;
     std::vector<double> nodal(n);
@@ -185,7 +210,7 @@ inline bool fit_cubic_bspline(const std::vector<Vec3>& in_pts, const std::vector
       if(um - k0 < 1e-9 || k1 - um < 1e-9) continue;
       std::size_t left = std::size_t(std::lower_bound(su.begin(), su.end(), um) - std::lower_bound(su.begin(), su.end(), k0));
       std::size_t right = std::size_t(std::lower_bound(su.begin(), su.end(), k1) - std::lower_bound(su.begin(), su.end(), um));
-      if(left < 2 || right < 2) continue;
+      if(left < 4 || right < 4) continue;
       inserted.push_back(um);
     }
     if(inserted.empty()) return true;

@@ -34,7 +34,8 @@ struct Rmls_options
   double radius = 1.;              // neighbourhood radius R
   double gaussian_scale = 0.5;     // h, as a fraction of R (theta(s) = exp(-s^2/h^2))
   std::size_t trials = 24;         // random initial fits per surface (least quantile of squares)
-  std::size_t initial_size = 10;   // points in an initial fit
+  std::size_t initial_size = 10;   // points in an initial fit (at least) ...
+  double initial_fraction = 0.15;  // ... and at least this share of the neighbourhood
   double quantile = 0.3;           // quantile minimised by the initial fit
   double kappa = 3.0;              // forward search stops beyond kappa * robust sigma
   double noise_floor = 2e-3;       // minimal inlier band, as a fraction of R
@@ -42,6 +43,7 @@ struct Rmls_options
   std::size_t min_points = 8;      // ... and at least this many points
   double min_angle_deg = 20.;      // two surfaces must differ by this normal angle
   std::size_t max_surfaces = 4;
+  std::size_t max_neighbors = 256; // larger neighbourhoods are thinned (every k-th point, by index)
   std::uint64_t seed = 0;
 };
 
@@ -68,6 +70,16 @@ public:
   void neighbors(const Vec3& x, double r, std::vector<std::size_t>& out) const
   {
     search_.in_ball(to_point(x), r, out);
+    if(out.size() > opt_.max_neighbors)
+    {
+      // deterministic thinning; the indices are sorted and the input order is
+      // unrelated to the geometry for scans and samplings alike
+      const double step = double(out.size()) / double(opt_.max_neighbors);
+      std::vector<std::size_t> thin;
+      thin.reserve(opt_.max_neighbors);
+      for(std::size_t k = 0; k < opt_.max_neighbors; ++k) thin.push_back(out[std::size_t(double(k) * step)]);
+      out.swap(thin);
+    }
   }
 
   /// r(p) of seed 3.2.1: maximal offset of the neighbourhood from the MLS
@@ -193,7 +205,8 @@ private:
                     Local_surface& best_surface, std::vector<std::size_t>& inliers) const
   {
     const std::size_t n = cand.size();
-    const std::size_t k0 = (std::min)(n, opt_.initial_size);
+    // the initial patch grows with the neighbourhood so that it spans more than the noise
+    const std::size_t k0 = (std::min)(n, (std::max)(opt_.initial_size, std::size_t(opt_.initial_fraction * double(n))));
     std::vector<std::pair<double, std::size_t>> dist(n);
     std::vector<double> res(n);
     std::vector<std::size_t> subset;
@@ -226,16 +239,23 @@ private:
     std::sort(in.begin(), in.end());
     Local_surface s = best;
     std::vector<double> inres;
+    double thr = floor;
     for(int it = 0; it < 20; ++it)
     {
       Local_surface fit;
       if(!fit_local_surface(pts_, in, radius, 2, fit)) break;
       s = fit;
-      inres.clear();
-      for(std::size_t j : in) inres.push_back(std::abs(s.value(pts_[j])));
-      std::nth_element(inres.begin(), inres.begin() + inres.size() / 2, inres.end());
-      const double sigma = 1.4826 * inres[inres.size() / 2];
-      const double thr = (std::max)(opt_.kappa * sigma, floor);
+      // the noise scale is estimated once, on the initial inliers: re-estimating
+      // it while growing lets a bending quadric absorb the other surface
+      if(it == 0)
+      {
+        inres.clear();
+        for(std::size_t j : in) inres.push_back(std::abs(s.value(pts_[j])));
+        std::nth_element(inres.begin(), inres.begin() + inres.size() / 2, inres.end());
+        // the initial inliers are the smallest residuals of a truncated
+        // distribution: their median underestimates sigma, hence the factor 2
+        thr = (std::max)(opt_.kappa * 2. * 1.4826 * inres[inres.size() / 2], floor);
+      }
       for(std::size_t j = 0; j < n; ++j) r[j] = std::make_pair(std::abs(s.value(pts_[cand[j]])), cand[j]);
       std::sort(r.begin(), r.end());
       std::size_t cap = in.size() + in.size() / 2 + 4;  // limited growth per step
