@@ -1,0 +1,330 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_MERGE_QUAD_EDGE_H
+#define CGAL_QUAD_MESH_PROCESSING_MERGE_QUAD_EDGE_H
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/refinement_helpers.h>
+
+#include <array>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+namespace internal {
+namespace Operators {
+
+// One side of the merged edge: the vertex x = source(hs), merged with
+// dd = source(prev(hs)) and ee = target(next(opposite(hs))).
+template <typename PolygonMesh>
+struct QE_side
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typename GTr::vertex_descriptor x, dd, ee;
+  bool on_border = false;                              // x is a border vertex of valence 3 (no fan)
+  std::vector<typename GTr::face_descriptor> fan;      // faces around x between the two merged quads
+  std::vector<typename GTr::edge_descriptor> fan_edges; // edges x-q_j between consecutive fan faces
+  std::vector<typename GTr::vertex_descriptor> seq;    // p, q1, s1, q2, ..., q_{k-1}, r
+};
+
+template <typename PolygonMesh>
+Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor hs, const PolygonMesh& pm,
+                         QE_side<PolygonMesh>& s)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  s.x = source(hs, pm);
+  s.dd = source(prev(hs, pm), pm);
+  const halfedge_descriptor stop = next(opposite(hs, pm), pm); // x -> ee in the other merged quad
+  s.ee = target(stop, pm);
+  if(is_border_vertex(s.x, pm))
+  {
+    if(valence(s.x, pm) == 3 && is_border(opposite(prev(hs, pm), pm), pm) && is_border(opposite(stop, pm), pm))
+    {
+      s.on_border = true;
+      return Operation_result();
+    }
+    return refuse(Operation_status::boundary,
+                  "merge_quad_edge: an end of the edge is a border vertex that is not a valence-3 corner of the two quads");
+  }
+  if(is_border_vertex(s.dd, pm) || is_border_vertex(s.ee, pm))
+    return refuse(Operation_status::boundary, "merge_quad_edge: a merged vertex is on the boundary but the edge end is not");
+  halfedge_descriptor t = opposite(prev(hs, pm), pm); // x -> dd, in the first fan face
+  for(std::size_t guard = 0;; ++guard)
+  {
+    if(is_border(t, pm) || guard > 100000)
+      return refuse(Operation_status::boundary, "merge_quad_edge: the one-ring of an end of the edge reaches the boundary");
+    if(degree_of_face(face(t, pm), pm) != 4)
+      return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the one-ring is not a quad");
+    s.fan.push_back(face(t, pm));
+    const halfedge_descriptor t1 = next(t, pm), t2 = next(t1, pm), t3 = next(t2, pm);
+    s.seq.push_back(target(t, pm));
+    s.seq.push_back(target(t1, pm));
+    const halfedge_descriptor tn = opposite(t3, pm); // x -> next neighbour
+    if(tn == stop) break;
+    s.fan_edges.push_back(edge(t3, pm));
+    t = tn;
+  }
+  // seq holds, per fan face (x, n1, n2, n3): n1, n2. For the first face n1 == dd;
+  // rebuild as p, q1, s1, q2, ..., q_{k-1}, r.
+  // first face (x, dd, p, q1): dd, p; middle faces (x, q_j, s_j, q_{j+1}): q_j, s_j;
+  // last face (x, q_{k-1}, r, ee): q_{k-1}, r.
+  std::vector<typename GTr::vertex_descriptor> seq(s.seq.begin() + 1, s.seq.end());
+  if(s.fan.size() < 2)
+    return refuse(Operation_status::degenerate, "merge_quad_edge: an end of the edge has valence 3 (the merge would fold a quad)");
+  if(s.seq[0] != s.dd)
+    return refuse(Operation_status::degenerate, "merge_quad_edge: unexpected one-ring structure");
+  s.seq.swap(seq); // p, q1, s1, q2, ..., q_{k-1}, r  (size 2k - 1)
+  return Operation_result();
+}
+
+} // namespace Operators
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * quadrilateral edge merge ("qeMerge", seed section 4.3.1.1): the two quads
+ * `face(h) = (a, b, c, d)` and `face(opposite(h)) = (b, a, e, g)` of the edge
+ * `(a, b) = (source(h), target(h))` are merged onto that edge: the vertex
+ * groups `{d, a, e}` and `{c, b, g}` become one vertex each (`a` and `b` are
+ * kept, the others are removed), and the three parallel edges `(d, c)`,
+ * `(a, b)`, `(e, g)` become one edge. This turns the quads across the four
+ * collapsed edges `(a, d)`, `(a, e)`, `(b, c)`, `(b, g)` into triangles (4, or
+ * fewer when an end of the edge is on the boundary). The triangles are then
+ * resolved inside the one-ring of each end, as in the seed, by rotating the
+ * edge shared by a triangle and the next quad of the one-ring until the two
+ * triangles are adjacent and form one quad. For an interior end `x` of
+ * valence `k + 2` whose one-ring, from `d` to `e`, is the fan of quads
+ * `(x, d, p, q1), (x, q1, s1, q2), ..., (x, q_{k-1}, r, e)`, the result is the
+ * fan `(x, p, q1, s1), (x, s1, q2, s2), ..., (x, s_{k-2}, q_{k-1}, r)`: the
+ * edges `(x, q_j)` are replaced by `(x, s_j)`, `k` faces become `k - 1`.
+ *
+ * Face count: `-4` when both ends are interior (the two quads and one quad per
+ * resolved pair of triangles), `-3` when one end is a border vertex of valence
+ * 3 whose two border edges are `(a, d)` and `(a, e)` (no triangle on that
+ * side), `-2` when both ends are such border vertices. Vertex count: `-4`.
+ *
+ * Placement: each merged vertex goes to the centroid of its group, or, when
+ * one vertex of the group is a feature vertex (incident to a constrained
+ * edge), stays at the position of that vertex. The one-ring vertices `q_j`
+ * that lose their edge to the merged end (on a regular grid, the new quad
+ * `(x, p, q1, r)` has a flat angle at `q1`) are relaxed to the centroid of
+ * their remaining neighbours, as the seed smooths the one-ring after each
+ * deletion (section 4.3.3.1); border and feature vertices do not move.
+ *
+ * The operation is transactional (validated completely before the mesh is
+ * modified, a refusal leaves the mesh unchanged). It is refused with
+ * - `invalid_input`: `h` is null, or one side of `edge(h)` is the border or both sides are the same face;
+ * - `not_quad`: a face of the affected region is not a quad;
+ * - `degenerate`: the six corners are not distinct, an end is an interior vertex of
+ *   valence 3, a face of the region would lose a corner or visit a vertex twice, or a
+ *   quad would share two edges with another one (doublet);
+ * - `boundary`: a merged vertex is on the boundary and the corresponding end is not
+ *   a border vertex of valence 3 with border edges `(a, d)` and `(a, e)` (resp. for `b`),
+ *   or `(d, c)` or `(e, g)` is a border edge;
+ * - `feature_violation`: a collapsed edge (`(a, d)`, `(a, e)`, `(b, c)`, `(b, g)`) or a
+ *   removed one-ring edge `(x, q_j)` is constrained, two of the three merged parallel
+ *   edges are constrained, or a group contains two feature vertices;
+ * - `topology_change`: the result would be non-manifold, contain a multiple edge or
+ *   change the Euler characteristic (Link condition of the merge);
+ * - `inversion`: a new or modified quad would fail the exact corner test of
+ *   `collapse_diagonal()` against its own reference normal or against the reference
+ *   normals of the quads it replaces.
+ *
+ * The merged parallel edge is constrained if one of `(d, c)`, `(a, b)`, `(e, g)` was.
+ * The cost is proportional to the size of the one-rings of the six corners.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph`
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param h a halfedge of the edge onto which its two quads are merged
+ * \param pmesh the quad mesh
+ * \param np optional named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class providing `Orientation_3`,
+ *                           `Construct_translated_point_3` and `Vector_3`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
+ *     \cgalParamDefault{no edge is constrained}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns an `Operation_result` that converts to `true` iff the merge was applied.
+ */
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                 PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using namespace internal::Operators;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
+  typedef typename boost::property_traits<typename P::VPM>::value_type Point;
+  P prm(pmesh, np);
+  const PolygonMesh& pm = pmesh;
+
+  if(h == GTr::null_halfedge() || is_border(h, pm) || is_border(opposite(h, pm), pm))
+    return refuse(Operation_status::invalid_input, "merge_quad_edge: the halfedge is null or on the border");
+  const halfedge_descriptor h2 = opposite(h, pm);
+  const face_descriptor f1 = face(h, pm), f2 = face(h2, pm);
+  if(f1 == f2) return refuse(Operation_status::invalid_input, "merge_quad_edge: both sides of the edge are the same face");
+  if(degree_of_face(f1, pm) != 4 || degree_of_face(f2, pm) != 4)
+    return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the edge is not a quad");
+
+  const vertex_descriptor a = source(h, pm), b = target(h, pm), c = target(next(h, pm), pm),
+                          d = target(next(next(h, pm), pm), pm), e = target(next(h2, pm), pm),
+                          g = target(next(next(h2, pm), pm), pm);
+  const std::array<vertex_descriptor, 6> six = { a, b, c, d, e, g };
+  for(int i = 0; i < 6; ++i)
+    for(int j = i + 1; j < 6; ++j)
+      if(six[i] == six[j]) return refuse(Operation_status::degenerate, "merge_quad_edge: the two quads do not have six distinct corners");
+  if(is_border(opposite(next(next(h, pm), pm), pm), pm) || is_border(opposite(next(next(h2, pm), pm), pm), pm))
+    return refuse(Operation_status::boundary, "merge_quad_edge: an edge parallel to the merged edge is on the border");
+
+  QE_side<PolygonMesh> sa, sb;
+  Operation_result r = qe_side(h, pm, sa);
+  if(!r) return r;
+  r = qe_side(h2, pm, sb);
+  if(!r) return r;
+
+  // Region: all faces around the six corners.
+  std::unordered_set<face_descriptor> fan_set, region_set;
+  for(face_descriptor f : sa.fan) fan_set.insert(f);
+  for(face_descriptor f : sb.fan) fan_set.insert(f);
+  if(fan_set.size() != sa.fan.size() + sb.fan.size() || fan_set.count(f1) || fan_set.count(f2))
+    return refuse(Operation_status::degenerate, "merge_quad_edge: the one-rings of the two ends overlap");
+  Local_rebuild<PolygonMesh, Point> plan;
+  for(vertex_descriptor v : six)
+    for(halfedge_descriptor k : CGAL::halfedges_around_target(v, pm))
+    {
+      if(is_border(k, pm)) continue;
+      const face_descriptor f = face(k, pm);
+      if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the region is not a quad");
+      if(region_set.insert(f).second) plan.region.push_back(f);
+    }
+
+  // Features.
+  const auto& ecm = prm.ecm;
+  for(halfedge_descriptor k : { prev(h, pm), next(h, pm), next(h2, pm), prev(h2, pm) })
+    if(get(ecm, edge(k, pm)))
+      return refuse(Operation_status::feature_violation, "merge_quad_edge: a collapsed edge is constrained");
+  {
+    int n = 0;
+    for(halfedge_descriptor k : { h, next(next(h, pm), pm), next(next(h2, pm), pm) })
+      if(get(ecm, edge(k, pm))) ++n;
+    if(n > 1) return refuse(Operation_status::feature_violation, "merge_quad_edge: two of the merged parallel edges are constrained");
+  }
+  for(const QE_side<PolygonMesh>* s : { &sa, &sb })
+    for(auto ed : s->fan_edges)
+      if(get(ecm, ed)) return refuse(Operation_status::feature_violation, "merge_quad_edge: a removed one-ring edge is constrained");
+
+  // Groups and placement.
+  auto place = [&](const QE_side<PolygonMesh>& s, Point& p) -> bool {
+    const std::array<vertex_descriptor, 3> grp = { s.dd, s.x, s.ee };
+    int nf = 0;
+    for(vertex_descriptor v : grp)
+      if(is_feature_vertex(v, pm, ecm)) { ++nf; p = get(prm.vpm, v); }
+    if(nf > 1) return false;
+    if(nf == 0)
+    {
+      const Point p0 = get(prm.vpm, s.dd), p1 = get(prm.vpm, s.x), p2 = get(prm.vpm, s.ee);
+      p = CGAL::centroid(p0, p1, p2);
+    }
+    return true;
+  };
+  Point pa, pb;
+  if(!place(sa, pa) || !place(sb, pb))
+    return refuse(Operation_status::feature_violation, "merge_quad_edge: a merged vertex group contains two feature vertices");
+
+  const int A = plan.id(a, prm.vpm), B = plan.id(b, prm.vpm);
+  for(vertex_descriptor v : { d, e }) plan.removed[std::size_t(plan.id(v, prm.vpm))] = true;
+  for(vertex_descriptor v : { c, g }) plan.removed[std::size_t(plan.id(v, prm.vpm))] = true;
+  plan.move(A, pa);
+  plan.move(B, pb);
+  auto rl = [&](vertex_descriptor v) -> int {
+    if(v == a || v == d || v == e) return A;
+    if(v == b || v == c || v == g) return B;
+    return plan.id(v, prm.vpm);
+  };
+  auto in_six = [&](vertex_descriptor v) { return v == a || v == b || v == c || v == d || v == e || v == g; };
+
+  // Relabeled faces.
+  for(face_descriptor f : plan.region)
+  {
+    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const int u = rl(source(k, pm)), v = rl(target(k, pm));
+      if(u != v) plan.set_flag(u, v, get(ecm, edge(k, pm)));
+    }
+    if(f == f1 || f == f2 || fan_set.count(f)) continue;
+    std::vector<int> cyc;
+    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm)) cyc.push_back(rl(source(k, pm)));
+    std::vector<int> comp;
+    for(std::size_t i = 0; i < cyc.size(); ++i)
+      if(cyc[i] != cyc[(i + cyc.size() - 1) % cyc.size()]) comp.push_back(cyc[i]);
+    if(comp.size() != 4)
+      return refuse(Operation_status::degenerate, "merge_quad_edge: a quad of the region would lose a corner");
+    plan.add_quad(comp[0], comp[1], comp[2], comp[3], { f });
+  }
+  // Re-quadrangulated one-rings.
+  for(const QE_side<PolygonMesh>* s : { &sa, &sb })
+  {
+    if(s->on_border) continue;
+    for(vertex_descriptor v : s->seq)
+      if(in_six(v)) return refuse(Operation_status::degenerate, "merge_quad_edge: the one-ring of an end touches the merged quads twice");
+    const int X = (s == &sa) ? A : B;
+    for(std::size_t j = 0; j + 1 < s->fan.size(); ++j)
+      plan.add_quad(X, rl(s->seq[2 * j]), rl(s->seq[2 * j + 1]), rl(s->seq[2 * j + 2]), { s->fan[j], s->fan[j + 1] });
+  }
+
+  // Relaxation of the one-ring vertices q_j that lose their edge to the merged
+  // end: each goes to the centroid of its remaining neighbours (positions after
+  // the merge), unless it is a border or feature vertex.
+  for(const QE_side<PolygonMesh>* s : { &sa, &sb })
+  {
+    if(s->on_border) continue;
+    for(std::size_t j = 1; j < s->seq.size(); j += 2)
+    {
+      const vertex_descriptor q = s->seq[j];
+      if(is_border_vertex(q, pm) || is_feature_vertex(q, pm, ecm)) continue;
+      double sum[3] = { 0., 0., 0. };
+      std::size_t n = 0;
+      for(halfedge_descriptor k : CGAL::halfedges_around_target(q, pm))
+      {
+        const vertex_descriptor w = source(k, pm);
+        if(w == s->x) continue;
+        const Point pw = plan.pos[std::size_t(rl(w))];
+        for(int i = 0; i < 3; ++i) sum[i] += CGAL::to_double(pw[i]);
+        ++n;
+      }
+      if(n == 0) continue;
+      plan.move(rl(q), Point(sum[0] / double(n), sum[1] / double(n), sum[2] / double(n)));
+    }
+  }
+
+  r = plan.validate(pm, prm.vpm, prm.gt, "merge_quad_edge");
+  if(!r) return r;
+  plan.commit(pmesh, prm.vpm, prm.ecm);
+  return r;
+}
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_MERGE_QUAD_EDGE_H

@@ -1,0 +1,574 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// Tests of merge_quad_edge() (qeMerge, seed 4.3.1.1):
+// - exact combinatorial results on constructed cases: the 4-, 2- and
+//   0-triangle cases (interior edge, one end on the boundary, both ends on the
+//   boundary), a high-valence end, features, Surface_mesh and Polyhedron_3;
+// - every refusal reason triggered at least once, with the mesh unchanged;
+// - a randomized property test (fixed seeds) on generated meshes of genus
+//   0, 1, 2 and with boundary: after each application the mesh is a valid
+//   quad-only manifold with unchanged topology and feature-graph topology and
+//   every quad passes the exact corner test against its own normal; after
+//   each refusal the mesh is identical.
+//
+// argv[1]: number of random attempts (default 20000).
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+namespace QOP = CGAL::Quad_mesh_processing::internal::Operators;
+using namespace qmp_test;
+typedef QMP::Operation_status Status;
+
+struct Op_stats
+{
+  std::size_t attempts = 0, applied = 0;
+  std::map<std::string, std::size_t> refusals;
+};
+std::map<std::string, Op_stats>& stats()
+{
+  static std::map<std::string, Op_stats> s;
+  return s;
+}
+std::size_t& violations()
+{
+  static std::size_t n = 0;
+  return n;
+}
+
+#define QMP_CHECK(cond, msg)                                                                                      \
+  do {                                                                                                            \
+    if(!(cond)) { ++violations(); if(violations() <= 20) { QMP_EXPECT(cond, msg); } else { ++::qmp_test::failures(); } } \
+  } while(0)
+
+template <class Mesh>
+struct World
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type Feature_map;
+
+  Mesh m;
+  Feature_map ft;
+  long euler = 0;
+  std::size_t loops = 0, components = 0, initial_faces = 0;
+  std::unordered_map<face_descriptor, std::array<double, 3>> ref;
+  std::string name;
+
+  std::vector<face_descriptor> face_list() const { return std::vector<face_descriptor>(faces(m).begin(), faces(m).end()); }
+};
+
+// Full state: ordered vertices with positions, faces with their corner order, constrained edges.
+template <class Mesh, class ECM>
+std::pair<Soup, std::vector<std::pair<std::size_t, std::size_t>>> full_state(const Mesh& m, const ECM& ecm)
+{
+  std::pair<Soup, std::vector<std::pair<std::size_t, std::size_t>>> s;
+  s.first = to_soup(m);
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> id;
+  for(auto v : vertices(m)) id.emplace(v, id.size());
+  for(auto e : edges(m))
+    if(get(ecm, e)) s.second.emplace_back(id[source(e, m)], id[target(e, m)]);
+  return s;
+}
+template <class S> bool same_state(const S& a, const S& b)
+{
+  return a.first.points == b.first.points && a.first.faces == b.first.faces && a.second == b.second;
+}
+
+// Topology of the feature graph: number of edges, degree histogram of the
+// vertices of degree != 2, number of components, cycle rank.
+template <class Mesh, class ECM>
+std::string feature_signature(const Mesh& m, const ECM& ecm)
+{
+  std::unordered_map<typename boost::graph_traits<Mesh>::vertex_descriptor, std::size_t> deg, comp_id;
+  std::size_t ne = 0;
+  for(auto e : edges(m))
+    if(get(ecm, e)) { ++ne; ++deg[source(e, m)]; ++deg[target(e, m)]; }
+  std::map<std::size_t, std::size_t> hist;
+  for(const auto& d : deg) if(d.second != 2) ++hist[d.second];
+  // components by flood fill over feature edges
+  std::size_t comps = 0;
+  for(const auto& d : deg)
+  {
+    if(comp_id.count(d.first)) continue;
+    ++comps;
+    std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> st{ d.first };
+    comp_id[d.first] = comps;
+    while(!st.empty())
+    {
+      auto v = st.back(); st.pop_back();
+      for(auto h : CGAL::halfedges_around_target(v, m))
+        if(get(ecm, edge(h, m)) && !comp_id.count(source(h, m))) { comp_id[source(h, m)] = comps; st.push_back(source(h, m)); }
+    }
+  }
+  std::ostringstream os;
+  os << "E" << ne << " C" << comps << " rank" << (long(ne) - long(deg.size()) + long(comps)) << " deg{";
+  for(const auto& x : hist) os << x.first << ":" << x.second << ",";
+  os << "}";
+  return os.str();
+}
+
+template <class Mesh>
+std::array<Point_3, 4> corners(typename boost::graph_traits<Mesh>::face_descriptor f, const Mesh& m)
+{
+  return QOP::quad_points<typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>(f, m, get(CGAL::vertex_point, m));
+}
+
+template <class Mesh>
+void refresh_reference(World<Mesh>& w)
+{
+  w.ref.clear();
+  for(auto f : faces(w.m))
+  {
+    std::array<double, 3> n{ 0., 0., 0. };
+    QOP::quad_reference_normal(corners(f, w.m), n);
+    w.ref[f] = n;
+  }
+}
+
+// Marks the edges whose two quads' normals differ by more than 30 degrees.
+template <class Mesh>
+void detect_features(World<Mesh>& w)
+{
+  for(auto e : edges(w.m))
+  {
+    auto h = halfedge(e, w.m);
+    if(is_border_edge(h, w.m)) continue;
+    std::array<double, 3> a, b;
+    if(!QOP::quad_reference_normal(corners(face(h, w.m), w.m), a) ||
+       !QOP::quad_reference_normal(corners(face(opposite(h, w.m), w.m), w.m), b))
+      continue;
+    const double d = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) /
+                     std::sqrt((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
+    if(d < std::cos(30. * CGAL_PI / 180.)) put(w.ft, e, true);
+  }
+}
+
+template <class Mesh>
+void init_world(World<Mesh>& w, const std::function<void(Mesh&)>& make, bool features, const std::string& name)
+{
+  make(w.m);
+  w.name = name;
+  w.ft = get(CGAL::dynamic_edge_property_t<bool>(), w.m);
+  for(auto e : edges(w.m)) put(w.ft, e, false);
+  if(features) detect_features(w);
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
+  QMP_EXPECT(mv.is_valid_quad_mesh(), name << ": generated mesh invalid: " << mv.first_problem());
+  w.euler = mv.euler_characteristic;
+  w.loops = mv.boundary_loops;
+  w.components = mv.connected_components;
+  w.initial_faces = mv.number_of_faces;
+  refresh_reference(w);
+  for(auto f : faces(w.m))
+    QMP_EXPECT(QOP::quad_corners_positive(corners(f, w.m), w.ref[f], Kernel()), name << ": a generated quad fails the corner test");
+}
+
+
+// Invariants after an applied operation (new faces have no previous reference:
+// every quad must pass the exact corner test against its own normal).
+template <class Mesh>
+void check_applied(World<Mesh>& w, const std::string& sig_before, const std::string& what)
+{
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
+  QMP_CHECK(mv.is_valid_quad_mesh(), what << ": invalid mesh after the operation: " << mv.first_problem());
+  QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
+  QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
+  QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
+  const std::string sig = feature_signature(w.m, w.ft);
+  QMP_CHECK(sig == sig_before, what << ": feature graph " << sig << " vs " << sig_before);
+  for(auto f : faces(w.m))
+  {
+    std::array<double, 3> n{ 0, 0, 0 };
+    const bool ok = QOP::quad_reference_normal(corners(f, w.m), n) && QOP::quad_corners_positive(corners(f, w.m), n, Kernel());
+    QMP_CHECK(ok, what << ": a quad fails the exact corner test against its own normal");
+  }
+}
+
+template <class Mesh>
+void record(const std::string& op, const QMP::Operation_result& r)
+{
+  Op_stats& s = stats()[op];
+  ++s.attempts;
+  if(r) ++s.applied;
+  else ++s.refusals[QMP::to_string(r.status())];
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::vertex_descriptor vertex_at(const Mesh& m, double x, double y, double z = 0.)
+{
+  for(auto v : vertices(m))
+  {
+    const auto p = get(CGAL::vertex_point, m, v);
+    if(std::abs(p.x() - x) < 1e-9 && std::abs(p.y() - y) < 1e-9 && std::abs(p.z() - z) < 1e-9) return v;
+  }
+  QMP_EXPECT(false, "no vertex at " << x << " " << y << " " << z);
+  return boost::graph_traits<Mesh>::null_vertex();
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor he(const Mesh& m, double x0, double y0, double x1, double y1)
+{
+  auto r = halfedge(vertex_at(m, x0, y0), vertex_at(m, x1, y1), m);
+  QMP_EXPECT(r.second, "no halfedge (" << x0 << "," << y0 << ")->(" << x1 << "," << y1 << ")");
+  return r.first;
+}
+
+template <class Mesh>
+std::map<std::size_t, std::size_t> valence_histogram(const Mesh& m)
+{
+  std::map<std::size_t, std::size_t> h;
+  for(auto v : vertices(m)) ++h[QOP::valence(v, m)];
+  return h;
+}
+
+template <class Mesh>
+std::size_t valence_at(const Mesh& m, double x, double y) { return QOP::valence(vertex_at(m, x, y), m); }
+
+template <class Mesh>
+bool valid_quad(const Mesh& m) { return QMP::check_mesh_validity(m).is_valid_quad_mesh(); }
+
+template <class Mesh>
+typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type no_features(Mesh& m)
+{
+  auto ft = get(CGAL::dynamic_edge_property_t<bool>(), m);
+  for(auto e : edges(m)) put(ft, e, false);
+  return ft;
+}
+template <class Mesh>
+struct Mesh_case
+{
+  std::string name;
+  std::function<void(Mesh&)> make;
+  bool features;
+};
+
+template <class Mesh>
+std::vector<Mesh_case<Mesh>> cases()
+{
+  auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
+  auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
+  return {
+    { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
+    { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
+    { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
+    { "torus12x8+features", [](Mesh& m) { QMP::make_quad_torus(12, 8, m); }, true },
+    { "genus2", [](Mesh& m) { QMP::make_quad_genus2(1, m); }, false },
+    { "genus2x2+features", [](Mesh& m) { QMP::make_quad_genus2(2, m); }, true },
+    { "grid7x6", [](Mesh& m) { QMP::make_quad_grid(7, 6, m); }, false },
+    { "cylinder10x5", [](Mesh& m) { QMP::make_quad_open_cylinder(10, 5, m); }, false },
+    { "cylinder8x3+features", [](Mesh& m) { QMP::make_quad_open_cylinder(8, 3, m); }, true },
+    { "icosa1+features", [](Mesh& m) { QMP::make_split_icosahedron(1, m); }, true },
+    { "icosa2", [](Mesh& m) { QMP::make_split_icosahedron(2, m); }, false },
+    { "voxelL+features", [L](Mesh& m) { QMP::make_voxel_quad_surface(2, 2, 1, L, 2, m); }, true },
+    { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
+    { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
+  };
+}
+
+
+// ---------------------------------------------------------------- exact cases
+
+template <class Mesh>
+void test_exact()
+{
+  const std::string M = mesh_name<Mesh>();
+  { // 4 triangles: interior edge of a 6x6 grid (unit spacing)
+    Mesh m;
+    QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = no_features(m);
+    const auto h = he(m, 2, 3, 3, 3);
+    const QMP::Operation_result r = QMP::merge_quad_edge(h, m, CGAL::parameters::edge_is_constrained_map(ft));
+    QMP_EXPECT(r, M << " grid 4-triangle case refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 32u, M << " grid: 36 - 4 faces");
+    QMP_EXPECT_EQ(count_vertices(m), 45u, M << " grid: 49 - 4 vertices");
+    QMP_EXPECT(valid_quad(m), M << " grid: valid after qeMerge");
+    // merged ends stay at (2,3) and (3,3) (centroids of their groups), valence 5;
+    // the left and right neighbours lose an edge (valence 3) and move to the
+    // centroid of their 3 remaining neighbours.
+    QMP_EXPECT_EQ(valence_at(m, 2, 3), 5u, M << " grid: valence of the merged end A");
+    QMP_EXPECT_EQ(valence_at(m, 3, 3), 5u, M << " grid: valence of the merged end B");
+    QMP_EXPECT_EQ(QOP::valence(vertex_at(m, 2. / 3., 3), m), 3u, M << " grid: relaxed left neighbour");
+    QMP_EXPECT_EQ(QOP::valence(vertex_at(m, 4. + 1. / 3., 3), m), 3u, M << " grid: relaxed right neighbour");
+  }
+  { // 4 triangles on a torus: valence histogram
+    Mesh m;
+    QMP::make_quad_torus(8, 8, m);
+    auto h = *halfedges(m).begin();
+    const QMP::Operation_result r = QMP::merge_quad_edge(h, m);
+    QMP_EXPECT(r, M << " torus refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 60u, M << " torus: 64 - 4 faces");
+    QMP_EXPECT_EQ(count_vertices(m), 60u, M << " torus: 64 - 4 vertices");
+    QMP_EXPECT(valid_quad(m), M << " torus: valid");
+    const std::map<std::size_t, std::size_t> expect = { { 3, 2 }, { 4, 56 }, { 5, 2 } };
+    QMP_EXPECT(valence_histogram(m) == expect, M << " torus: valences {3:2, 4:56, 5:2}");
+    QMP_EXPECT_EQ(QMP::check_mesh_validity(m).euler_characteristic, 0, M << " torus: genus kept");
+  }
+  { // 2 triangles: one end is a border vertex of valence 3 (bottom row of a 4x4 grid)
+    Mesh m;
+    QMP::make_quad_grid(4, 4, m, 4., 4.);
+    const auto h = he(m, 2, 0, 2, 1);
+    const QMP::Operation_result r = QMP::merge_quad_edge(h, m);
+    QMP_EXPECT(r, M << " grid 2-triangle case refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 13u, M << " grid: 16 - 3 faces");
+    QMP_EXPECT_EQ(count_vertices(m), 21u, M << " grid: 25 - 4 vertices");
+    QMP_EXPECT(valid_quad(m), M << " grid 2-triangle: valid");
+    QMP_EXPECT_EQ(QMP::check_mesh_validity(m).boundary_loops, 1u, M << " one boundary loop");
+    QMP_EXPECT_EQ(valence_at(m, 2, 0), 3u, M << " border end: valence 3 (2 border edges + merged edge)");
+  }
+  { // 0 triangles: a 1x5 strip, both ends on the boundary
+    Mesh m;
+    QMP::make_quad_grid(1, 5, m, 1., 5.);
+    const auto h = he(m, 0, 2, 1, 2);
+    const QMP::Operation_result r = QMP::merge_quad_edge(h, m);
+    QMP_EXPECT(r, M << " strip 0-triangle case refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 3u, M << " strip: 5 - 2 faces");
+    QMP_EXPECT_EQ(count_vertices(m), 8u, M << " strip: 12 - 4 vertices");
+    QMP_EXPECT(valid_quad(m), M << " strip: valid");
+    const std::map<std::size_t, std::size_t> expect = { { 2, 4 }, { 3, 4 } };
+    QMP_EXPECT(valence_histogram(m) == expect, M << " strip: valences {2:4, 3:4}");
+  }
+  { // valence-5 end: after a first qeMerge on an 8x8 torus, merge every edge around a valence-5 vertex
+    auto build = [](Mesh& m) { QMP::make_quad_torus(8, 8, m); QMP::merge_quad_edge(*halfedges(m).begin(), m); };
+    Mesh m0;
+    build(m0);
+    std::size_t vi = 0, target_index = 0, deg = 0;
+    for(auto v : vertices(m0))
+    {
+      if(QOP::valence(v, m0) == 5) { target_index = vi; deg = 5; break; }
+      ++vi;
+    }
+    QMP_EXPECT_EQ(deg, 5u, M << " setup: a valence-5 vertex");
+    std::size_t applied = 0;
+    for(std::size_t j = 0; j < deg; ++j)
+    {
+      Mesh m;
+      build(m);
+      auto v = *std::next(vertices(m).begin(), long(target_index));
+      auto h = *std::next(CGAL::halfedges_around_source(v, m).begin(), long(j));
+      const std::size_t f0 = count_faces(m), v0 = count_vertices(m);
+      const QMP::Operation_result r = QMP::merge_quad_edge(h, m);
+      if(r)
+      {
+        ++applied;
+        QMP_EXPECT_EQ(count_faces(m), f0 - 4, M << " valence-5 end: 4 faces fewer");
+        QMP_EXPECT_EQ(count_vertices(m), v0 - 4, M << " valence-5 end: 4 vertices fewer");
+        QMP_EXPECT(valid_quad(m), M << " valence-5 end: valid");
+      }
+      else std::cout << M << " valence-5 end, edge " << j << ": " << r << std::endl;
+    }
+    QMP_EXPECT(applied >= 1, M << " valence-5 end: at least one of the five edges merges (" << applied << ")");
+  }
+  { // feature line y = 4: the merged parallel edge stays constrained, the group ends are pinned
+    Mesh m;
+    QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = no_features(m);
+    for(int i = 0; i < 6; ++i) put(ft, edge(he(m, i, 4, i + 1, 4), m), true);
+    const QMP::Operation_result r = QMP::merge_quad_edge(he(m, 2, 3, 3, 3), m, CGAL::parameters::edge_is_constrained_map(ft));
+    QMP_EXPECT(r, M << " feature case refused: " << r);
+    std::size_t nf = 0;
+    for(auto e : edges(m)) if(get(ft, e)) ++nf;
+    QMP_EXPECT_EQ(nf, 6u, M << " feature: six constrained edges remain");
+    auto ab = halfedge(vertex_at(m, 2, 4), vertex_at(m, 3, 4), m);
+    QMP_EXPECT(ab.second && get(ft, edge(ab.first, m)), M << " feature: merged edge pinned at (2,4)-(3,4) and constrained");
+    QMP_EXPECT(valid_quad(m), M << " feature: valid");
+  }
+}
+
+// ---------------------------------------------------------------- refusals
+
+template <class Mesh>
+void expect_refusal(Mesh& m, typename boost::graph_traits<Mesh>::halfedge_descriptor h, Status s, const std::string& what,
+                    std::set<Status>& seen)
+{
+  auto ft = no_features(m);
+  const auto before = full_state(m, ft);
+  const QMP::Operation_result r = QMP::merge_quad_edge(h, m, CGAL::parameters::edge_is_constrained_map(ft));
+  QMP_EXPECT(!r && r.status() == s, mesh_name<Mesh>() << " " << what << ": expected " << QMP::to_string(s) << ", got " << r);
+  QMP_EXPECT(same_state(full_state(m, ft), before), mesh_name<Mesh>() << " " << what << ": mesh changed by a refusal");
+  if(!r) seen.insert(r.status());
+}
+
+template <class Mesh, class ECM>
+void expect_refusal_ft(Mesh& m, ECM ft, typename boost::graph_traits<Mesh>::halfedge_descriptor h, Status s,
+                       const std::string& what, std::set<Status>& seen)
+{
+  const auto before = full_state(m, ft);
+  const QMP::Operation_result r = QMP::merge_quad_edge(h, m, CGAL::parameters::edge_is_constrained_map(ft));
+  QMP_EXPECT(!r && r.status() == s, mesh_name<Mesh>() << " " << what << ": expected " << QMP::to_string(s) << ", got " << r);
+  QMP_EXPECT(same_state(full_state(m, ft), before), mesh_name<Mesh>() << " " << what << ": mesh changed by a refusal");
+  if(!r) seen.insert(r.status());
+}
+
+template <class Mesh>
+void test_refusals()
+{
+  std::set<Status> seen;
+  { Mesh m; QMP::make_quad_grid(4, 4, m, 4., 4.);
+    auto h = he(m, 0, 0, 1, 0); if(!is_border(h, m)) h = opposite(h, m);
+    expect_refusal(m, h, Status::invalid_input, "border halfedge", seen); }
+  { Mesh m; QMP::make_quad_grid(4, 4, m, 4., 4.);
+    auto h = he(m, 2, 2, 3, 3 - 1); (void)h;
+    // split the quad above (1,2)-(2,2) into two triangles
+    auto g = he(m, 1, 2, 2, 2);
+    if(is_border(g, m)) g = opposite(g, m);
+    CGAL::Euler::split_face(g, next(next(g, m), m), m);
+    expect_refusal(m, he(m, 2, 2, 2, 1), Status::not_quad, "triangle in the region", seen); }
+  { Mesh m; QMP::make_quad_cube(2, m);
+    // an edge from a cube corner (interior vertex of valence 3)
+    typename boost::graph_traits<Mesh>::halfedge_descriptor hc = boost::graph_traits<Mesh>::null_halfedge();
+    for(auto v : vertices(m)) if(QOP::valence(v, m) == 3) { hc = opposite(halfedge(v, m), m); break; }
+    expect_refusal(m, hc, Status::degenerate, "valence-3 end", seen); }
+  { Mesh m; QMP::make_quad_grid(4, 4, m, 4., 4.);
+    expect_refusal(m, he(m, 1, 1, 2, 1), Status::boundary, "parallel edge on the border", seen); }
+  { Mesh m; QMP::make_quad_grid(4, 4, m, 4., 4.);
+    expect_refusal(m, he(m, 1, 1, 1, 2), Status::boundary, "merged vertex on the border, end interior", seen); }
+  { Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = no_features(m);
+    put(ft, edge(he(m, 2, 3, 2, 4), m), true); // collapsed edge (a, d)
+    expect_refusal_ft(m, ft, he(m, 2, 3, 3, 3), Status::feature_violation, "constrained collapsed edge", seen); }
+  { Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = no_features(m);
+    put(ft, edge(he(m, 2, 3, 1, 3), m), true); // removed one-ring edge (a, q1)
+    expect_refusal_ft(m, ft, he(m, 2, 3, 3, 3), Status::feature_violation, "constrained one-ring edge", seen); }
+  { Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = no_features(m);
+    put(ft, edge(he(m, 2, 3, 3, 3), m), true); put(ft, edge(he(m, 2, 4, 3, 4), m), true);
+    expect_refusal_ft(m, ft, he(m, 2, 3, 3, 3), Status::feature_violation, "two constrained parallel edges", seen); }
+  { // inversion: pull the group vertex e far across the grid, the centroid lands beyond the left neighbours
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto v = vertex_at(m, 2, 2);
+    put(CGAL::vertex_point, m, v, Point_3(-3.5, 2.2, 0.));
+    expect_refusal(m, he(m, 2, 3, 3, 3), Status::inversion, "centroid placement inverts a quad", seen); }
+  // topology_change: search small closed meshes for a merge that fails the Link condition
+  {
+    bool found = false;
+    for(std::size_t u = 3; u <= 5 && !found; ++u)
+      for(std::size_t v = 3; v <= 5 && !found; ++v)
+      {
+        Mesh m; QMP::make_quad_torus(u, v, m);
+        std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
+        for(auto h : hs)
+        {
+          auto ft = no_features(m);
+          const auto before = full_state(m, ft);
+          const QMP::Operation_result r = QMP::merge_quad_edge(h, m, CGAL::parameters::edge_is_constrained_map(ft));
+          if(r) break; // mesh changed; next torus
+          QMP_EXPECT(same_state(full_state(m, ft), before), mesh_name<Mesh>() << " torus scan: mesh changed by a refusal");
+          if(r.status() == Status::topology_change)
+          {
+            found = true;
+            seen.insert(r.status());
+            std::cout << mesh_name<Mesh>() << ": topology_change on torus " << u << "x" << v << ": " << r << std::endl;
+            break;
+          }
+        }
+      }
+    QMP_EXPECT(found, mesh_name<Mesh>() << ": no topology_change refusal found on the small tori");
+  }
+  for(Status s : { Status::invalid_input, Status::not_quad, Status::degenerate, Status::boundary, Status::feature_violation,
+                   Status::inversion, Status::topology_change })
+    QMP_EXPECT(seen.count(s), mesh_name<Mesh>() << ": refusal " << QMP::to_string(s) << " never triggered");
+  std::cout << mesh_name<Mesh>() << ": merge_quad_edge refusal reasons triggered: " << seen.size() << std::endl;
+}
+
+// ---------------------------------------------------------------- random
+
+template <class Mesh>
+void attempt_merge(World<Mesh>& w, std::mt19937& rng)
+{
+  auto fl = w.face_list();
+  auto f = fl[rng() % fl.size()];
+  auto h = halfedge(f, w.m);
+  for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
+  const auto before = full_state(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft);
+  const std::size_t f0 = count_faces(w.m), v0 = count_vertices(w.m);
+  const QMP::Operation_result r = QMP::merge_quad_edge(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
+  record<Mesh>("merge_quad_edge", r);
+  const std::string what = w.name + " merge_quad_edge";
+  if(r)
+  {
+    const std::size_t df = f0 - count_faces(w.m);
+    QMP_CHECK(df >= 2 && df <= 4, what << ": " << df << " faces removed");
+    QMP_CHECK(v0 - count_vertices(w.m) == 4, what << ": vertices removed " << (v0 - count_vertices(w.m)));
+    check_applied(w, sig, what);
+  }
+  else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
+}
+
+template <class Mesh>
+void run(std::size_t attempts, unsigned seed)
+{
+  const auto cs = cases<Mesh>();
+  for(std::size_t ci = 0; ci < cs.size(); ++ci)
+  {
+    std::mt19937 rng(seed + unsigned(ci) * 7919u);
+    std::unique_ptr<World<Mesh>> wp(new World<Mesh>());
+    const std::string name = std::string(mesh_name<Mesh>()) + " " + cs[ci].name;
+    init_world(*wp, cs[ci].make, cs[ci].features, name);
+    const std::size_t per_case = attempts / cs.size() + (ci < attempts % cs.size() ? 1 : 0);
+    for(std::size_t k = 0; k < per_case; ++k)
+    {
+      if(count_faces(wp->m) * 2 < wp->initial_faces || count_faces(wp->m) < 12)
+      {
+        wp.reset(new World<Mesh>());
+        init_world(*wp, cs[ci].make, cs[ci].features, name);
+      }
+      attempt_merge(*wp, rng);
+    }
+  }
+}
+
+void print_stats(std::size_t attempts)
+{
+  std::size_t total = 0;
+  std::cout << std::left << std::setw(26) << "operator" << std::setw(10) << "attempts" << std::setw(10) << "applied"
+            << "refusals by reason" << std::endl;
+  for(const auto& s : stats())
+  {
+    total += s.second.attempts;
+    std::cout << std::left << std::setw(26) << s.first << std::setw(10) << s.second.attempts << std::setw(10) << s.second.applied;
+    for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
+    std::cout << std::endl;
+  }
+  std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
+  QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
+  QMP_EXPECT_EQ(violations(), 0u, "property violations");
+  for(const auto& s : stats()) QMP_EXPECT(s.second.applied > 0, s.first << " was never applied");
+}
+
+int main(int argc, char** argv)
+{
+  const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 20000;
+  test_exact<SM>();
+  test_exact<Polyhedron>();
+  test_refusals<SM>();
+  test_refusals<Polyhedron>();
+  run<SM>(attempts / 2, 4242u);
+  run<Polyhedron>(attempts - attempts / 2, 4242u);
+  print_stats(attempts);
+  return report("test_operators_qemerge");
+}
