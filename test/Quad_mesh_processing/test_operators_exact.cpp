@@ -195,6 +195,15 @@ struct Far_placement
 };
 
 template <class Mesh>
+void expect_valid(const Mesh& m, long euler, std::size_t loops, const std::string& what)
+{
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+  QMP_EXPECT(mv.is_valid_quad_mesh(), what << ": " << mv.first_problem());
+  QMP_EXPECT_EQ(mv.euler_characteristic, euler, what << ": Euler characteristic");
+  QMP_EXPECT_EQ(mv.boundary_loops, loops, what << ": boundary loops");
+}
+
+template <class Mesh>
 void test_collapse_diagonal()
 {
   const std::string T = mesh_name<Mesh>();
@@ -302,14 +311,42 @@ void test_collapse_diagonal()
     expect_refusal(m, ft.map, Status::boundary, [&] { return QMP::collapse_diagonal(halfedge(f, m), m); }, T + " two boundary vertices");
   }
   {
-    Mesh m; // cube: the corner between the two merged edge midpoints would get valence 2
+    Mesh m; // cube n = 2: the cube corner between two merged edge midpoints becomes a doublet,
+            // whose merged quad would be folded over the corner
     QMP::make_quad_cube(2, m);
     Features<Mesh> ft(m);
     auto f = face_near(m, 0.25, 0.25, 0.);
     auto h = halfedge_from(f, m, 0.5, 0., 0.);
     if(target(h, m) != vertex_at(m, 0., 0., 0.)) h = halfedge_from(f, m, 0., 0.5, 0.);
     QMP_EXPECT(target(h, m) == vertex_at(m, 0., 0., 0.), T << ": cube corner setup");
-    expect_refusal(m, ft.map, Status::degenerate, [&] { return QMP::collapse_diagonal(h, m); }, T + " doublet creation");
+    expect_refusal(m, ft.map, Status::inversion, [&] { return QMP::collapse_diagonal(h, m); }, T + " doublet folded over a corner");
+  }
+  {
+    Mesh m; // unit cube: both remaining corners become doublets, whose removal leaves valence-2 vertices
+    QMP::make_quad_cube(1, m);
+    Features<Mesh> ft(m);
+    expect_refusal(m, ft.map, Status::degenerate, [&] { return QMP::collapse_diagonal(halfedge(*faces(m).begin(), m), m); },
+                   T + " doublet cascade");
+  }
+  // A merge that creates a doublet removes it in the same transaction.
+  {
+    Mesh m;
+    QMP::make_quad_grid(4, 4, m, 4., 4.);
+    auto f0 = face_near(m, 1.5, 1.5, 0.);
+    QMP_EXPECT(bool(QMP::collapse_diagonal(halfedge_from(f0, m, 1., 1., 0.), m)), T); // (2,1) gets valence 3
+    move_vertex(m, 2., 0., Point_3(2., -0.3, 0.)); // keeps the merged quad of the doublet convex
+    QMP_EXPECT_EQ(valence_of(vertex_at(m, 2., 1., 0.), m), 3u, T);
+    QMP_EXPECT_EQ(count_faces(m), 15u, T);
+    auto f = face_near(m, 2.5, 1.4, 0.);
+    auto h = halfedge_from(f, m, 3., 1., 0.);
+    QMP_EXPECT(target(next(h, m), m) != vertex_at(m, 2., 1., 0.), T << ": setup: (2,1) must be a remaining corner");
+    const QMP::Operation_result r = QMP::collapse_diagonal(h, m);
+    QMP_EXPECT(bool(r), T << ": merge with a doublet refused: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 13u, T << ": the merged quad and one quad of the doublet");
+    QMP_EXPECT_EQ(count_vertices(m), 22u, T << ": the merged vertex and the doublet vertex");
+    QMP_EXPECT(vertex_at(m, 2., 1., 0.) == boost::graph_traits<Mesh>::null_vertex(), T << ": the doublet vertex is gone");
+    QMP_EXPECT_EQ(valence_of(vertex_at(m, 2., -0.3, 0.), m), 2u, T << ": the doublet's third neighbour lost an edge");
+    expect_valid(m, 1, 1, T + " merge with doublet removal");
   }
   {
     Mesh m; // 3 x 3 torus: the merged vertices share neighbours outside the quad
@@ -419,15 +456,6 @@ typename boost::graph_traits<Mesh>::halfedge_descriptor edge_between(const Mesh&
   for(auto h : halfedges(m))
     if(get(CGAL::vertex_point, m, source(h, m)) == p && get(CGAL::vertex_point, m, target(h, m)) == q) return h;
   return boost::graph_traits<Mesh>::null_halfedge();
-}
-
-template <class Mesh>
-void expect_valid(const Mesh& m, long euler, std::size_t loops, const std::string& what)
-{
-  const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
-  QMP_EXPECT(mv.is_valid_quad_mesh(), what << ": " << mv.first_problem());
-  QMP_EXPECT_EQ(mv.euler_characteristic, euler, what << ": Euler characteristic");
-  QMP_EXPECT_EQ(mv.boundary_loops, loops, what << ": boundary loops");
 }
 
 template <class Mesh>

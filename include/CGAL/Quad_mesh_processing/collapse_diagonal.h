@@ -12,6 +12,7 @@
 
 #include <array>
 #include <sstream>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -54,6 +55,7 @@ struct Diagonal_collapse_plan
   typename GTr::vertex_descriptor a, b, c, d;
   Point position;
   bool feature_ab = false, feature_cb = false, feature_ad = false, feature_cd = false;
+  bool doublet_b = false, doublet_d = false; // b (resp. d) is removed as a doublet after the merge
 };
 
 // Decides whether merging source(h) with target(next(h)) is valid; fills `plan`.
@@ -108,16 +110,84 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
     return refuse(Operation_status::feature_violation,
                   "collapse_diagonal: both merged vertices are constrained (feature or boundary vertices)");
 
-  // Valences after the merge: b and d lose one edge, the merged vertex has val(a) + val(c) - 2.
-  const std::size_t min_b = is_border_vertex(b, pm) ? 2 : 3, min_d = is_border_vertex(d, pm) ? 2 : 3;
-  if(valence(b, pm) - 1 < min_b || valence(d, pm) - 1 < min_d)
-    return refuse(Operation_status::degenerate, "collapse_diagonal: the merge would create a doublet or a dangling vertex");
-  if(valence(a, pm) + valence(c, pm) - 2 < ((ba || bc) ? 2u : 3u))
+  // Valences after the merge: b and d lose one edge, the merged vertex has
+  // val(a) + val(c) - 2. An interior corner left with valence 2 is a doublet:
+  // it is removed in the same transaction (its two quads become one, seed
+  // 4.2.1.3), which costs its third neighbour y one more edge.
+  struct Doublet
+  {
+    bool active = false;
+    vertex_descriptor x, y;
+    face_descriptor f1, f2;
+    std::array<vertex_descriptor, 4> merged; // corners of the merged quad; merged[0] is the new vertex
+  };
+  Doublet dbl[2];
+  std::unordered_map<vertex_descriptor, std::size_t> lost; // extra edges lost by y vertices
+  {
+    // k enters the corner X = target(k) of face(h); u = source(k) is a merged vertex
+    const halfedge_descriptor ks[2] = { h, next(next(h, pm), pm) };
+    for(int i = 0; i < 2; ++i)
+    {
+      const halfedge_descriptor k = ks[i];
+      const vertex_descriptor X = target(k, pm);
+      const bool border_x = is_border_vertex(X, pm);
+      const std::size_t val_x = valence(X, pm);
+      if(val_x - 1 < (border_x ? 2u : 3u))
+      {
+        if(border_x || val_x != 3)
+          return refuse(Operation_status::degenerate, "collapse_diagonal: the merge would leave a dangling vertex");
+        const halfedge_descriptor o1 = opposite(k, pm), o2 = opposite(next(k, pm), pm); // X -> u, w -> X
+        const vertex_descriptor t1 = target(next(o1, pm), pm), t2 = target(next(next(o1, pm), pm), pm);
+        const vertex_descriptor s1 = target(next(o2, pm), pm), s2 = target(next(next(o2, pm), pm), pm);
+        if(t2 != s1 || t1 == s2 || t1 == a || t1 == c || s2 == a || s2 == c)
+          return refuse(Operation_status::degenerate, "collapse_diagonal: the doublet the merge would create cannot be removed");
+        if(t2 == b || t2 == d)
+          return refuse(Operation_status::degenerate, "collapse_diagonal: the doublet the merge would create cannot be removed");
+        if(get(ecm, edge(k, pm)) || get(ecm, edge(next(k, pm), pm)) || get(ecm, edge(next(next(next(o1, pm), pm), pm), pm)))
+          return refuse(Operation_status::feature_violation, "collapse_diagonal: the merge would create a doublet on a feature edge");
+        dbl[i].active = true;
+        dbl[i].x = X;
+        dbl[i].y = t2;
+        dbl[i].f1 = face(o1, pm);
+        dbl[i].f2 = face(o2, pm);
+        dbl[i].merged = { a, t1, t2, s2 };
+        ++lost[t2];
+      }
+    }
+  }
+  for(const auto& l : lost)
+  {
+    const bool border_y = is_border_vertex(l.first, pm);
+    if(valence(l.first, pm) < l.second + (border_y ? 2u : 3u))
+      return refuse(Operation_status::degenerate, "collapse_diagonal: removing the created doublet would create another one");
+  }
+  const std::size_t n_dbl = (dbl[0].active ? 1 : 0) + (dbl[1].active ? 1 : 0);
+  if(valence(a, pm) + valence(c, pm) - 2 < n_dbl + ((ba || bc) ? 2u : 3u))
     return refuse(Operation_status::degenerate, "collapse_diagonal: the merged vertex would have too low a valence");
 
   // Link condition of the virtual diagonal edge (a, c): the virtual one-rings
   // (all corners of the incident quads, i.e. the quads triangulated from a and c)
   // share exactly b and d, and no face other than face(h) holds both a and c.
+  // Exception: the third neighbour y of a corner that becomes a doublet is shared
+  // through the two quads of that doublet only; these two quads are merged into
+  // one, after which the virtual one-rings share b and d only.
+  auto allowed_through_doublet = [&](vertex_descriptor w, face_descriptor g) {
+    for(const Doublet& dd : dbl)
+      if(dd.active && dd.y == w && (g == dd.f1 || g == dd.f2)) return true;
+    return false;
+  };
+  for(face_descriptor g : fa)
+    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
+    {
+      const vertex_descriptor w = target(k, pm);
+      if(w == c)
+        return refuse(Operation_status::topology_change, "collapse_diagonal: another face holds both merged vertices");
+      // a doublet's y must reach a only through the doublet's quads
+      for(const Doublet& dd : dbl)
+        if(dd.active && dd.y == w && g != dd.f1 && g != dd.f2)
+          return refuse(Operation_status::topology_change,
+                        "collapse_diagonal: the merged vertices have a common neighbour outside face(h) (Link condition)");
+    }
   for(face_descriptor g : fc)
   {
     for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
@@ -125,7 +195,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
       const vertex_descriptor w = target(k, pm);
       if(w == a)
         return refuse(Operation_status::topology_change, "collapse_diagonal: another face holds both merged vertices");
-      if(w != c && w != b && w != d && na.count(w))
+      if(w != c && w != b && w != d && na.count(w) && !allowed_through_doublet(w, g))
         return refuse(Operation_status::topology_change,
                       "collapse_diagonal: the merged vertices have a common neighbour outside face(h) (Link condition)");
     }
@@ -143,6 +213,10 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   auto check_faces = [&](const std::vector<face_descriptor>& fs) {
     for(face_descriptor g : fs)
     {
+      bool away = false;
+      for(const Doublet& dd : dbl)
+        if(dd.active && (g == dd.f1 || g == dd.f2)) away = true;
+      if(away) continue;
       std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q;
       std::array<double, 3> n;
       if(!quad_reference_normal(old_q, n)) return false;
@@ -160,6 +234,21 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   if(!check_faces(fa) || !check_faces(fc))
     return refuse(Operation_status::inversion,
                   "collapse_diagonal: a quad of the new one-ring would not be positively oriented against its reference normal");
+  for(const Doublet& dd : dbl)
+  {
+    if(!dd.active) continue;
+    std::array<Point, 4> q;
+    for(int i = 0; i < 4; ++i) q[i] = (i == 0) ? p : Point(get(vpm, dd.merged[i]));
+    for(face_descriptor g : { dd.f1, dd.f2 })
+    {
+      std::array<double, 3> n;
+      if(!quad_reference_normal(quad_points<VPM>(g, pm, vpm), n) || !is_valid_new_quad(q, n, gt))
+        return refuse(Operation_status::inversion,
+                      "collapse_diagonal: the quad merged from a created doublet would not be positively oriented");
+    }
+  }
+  plan.doublet_b = dbl[0].active;
+  plan.doublet_d = dbl[1].active;
 
   plan.h = h;
   plan.a = a; plan.b = b; plan.c = c; plan.d = d;
@@ -192,6 +281,14 @@ apply_collapse_diagonal(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, 
   CGAL_assertion(vb.second && vd.second);
   put(ecm, edge(vb.first, pm), plan.feature_ab || plan.feature_cb);
   put(ecm, edge(vd.first, pm), plan.feature_ad || plan.feature_cd);
+  // the doublets created at b and d (validated by the check)
+  for(int i = 0; i < 2; ++i)
+  {
+    if(!(i == 0 ? plan.doublet_b : plan.doublet_d)) continue;
+    const vertex_descriptor x = (i == 0) ? plan.b : plan.d;
+    CGAL_assertion(valence(x, pm) == 2);
+    CGAL::Euler::remove_center_vertex(halfedge(x, pm), pm);
+  }
   return v;
 }
 
@@ -241,9 +338,14 @@ struct Operator_parameters
  *   and the other one moves onto it, so the feature graph keeps its topology;
  * - the Link condition of the virtual diagonal fails: the merged vertices have a common
  *   neighbour (corner of an incident quad) other than the two remaining corners of
- *   `face(h)`, or another face holds both of them (`topology_change`);
- * - one of the two remaining corners would become an interior vertex of valence 2
- *   (a doublet) or a border vertex of valence 1 (`degenerate`);
+ *   `face(h)` (and than the third neighbour of a doublet corner, see below, reached
+ *   through the doublet's two quads only), or another face holds both of them
+ *   (`topology_change`);
+ * - a remaining corner would become a border vertex of valence 1, or the doublet it
+ *   would become cannot be removed (its removal would leave another vertex of valence
+ *   2 or a degenerate quad), or the merged vertex would have valence below 3 (2 on the
+ *   boundary) (`degenerate`);
+ * - a created doublet would lie on a feature edge (`feature_violation`);
  * - a quad of the new one-ring of the merged vertex would have a corner triangle
  *   `(q[i], q[i+1], q[i-1])` that is not positively oriented against the reference
  *   normal of the quad before the merge, or against its own reference normal (`inversion`).
@@ -254,6 +356,13 @@ struct Operator_parameters
  *   those points, without any tolerance. Passing it against its own normal means the
  *   quad has a positive scaled Jacobian; passing it against the old normal means it did
  *   not flip.
+ *
+ * Doublets (seed section 4.2.1.3): a remaining corner of valence 3 becomes a
+ * doublet (an interior vertex of valence 2). It is removed in the same
+ * transaction, its two quads being merged into one, exactly as
+ * `remove_doublet()` does; the merged quad must pass the orientation test
+ * against both quads it replaces. The whole result is validated before the
+ * mesh is modified, so the mesh never holds a doublet after a successful call.
  *
  * On success the merged vertex is one of the two old vertices, moved to the
  * placement; the two pairs of edges that become one edge each are merged and the
