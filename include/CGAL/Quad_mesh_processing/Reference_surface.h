@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_REFERENCE_SURFACE_H
+#define CGAL_QUAD_MESH_PROCESSING_REFERENCE_SURFACE_H
+
+#include <CGAL/Quad_mesh_processing/Bad_input_error.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * The surface that simplification and remeshing keep their vertices on: a
+ * triangulated copy of an input polygon mesh in a `CGAL::AABB_tree`
+ * (closest-point queries), and an `AABB_tree` of the *curves* of the
+ * input, its feature edges (when given) and its border edges, as segments, so
+ * that vertices on features and on the boundary are projected onto the
+ * input's curves (seed sections 4.2.4.3, 4.5).
+ *
+ * The copy makes the object independent of the input's lifetime and type.
+ *
+ * \tparam Kernel a CGAL kernel (default: `Exact_predicates_inexact_constructions_kernel`)
+ */
+template <typename Kernel>
+class Reference_surface
+{
+public:
+  typedef typename Kernel::Point_3 Point_3;
+  typedef typename Kernel::Segment_3 Segment_3;
+  typedef CGAL::Surface_mesh<Point_3> Triangle_mesh;
+
+private:
+  typedef CGAL::AABB_face_graph_triangle_primitive<Triangle_mesh> Tri_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Tri_primitive>> Tri_tree;
+  typedef typename std::vector<Segment_3>::const_iterator Seg_iterator;
+  typedef CGAL::AABB_segment_primitive<Kernel, Seg_iterator> Seg_primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Seg_primitive>> Seg_tree;
+
+public:
+  /*!
+   * builds the reference from `pmesh` (any polygon mesh, triangulated in the copy).
+   * Named parameters: `vertex_point_map`, `edge_is_constrained_map` (the feature
+   * edges of `pmesh`; their segments form the feature reference).
+   * \throws Bad_input_error if `pmesh` is empty or has a non-finite coordinate.
+   */
+  template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+  explicit Reference_surface(const PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+    : mesh_(new Triangle_mesh())
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    const Mesh_validity r = check_mesh_validity(pmesh, np);
+    if(r.is_empty()) throw Bad_input_error(Bad_input_error::EMPTY, "Reference_surface: the mesh is empty");
+    if(!r.is_finite()) throw Bad_input_error(Bad_input_error::NON_FINITE, "Reference_surface: non-finite coordinate");
+    auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pmesh));
+    auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+                                CGAL::Constant_property_map<typename boost::graph_traits<PolygonMesh>::edge_descriptor, bool>(false));
+    for(auto e : edges(pmesh))
+      if(get(ecm, e) || CGAL::is_border(e, pmesh))
+      {
+        const auto& a = get(vpm, source(e, pmesh));
+        const auto& b = get(vpm, target(e, pmesh));
+        segments_.push_back(Segment_3(Point_3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())),
+                                      Point_3(CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z()))));
+      }
+    CGAL::copy_face_graph(pmesh, *mesh_, parameters::vertex_point_map(vpm));
+    if(!CGAL::is_triangle_mesh(*mesh_)) CGAL::Polygon_mesh_processing::triangulate_faces(*mesh_);
+    tri_tree_.reset(new Tri_tree(faces(*mesh_).first, faces(*mesh_).second, *mesh_));
+    tri_tree_->accelerate_distance_queries();
+    if(!segments_.empty())
+    {
+      seg_tree_.reset(new Seg_tree(segments_.begin(), segments_.end()));
+      seg_tree_->accelerate_distance_queries();
+    }
+  }
+
+  /// the closest point of the reference surface to `p`.
+  Point_3 project(const Point_3& p) const { return tri_tree_->closest_point(p); }
+
+  /// `true` iff the input has feature or border edges.
+  bool has_features() const { return seg_tree_ != nullptr; }
+
+  /// the closest point of the reference curves (feature and border edges) to `p` (`p` itself if there is none).
+  Point_3 project_to_features(const Point_3& p) const { return seg_tree_ ? seg_tree_->closest_point(p) : p; }
+
+  /// squared distance from `p` to the reference surface.
+  double squared_distance(const Point_3& p) const { return CGAL::to_double(tri_tree_->squared_distance(p)); }
+
+  /// the triangulated copy.
+  const Triangle_mesh& mesh() const { return *mesh_; }
+
+  /// the curve segments (feature and border edges).
+  const std::vector<Segment_3>& feature_segments() const { return segments_; }
+
+private:
+  std::unique_ptr<Triangle_mesh> mesh_;
+  std::vector<Segment_3> segments_;
+  std::unique_ptr<Tri_tree> tri_tree_;
+  std::unique_ptr<Seg_tree> seg_tree_;
+};
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_REFERENCE_SURFACE_H

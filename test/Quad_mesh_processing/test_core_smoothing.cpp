@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// smooth_quad_mesh(): quality improves, vertices stay on the reference surface
+// and curves, corners and constrained vertices stay, no quad is ever inverted.
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
+
+#include <CGAL/Random.h>
+
+#include <unordered_map>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+using namespace qmp_test;
+
+template <class Mesh>
+bool all_quads_positive(const Mesh& m)
+{
+  const auto s = QMP::compute_statistics(m);
+  return s.scaled_jacobian.count == count_faces(m) && s.scaled_jacobian.min > 0.;
+}
+
+template <class Mesh>
+void test_plane()
+{
+  const std::string what = std::string("jittered grid, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_grid(12, 12, m, 12., 12.);
+  auto vpm = get(CGAL::vertex_point, m);
+  CGAL::Random rng(1);
+  for(auto v : vertices(m))
+  {
+    const Point_3 p = get(vpm, v);
+    const bool bx = p.x() == 0. || p.x() == 12., by = p.y() == 0. || p.y() == 12.;
+    const double dx = bx ? 0. : rng.get_double(-0.3, 0.3), dy = by ? 0. : rng.get_double(-0.3, 0.3);
+    put(vpm, v, Point_3(p.x() + dx, p.y() + dy, 0.));
+  }
+  QMP_EXPECT(all_quads_positive(m), what << ": the jittered grid is valid");
+  const double before = QMP::compute_statistics(m).scaled_jacobian.min;
+  const std::size_t moves = QMP::smooth_quad_mesh(m, static_cast<const QMP::Reference_surface<Kernel>*>(nullptr),
+                                                  CGAL::parameters::number_of_iterations(20));
+  const auto s = QMP::compute_statistics(m);
+  QMP_EXPECT(moves > 0, what);
+  QMP_EXPECT(s.scaled_jacobian.min > before && s.scaled_jacobian.min > 0.95,
+             what << ": SJ min " << before << " -> " << s.scaled_jacobian.min);
+  for(auto v : vertices(m))
+  {
+    const Point_3 p = get(vpm, v);
+    QMP_EXPECT(p.z() == 0., what << ": stays in the plane");
+    QMP_EXPECT(p.x() >= 0. && p.x() <= 12. && p.y() >= 0. && p.y() <= 12., what << ": stays in the square");
+  }
+  // the 4 corners do not move
+  std::size_t corners = 0;
+  for(auto v : vertices(m))
+  {
+    const Point_3 p = get(vpm, v);
+    if((p.x() == 0. || p.x() == 12.) && (p.y() == 0. || p.y() == 12.)) ++corners;
+  }
+  QMP_EXPECT_EQ(corners, std::size_t(4), what);
+}
+
+template <class Mesh>
+void test_cube_features()
+{
+  const std::string what = std::string("cube with features, ") + mesh_name<Mesh>();
+  Mesh ref;
+  QMP::make_quad_cube(1, ref, 2.);
+  std::unordered_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> fref;
+  for(auto e : edges(ref)) fref[e] = true; // all 12 cube edges are sharp
+  const QMP::Reference_surface<Kernel> reference(ref, CGAL::parameters::edge_is_constrained_map(boost::make_assoc_property_map(fref)));
+  QMP_EXPECT_EQ(reference.feature_segments().size(), std::size_t(12), what);
+
+  Mesh m;
+  QMP::make_quad_cube(6, m, 2.);
+  auto vpm = get(CGAL::vertex_point, m);
+  std::unordered_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> fm;
+  auto on_cube_edge = [](const Point_3& p) {
+    int extreme = 0;
+    for(int k = 0; k < 3; ++k) extreme += (std::fabs(p[k]) < 1e-12 || std::fabs(p[k] - 2.) < 1e-12) ? 1 : 0;
+    return extreme >= 2;
+  };
+  for(auto e : edges(m)) fm[e] = on_cube_edge(get(vpm, source(e, m))) && on_cube_edge(get(vpm, target(e, m)));
+  // jitter: along the cube edge for curve vertices, in the face plane for the others
+  CGAL::Random rng(2);
+  std::vector<std::pair<typename boost::graph_traits<Mesh>::vertex_descriptor, Point_3>> corners;
+  for(auto v : vertices(m))
+  {
+    Point_3 p = get(vpm, v);
+    double c[3] = { p.x(), p.y(), p.z() };
+    int extreme = 0;
+    for(int k = 0; k < 3; ++k) extreme += (c[k] == 0. || c[k] == 2.) ? 1 : 0;
+    if(extreme == 3) { corners.emplace_back(v, p); continue; }
+    for(int k = 0; k < 3; ++k) if(c[k] != 0. && c[k] != 2.) c[k] += rng.get_double(-0.08, 0.08);
+    put(vpm, v, Point_3(c[0], c[1], c[2]));
+  }
+  QMP_EXPECT(all_quads_positive(m), what << ": jittered cube valid");
+  const double before = QMP::compute_statistics(m).scaled_jacobian.min;
+  QMP::smooth_quad_mesh(m, &reference, CGAL::parameters::number_of_iterations(10).edge_is_constrained_map(boost::make_assoc_property_map(fm)));
+  const auto s = QMP::compute_statistics(m);
+  QMP_EXPECT(s.scaled_jacobian.min > before, what << ": SJ min " << before << " -> " << s.scaled_jacobian.min);
+  QMP_EXPECT(s.scaled_jacobian.min > 0.9, what << ": SJ min " << s.scaled_jacobian.min);
+  for(const auto& c : corners) QMP_EXPECT(get(vpm, c.first) == c.second, what << ": corners do not move");
+  double worst_surface = 0., worst_curve = 0.;
+  for(auto v : vertices(m))
+  {
+    const Point_3 p = get(vpm, v);
+    worst_surface = std::max(worst_surface, reference.squared_distance(p));
+    bool curve = false;
+    for(auto h : CGAL::halfedges_around_target(v, m)) curve = curve || fm[edge(h, m)];
+    if(curve) worst_curve = std::max(worst_curve, CGAL::to_double(CGAL::squared_distance(p, reference.project_to_features(p))));
+  }
+  QMP_EXPECT(worst_surface < 1e-20, what << ": on the reference surface, d^2 = " << worst_surface);
+  QMP_EXPECT(worst_curve < 1e-20, what << ": feature vertices on the feature curves, d^2 = " << worst_curve);
+}
+
+template <class Mesh>
+void test_sphere_never_inverts()
+{
+  const std::string what = std::string("sphere, ") + mesh_name<Mesh>();
+  Mesh ref;
+  QMP::make_split_icosahedron(4, ref, 1.); // 3840 quads near the unit sphere
+  auto rp = get(CGAL::vertex_point, ref);
+  for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
+  const QMP::Reference_surface<Kernel> reference(ref);
+  Mesh m;
+  QMP::make_quad_cube(5, m, 2.);
+  auto vpm = get(CGAL::vertex_point, m);
+  for(auto v : vertices(m)) { const auto d = get(vpm, v) - Point_3(1, 1, 1); put(vpm, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
+  const double before = QMP::compute_statistics(m).scaled_jacobian.min;
+  // heavy weights on one face make the centroidal targets lopsided; still never an inversion
+  std::unordered_map<typename boost::graph_traits<Mesh>::face_descriptor, double> w;
+  std::size_t i = 0;
+  for(auto f : faces(m)) w[f] = (i++ % 7 == 0) ? 3. : 1.;
+  for(int round = 0; round < 5; ++round)
+  {
+    QMP::smooth_quad_mesh(m, &reference, QMP::parameters::face_weight_map(boost::make_assoc_property_map(w)).number_of_iterations(2));
+    QMP_EXPECT(all_quads_positive(m), what << ": no inverted quad after round " << round);
+    QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what);
+  }
+  double worst = 0.;
+  for(auto v : vertices(m)) worst = std::max(worst, reference.squared_distance(get(vpm, v)));
+  QMP_EXPECT(worst < 1e-20, what << ": on the reference, d^2 = " << worst);
+  std::cout << what << ": SJ min " << before << " -> " << QMP::compute_statistics(m).scaled_jacobian.min << std::endl;
+}
+
+int main()
+{
+  test_plane<SM>(); test_plane<Polyhedron>();
+  test_cube_features<SM>(); test_cube_features<Polyhedron>();
+  test_sphere_never_inverts<SM>(); test_sphere_never_inverts<Polyhedron>();
+  return qmp_test::report("test_core_smoothing");
+}
