@@ -24,27 +24,6 @@ std::string data_dir()
   return d ? std::string(d) : std::string();
 }
 
-void compare(const QMP::Quad_mesh_statistics& s, const Independent_stats& r, const std::string& what)
-{
-  QMP_EXPECT_EQ(s.vertices, r.vertices, what);
-  QMP_EXPECT_EQ(s.edges, r.edges, what);
-  QMP_EXPECT_EQ(s.faces, r.faces, what);
-  QMP_EXPECT_EQ(s.euler_characteristic, r.euler, what);
-  QMP_EXPECT_EQ(s.boundary_loops, r.boundary_loops, what);
-  QMP_EXPECT_EQ(s.valence.extraordinary, r.extraordinary, what);
-  QMP_EXPECT_EQ(s.valence.worst, r.worst, what);
-  QMP_EXPECT_NEAR(s.valence.percent_ideal, r.percent_ideal, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.min, r.sj_min, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.median, r.sj_median, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.mean, r.sj_mean, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.inverted_fraction, r.inverted_fraction, 1e-12, what);
-  QMP_EXPECT_NEAR(s.angles.mean, r.angle_mean, 1e-9, what);
-  QMP_EXPECT_NEAR(s.angles.stddev, r.angle_stddev, 1e-9, what);
-  QMP_EXPECT_EQ(s.polychords.count, r.polychords, what);
-  QMP_EXPECT_EQ(s.polychords.open, r.open, what);
-  QMP_EXPECT_EQ(s.polychords.self_intersecting, r.self_intersecting, what);
-}
-
 // Builds the split soup of a soup independently: corner, edge point, face point, edge point.
 Soup split_soup(const Soup& in)
 {
@@ -102,7 +81,7 @@ void test_cube_quad(const std::string& dir)
   SM m;
   QMP_EXPECT(CGAL::IO::read_polygon_mesh(file, m), file);
   const QMP::Quad_mesh_statistics s = QMP::compute_statistics(m);
-  compare(s, r, "cube_quad.off");
+  expect_same_statistics(s, r, "cube_quad.off");
   QMP_EXPECT_EQ(s.faces, std::size_t(6), "cube_quad");
   QMP_EXPECT_EQ(s.valence.extraordinary, std::size_t(8), "cube_quad");
   QMP_EXPECT_EQ(s.polychords.count, std::size_t(3), "cube_quad");
@@ -121,8 +100,8 @@ void test_split_data(const std::string& dir, const std::string& name)
   std::size_t f_sm = 0, f_ph = 0;
   const QMP::Quad_mesh_statistics s = split_file<SM>(file, name + " on Surface_mesh", &f_sm);
   const QMP::Quad_mesh_statistics p = split_file<Polyhedron>(file, name + " on Polyhedron_3", &f_ph);
-  compare(s, r, name + " split on Surface_mesh");
-  compare(p, r, name + " split on Polyhedron_3");
+  expect_same_statistics(s, r, name + " split on Surface_mesh");
+  expect_same_statistics(p, r, name + " split on Polyhedron_3");
   QMP_EXPECT_EQ(s.faces, sum_deg, name);
   QMP_EXPECT_EQ(s.vertices, tri.vertices + tri.edges + tri.faces, name);
   QMP_EXPECT(s.quad_only && p.quad_only, name);

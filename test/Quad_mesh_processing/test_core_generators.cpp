@@ -69,32 +69,7 @@ std::vector<QMP::Polychord<Mesh>> checked_polychords(const Mesh& m, const std::s
 template <class Mesh>
 void check_against_independent(const Mesh& m, const std::string& what)
 {
-  const QMP::Quad_mesh_statistics s = QMP::compute_statistics(m);
-  const Independent_stats r = independent_stats(to_soup(m));
-  QMP_EXPECT_EQ(s.vertices, r.vertices, what);
-  QMP_EXPECT_EQ(s.edges, r.edges, what);
-  QMP_EXPECT_EQ(s.faces, r.faces, what);
-  QMP_EXPECT_EQ(s.euler_characteristic, r.euler, what);
-  QMP_EXPECT_EQ(s.boundary_loops, r.boundary_loops, what);
-  QMP_EXPECT_EQ(s.quad_only, r.quad_only, what);
-  QMP_EXPECT_EQ(s.valence.extraordinary, r.extraordinary, what);
-  QMP_EXPECT_EQ(s.valence.worst, r.worst, what);
-  QMP_EXPECT_EQ(s.valence.boundary_extraordinary, r.boundary_extraordinary, what);
-  QMP_EXPECT_EQ(s.valence.boundary_worst, r.boundary_worst, what);
-  QMP_EXPECT_NEAR(s.valence.percent_ideal, r.percent_ideal, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.min, r.sj_min, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.median, r.sj_median, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.mean, r.sj_mean, 1e-12, what);
-  QMP_EXPECT_NEAR(s.scaled_jacobian.inverted_fraction, r.inverted_fraction, 1e-12, what);
-  QMP_EXPECT_NEAR(s.angles.mean, r.angle_mean, 1e-9, what);
-  QMP_EXPECT_NEAR(s.angles.stddev, r.angle_stddev, 1e-9, what);
-  if(r.quad_only)
-  {
-    QMP_EXPECT_EQ(s.polychords.count, r.polychords, what);
-    QMP_EXPECT_EQ(s.polychords.open, r.open, what);
-    QMP_EXPECT_EQ(s.polychords.closed, r.closed, what);
-    QMP_EXPECT_EQ(s.polychords.self_intersecting, r.self_intersecting, what);
-  }
+  expect_same_statistics(QMP::compute_statistics(m), independent_stats(to_soup(m)), what);
 }
 
 template <class Mesh>
