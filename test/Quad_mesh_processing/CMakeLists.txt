@@ -5,7 +5,7 @@
 # qmp_add_test(); they are all included below.
 
 # qmp_add_test(<name> [SOURCES f.cpp ...] [ARGS ...] [LABELS ...] [DATA])
-#   Builds <name>.cpp (or SOURCES) into bin/<name> and registers a ctest
+#   Builds <name>.cpp (or SOURCES) into bin/<program> and registers a ctest
 #   running it from this source directory. DATA: the test needs CGAL's data
 #   set; it is passed as the environment variable QMP_CGAL_DATA_DIR and the
 #   test is skipped at configure time when the data set is missing.
@@ -24,16 +24,24 @@ function(qmp_add_test name)
   if(NOT T_SOURCES)
     set(T_SOURCES ${name}.cpp)
   endif()
-  if(NOT TARGET ${name})
-    add_executable(${name} ${T_SOURCES})
-    target_link_libraries(${name} PRIVATE CGAL::Quad_mesh_processing)
-    target_compile_options(${name} PRIVATE -UNDEBUG)
-    add_dependencies(qmp_tests ${name})
+  # One program per source file: a second registration of the same file (e.g. a
+  # `long` variant with other arguments) reuses the program instead of compiling it again.
+  list(LENGTH T_SOURCES n_sources)
+  if(n_sources EQUAL 1)
+    get_filename_component(target ${T_SOURCES} NAME_WE)
+  else()
+    set(target ${name})
+  endif()
+  if(NOT TARGET ${target})
+    add_executable(${target} ${T_SOURCES})
+    target_link_libraries(${target} PRIVATE CGAL::Quad_mesh_processing)
+    target_compile_options(${target} PRIVATE -UNDEBUG)
+    add_dependencies(qmp_tests ${target})
     if(NOT QMP_SANITIZE)
-      target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
+      target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
     endif()
   endif()
-  add_test(NAME ${name} COMMAND ${name} ${T_ARGS}
+  add_test(NAME ${name} COMMAND ${target} ${T_ARGS}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set(labels ${T_LABELS})
   if(NOT labels)
