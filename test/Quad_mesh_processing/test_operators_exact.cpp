@@ -624,6 +624,39 @@ void test_polychord()
     auto h = edge_between(m, Point_3(1, 1, 0), Point_3(2, 1, 0));
     expect_refusal(m, ft.map, Status::not_quad, [&] { return QMP::collapse_polychord(h, m); }, T + " triangle on the polychord");
   }
+  // A self-adjacent polychord (its two sides touch): quad vertex merges on a torus
+  // bend polychords until one runs along itself; its collapse removes all its quads.
+  {
+    Mesh m;
+    QMP::make_quad_torus(8, 8, m);
+    bool collapsed = false;
+    for(int k = 0; k < 12 && !collapsed; ++k)
+    {
+      for(auto f : faces(m))
+        if(QMP::collapse_diagonal(halfedge(f, m), m)) break;
+      std::vector<QMP::Polychord<Mesh>> pcs;
+      QMP::polychords(m, std::back_inserter(pcs));
+      for(const auto& p : pcs)
+      {
+        if(!p.is_self_adjacent || p.is_self_intersecting) continue;
+        const std::size_t F = count_faces(m), V = count_vertices(m);
+        Features<Mesh> ft(m);
+        const Full_state before = full_state(m, ft.map);
+        const QMP::Operation_result r = QMP::collapse_polychord(p.halfedges[0], m);
+        if(!r)
+        {
+          QMP_EXPECT(full_state(m, ft.map) == before, T << ": refused self-adjacent collapse changed the mesh");
+          continue;
+        }
+        QMP_EXPECT(F - count_faces(m) >= p.faces.size(), T << ": self-adjacent collapse removed " << F - count_faces(m));
+        QMP_EXPECT(V - count_vertices(m) >= p.halfedges.size() / 2, T << ": vertices removed " << V - count_vertices(m));
+        expect_valid(m, 0, 0, T + " self-adjacent polychord");
+        collapsed = true;
+        break;
+      }
+    }
+    QMP_EXPECT(collapsed, T << ": no self-adjacent polychord was collapsed");
+  }
   // Self-intersecting polychords are refused (not supported). A quad vertex
   // merge on a cube swaps two polychords and makes one of them self-intersecting.
   {

@@ -244,6 +244,9 @@ void attempt_collapse_diagonal(World<Mesh>& w, std::mt19937& rng)
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
 }
 
+std::size_t& self_adjacent_collapsed() { static std::size_t n = 0; return n; }
+std::size_t& closed_collapsed() { static std::size_t n = 0; return n; }
+std::size_t& open_collapsed() { static std::size_t n = 0; return n; }
 std::size_t& doublets_removed_by_polychord()
 {
   static std::size_t n = 0;
@@ -260,7 +263,8 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
   const auto before = full_state(w.m, w.ft);
   const std::string sig = feature_signature(w.m, w.ft);
   const std::size_t faces_before = count_faces(w.m);
-  const std::size_t length = QMP::polychord(h, w.m).faces.size();
+  const QMP::Polychord<Mesh> pc = QMP::polychord(h, w.m);
+  const std::size_t length = pc.faces.size();
   const QMP::Operation_result r = QMP::collapse_polychord(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
   record<Mesh>("collapse_polychord", r);
   const std::string what = w.name + " collapse_polychord";
@@ -270,6 +274,8 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
     const std::size_t removed = faces_before - count_faces(w.m);
     QMP_CHECK(removed >= length && removed <= 2 * length + 1, what << ": " << removed << " faces removed, polychord length " << length);
     if(removed > length) ++doublets_removed_by_polychord();
+    if(pc.is_self_adjacent) ++self_adjacent_collapsed();
+    if(pc.is_closed) ++closed_collapsed(); else ++open_collapsed();
     check_applied(w, sig, what);
   }
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
@@ -428,7 +434,9 @@ int main(int argc, char** argv)
     for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
     std::cout << std::endl;
   }
-  std::cout << "polychord collapses that also removed doublets: " << doublets_removed_by_polychord() << std::endl;
+  std::cout << "polychord collapses applied: closed " << closed_collapsed() << ", open " << open_collapsed()
+            << ", self-adjacent " << self_adjacent_collapsed() << ", with doublet removal " << doublets_removed_by_polychord()
+            << std::endl;
   std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
   QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
   QMP_EXPECT_EQ(violations(), 0u, "property violations");

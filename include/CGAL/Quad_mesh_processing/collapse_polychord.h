@@ -75,8 +75,6 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   catch(const Bad_input_error&) { return refuse(Operation_status::not_quad, "collapse_polychord: the polychord reaches a face that is not a quad"); }
   if(pc.is_self_intersecting)
     return refuse(Operation_status::topology_change, "collapse_polychord: the polychord is self-intersecting (not supported)");
-  if(pc.is_self_adjacent)
-    return refuse(Operation_status::topology_change, "collapse_polychord: the polychord is self-adjacent (not supported)");
 
   const std::size_t n = pc.faces.size();
   plan.crossed = pc.halfedges;
@@ -181,30 +179,41 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
     if(a == b) return refuse(Operation_status::topology_change, "collapse_polychord: an edge that is not crossed would collapse");
     edge_groups[key(a, b)].push_back(e);
   }
-  // Allowed coincidences: the two side edges of one quad of the strip, not both on the border.
+  // Allowed coincidences: edges that become one must be chained by "the two side
+  // edges of one quad of the strip" (a self-adjacent strip chains more than two),
+  // the merged edge must keep one or two faces, and at most one of them is a feature.
   for(const auto& grp : edge_groups)
   {
-    if(grp.second.size() == 1) continue;
-    if(grp.second.size() > 2)
-      return refuse(Operation_status::topology_change, "collapse_polychord: three edges would become one");
-    const halfedge_descriptor e0 = halfedge(grp.second[0], pm), e1 = halfedge(grp.second[1], pm);
-    bool sides = false;
-    for(halfedge_descriptor s : { e0, opposite(e0, pm) })
+    const std::size_t m = grp.second.size();
+    std::size_t outside = 0, features = 0;
+    for(edge_descriptor e : grp.second)
     {
-      if(is_border(s, pm) || !strip_faces.count(face(s, pm))) continue;
-      for(halfedge_descriptor t : { e1, opposite(e1, pm) })
-        if(!is_border(t, pm) && face(t, pm) == face(s, pm)) sides = true;
+      for(halfedge_descriptor s : { halfedge(e, pm), opposite(halfedge(e, pm), pm) })
+        if(!is_border(s, pm) && !strip_faces.count(face(s, pm))) ++outside;
+      if(get(ecm, e)) ++features;
     }
-    if(!sides)
-      return refuse(Operation_status::topology_change, "collapse_polychord: two edges that are not sides of one quad would become one (Link condition)");
-    // the merged edge keeps a face only if one of the two sides has a face outside the strip
-    std::size_t outside = 0;
-    for(halfedge_descriptor s : { e0, opposite(e0, pm), e1, opposite(e1, pm) })
-      if(!is_border(s, pm) && !strip_faces.count(face(s, pm))) ++outside;
     if(outside == 0)
-      return refuse(Operation_status::topology_change, "collapse_polychord: the strip is a bridge (the merged side edges would have no face)");
-    if(get(ecm, grp.second[0]) && get(ecm, grp.second[1]))
+      return refuse(Operation_status::topology_change, "collapse_polychord: the strip is a bridge (a merged edge would have no face)");
+    if(features > 1)
       return refuse(Operation_status::feature_violation, "collapse_polychord: two feature edges would be merged");
+    if(m == 1) continue;
+    Small_union_find chain;
+    for(std::size_t i = 0; i < m; ++i) chain.add();
+    for(std::size_t i = 0; i < m; ++i)
+      for(std::size_t j = i + 1; j < m; ++j)
+      {
+        const halfedge_descriptor e0 = halfedge(grp.second[i], pm), e1 = halfedge(grp.second[j], pm);
+        for(halfedge_descriptor s : { e0, opposite(e0, pm) })
+        {
+          if(is_border(s, pm) || !strip_faces.count(face(s, pm))) continue;
+          for(halfedge_descriptor t : { e1, opposite(e1, pm) })
+            if(!is_border(t, pm) && face(t, pm) == face(s, pm)) chain.unite(i, j);
+        }
+      }
+    for(std::size_t i = 1; i < m; ++i)
+      if(chain.find(i) != chain.find(0))
+        return refuse(Operation_status::topology_change,
+                      "collapse_polychord: two edges that are not sides of one quad would become one (Link condition)");
   }
   for(const auto& grp : edge_groups)
   {
@@ -430,7 +439,9 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
  * polychord collapse (seed sections 4.2.1.1 and 4.2.4.4): removes every quad
  * of the polychord crossing `edge(h)` by collapsing all its crossed edges
  * simultaneously. Each pair of side edges of a removed quad becomes one edge.
- * Closed polychords and open (boundary-to-boundary) polychords are handled;
+ * Closed polychords, open (boundary-to-boundary) polychords and self-adjacent
+ * polychords (whose two sides touch, so that more than two vertices, and more than two
+ * side edges, merge into one) are handled;
  * at an open end the border edge is collapsed and the boundary loop becomes
  * one edge shorter.
  *
@@ -445,10 +456,10 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
  * valid; otherwise it leaves the mesh unchanged. It is refused when
  * - `h` is null or its edge has no face (`invalid_input`);
  * - the polychord or a quad next to it is not made of quads (`not_quad`);
- * - the polychord is self-intersecting or self-adjacent (`topology_change`; these cases are not supported);
+ * - the polychord is self-intersecting (`topology_change`; this case is not supported);
  * - the simultaneous collapse violates the Link condition: an uncrossed edge
- *   would collapse, two edges other than the two sides of one strip quad would
- *   become one, a vertex would become non-manifold (its faces would not form a
+ *   would collapse, edges that are not chained by "the two sides of one strip quad"
+ *   would become one, a vertex would become non-manifold (its faces would not form a
  *   single fan), the merged side edges of a quad would have no face left, or the
  *   Euler characteristic of the changed part would change (`topology_change`);
  * - a quad next to the polychord would visit a vertex twice, a doublet created at a
@@ -465,7 +476,8 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
  *   `collapse_diagonal()`).
  *
  * Placement of each merged vertex: the feature vertex if there is one, else the
- * boundary vertex if there is one, else the midpoint of the crossed edge.
+ * boundary vertex if there is one, else the midpoint of the crossed edge (the
+ * centroid when more than two vertices merge, on self-adjacent polychords).
  * The cost is proportional to the length of the polychord times the size of
  * the one-rings involved.
  *
