@@ -1,0 +1,703 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// The engine of qcoarsen(): candidate evaluation (seed 4.3.3), the priority
+// queue with version stamps, application through the transactional
+// operators, local updates, final smoothing.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_INTERNAL_QCOARSEN_COARSENER_H
+#define CGAL_QUAD_MESH_PROCESSING_INTERNAL_QCOARSEN_COARSENER_H
+
+#include <CGAL/Quad_mesh_processing/Quad_coarsening_visitor_base.h>
+#include <CGAL/Quad_mesh_processing/Quad_quadrics.h>
+#include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/curvature_attributes.h>
+#include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
+
+#include <CGAL/Random.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+namespace internal {
+namespace qCoarsen {
+
+template <typename T> T& unwrap(T& t) { return t; }
+template <typename T> T& unwrap(std::reference_wrapper<T>& t) { return t.get(); }
+
+struct Settings
+{
+  std::size_t target = 0;
+  double max_error = std::numeric_limits<double>::infinity();
+  double a = 0.01, beta = 100.;
+  unsigned int smoothing_iterations = 5;
+  unsigned int seed = 0;
+};
+
+typedef std::array<double, 3> Vec;
+inline Vec sub(const Vec& a, const Vec& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
+inline Vec add(const Vec& a, const Vec& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
+inline Vec mul(const Vec& a, double s) { return { a[0] * s, a[1] * s, a[2] * s }; }
+inline double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec cross(const Vec& a, const Vec& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+inline double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+inline bool normalize(Vec& a)
+{
+  const double l = norm(a);
+  if(!(l > 1e-300) || !std::isfinite(l)) return false;
+  a = mul(a, 1. / l);
+  return true;
+}
+// component of v orthogonal to the unit vector n, normalized; false if (almost) null
+inline bool tangent_dir(const Vec& v, const Vec& n, Vec& t)
+{
+  t = sub(v, mul(n, dot(v, n)));
+  const double l = norm(t);
+  if(!(l > 1e-12 * (norm(v) + 1e-300))) return false;
+  t = mul(t, 1. / l);
+  return true;
+}
+// (2 <x, c>^2 - 1)^2 for unit vectors; 1 for a null x
+inline double align_term(const Vec& x, bool has_x, const Vec& c)
+{
+  if(!has_x) return 1.;
+  const double d = dot(x, c);
+  const double t = 2. * d * d - 1.;
+  return t * t;
+}
+
+template <typename PolygonMesh, typename VPM, typename GT, typename ECM, typename Visitor>
+class Coarsener
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::edge_descriptor edge_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<double>>::type VDouble;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<Vec>>::type VVec;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<std::uint64_t>>::type VStamp;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<std::uint64_t>>::type FStamp;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_edge_property_t<std::uint64_t>>::type EStamp;
+
+  struct Entry
+  {
+    double cost;
+    std::uint64_t tie;
+    halfedge_descriptor h;
+    face_descriptor f, g;
+    std::uint64_t vf, vg;
+    bool qe;
+    bool operator>(const Entry& o) const { return cost > o.cost || (cost == o.cost && tie > o.tie); }
+  };
+
+  // QEM placement for collapse_diagonal (the operator keeps constrained vertices in place itself)
+  struct QEM_placement
+  {
+    const Coarsener* self;
+    Point operator()(halfedge_descriptor h, const PolygonMesh& pm, const VPM& vpm) const
+    {
+      const Vec p = self->qem_position(source(h, pm), target(next(h, pm), pm));
+      (void)vpm;
+      return Point(p[0], p[1], p[2]);
+    }
+  };
+
+public:
+  Coarsener(PolygonMesh& pm, VPM vpm, GT gt, ECM ecm, Visitor& vis, const Settings& s)
+    : pm_(pm), vpm_(vpm), gt_(gt), ecm_(ecm), vis_(vis), s_(s), rng_(s.seed),
+      imp_(get(CGAL::dynamic_vertex_property_t<double>(), pm)),
+      align_(get(CGAL::dynamic_vertex_property_t<Vec>(), pm)),
+      vstamp_(get(CGAL::dynamic_vertex_property_t<std::uint64_t>(), pm)),
+      fver_(get(CGAL::dynamic_face_property_t<std::uint64_t>(), pm)),
+      fstamp_(get(CGAL::dynamic_face_property_t<std::uint64_t>(), pm)),
+      estamp_(get(CGAL::dynamic_edge_property_t<std::uint64_t>(), pm))
+  {
+    t0_ = std::chrono::steady_clock::now();
+    bool first = true;
+    Vec lo{ { 0., 0., 0. } }, hi = lo;
+    for(vertex_descriptor v : vertices(pm_))
+    {
+      const Vec p = P(v);
+      if(first) { lo = hi = p; first = false; }
+      for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
+      put(vstamp_, v, 0);
+    }
+    diag_ = norm(sub(hi, lo));
+    if(!(diag_ > 0.)) diag_ = 1.;
+    for(face_descriptor f : faces(pm_)) { put(fver_, f, 0); put(fstamp_, f, 0); ++nfaces_; }
+    for(edge_descriptor e : edges(pm_)) put(estamp_, e, 0);
+    report_.faces_before = nfaces_;
+    report_.bbox_diagonal = diag_;
+  }
+
+  template <typename ImpMap, typename AlignMap>
+  void init_attributes(bool has_imp, bool has_align, const ImpMap& uimp, const AlignMap& ualign)
+  {
+    auto fimp = get(CGAL::dynamic_face_property_t<double>(), pm_);
+    auto falign = get(CGAL::dynamic_face_property_t<Vec>(), pm_);
+    bool computed = false;
+    if(!has_imp || !has_align)
+    {
+      try
+      {
+        compute_curvature_attributes(pm_, fimp, falign, 24, parameters::vertex_point_map(vpm_).geom_traits(gt_));
+        computed = true;
+      }
+      catch(const Bad_input_error&) { computed = false; }
+    }
+    // importance: user map rescaled to [1, 3], or the default
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    if(has_imp)
+      for(face_descriptor f : faces(pm_)) { const double x = double(get(uimp, f)); lo = (std::min)(lo, x); hi = (std::max)(hi, x); }
+    auto face_imp = [&](face_descriptor f) {
+      if(has_imp) return (hi > lo) ? 1. + 2. * (double(get(uimp, f)) - lo) / (hi - lo) : 1.;
+      return computed ? double(get(fimp, f)) : 1.;
+    };
+    auto face_align = [&](face_descriptor f) -> Vec {
+      if(has_align) { const auto& a = get(ualign, f); return Vec{ { double(a[0]), double(a[1]), double(a[2]) } }; }
+      return computed ? Vec(get(falign, f)) : Vec{ { 0., 0., 0. } };
+    };
+    for(vertex_descriptor v : vertices(pm_))
+    {
+      double s = 0.;
+      std::size_t n = 0;
+      Vec al{ { 0., 0., 0. } };
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+      {
+        if(is_border(h, pm_)) continue;
+        const face_descriptor f = face(h, pm_);
+        s += face_imp(f);
+        ++n;
+        if(norm(al) == 0.) al = face_align(f);
+      }
+      put(imp_, v, n ? s / double(n) : 1.);
+      normalize(al);
+      put(align_, v, al);
+    }
+    quadrics_.reset(new Quad_quadrics<PolygonMesh>(pm_, 1., parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
+    if(std::isfinite(s_.max_error) || s_.smoothing_iterations > 0)
+      ref_.reset(new Reference_surface<GT>(pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
+    report_.time_attributes = seconds_since(t0_);
+  }
+
+  Simplification_report run()
+  {
+    const auto t1 = std::chrono::steady_clock::now();
+    bool cancelled = !vis_.on_started(static_cast<const PolygonMesh&>(pm_), nfaces_);
+    if(!cancelled && nfaces_ > s_.target)
+    {
+      // initial queue: every face
+      std::vector<face_descriptor> all(faces(pm_).begin(), faces(pm_).end());
+      push_candidates(all);
+      const double total = double(nfaces_ - s_.target);
+      while(!heap_.empty())
+      {
+        if(nfaces_ <= s_.target) { report_.stop_reason = Simplification_report::target_reached; break; }
+        const Entry e = heap_.top();
+        heap_.pop();
+        ++report_.queue_pops;
+        if((report_.queue_pops & 1023) == 0 &&
+           !vis_.on_progress(double(report_.faces_before - nfaces_) / (total > 0. ? total : 1.)))
+        { cancelled = true; break; }
+        if(get(fver_, e.f) != e.vf || (e.qe && get(fver_, e.g) != e.vg)) { ++report_.stale_pops; continue; }
+        const bool applied = e.qe ? apply_qe(e.h) : apply_qu(e.h);
+        if(!applied) continue;
+        if(!vis_.on_operation(static_cast<const PolygonMesh&>(pm_),
+                              e.qe ? Coarsening_operation::qe_merge : Coarsening_operation::qu_merge, nfaces_))
+        { cancelled = true; break; }
+      }
+      if(!cancelled && nfaces_ <= s_.target) report_.stop_reason = Simplification_report::target_reached;
+    }
+    else if(!cancelled)
+      report_.stop_reason = Simplification_report::target_reached;
+    if(cancelled) report_.stop_reason = Simplification_report::cancelled;
+    report_.time_simplification = seconds_since(t1);
+
+    if(!cancelled && s_.smoothing_iterations > 0 && ref_)
+    {
+      const auto t2 = std::chrono::steady_clock::now();
+      auto fw = get(CGAL::dynamic_face_property_t<double>(), pm_);
+      for(face_descriptor f : faces(pm_))
+      {
+        double s = 0.;
+        int n = 0;
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) { s += get(imp_, target(h, pm_)); ++n; }
+        put(fw, f, n ? s / n : 1.);
+      }
+      report_.smoothing_moves = smooth_quad_mesh(
+          pm_, ref_.get(),
+          parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
+              .number_of_iterations(s_.smoothing_iterations));
+      report_.time_smoothing = seconds_since(t2);
+    }
+    report_.faces_after = nfaces_;
+    vis_.on_progress(1.);
+    report_.time_total = seconds_since(t0_);
+    vis_.on_finished(report_);
+    return report_;
+  }
+
+  // ---------------------------------------------------------------- geometry helpers
+  Vec P(vertex_descriptor v) const
+  {
+    const Point p = get(vpm_, v);
+    return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
+  }
+
+  bool is_border_v(vertex_descriptor v) const { return Operators::is_border_vertex(v, pm_); }
+  bool is_constrained_v(vertex_descriptor v) const
+  {
+    return Operators::is_border_vertex(v, pm_) || Operators::is_feature_vertex(v, pm_, ecm_);
+  }
+
+  // QEM position of the merge of u and w (the operators override it for constrained vertices)
+  Vec qem_position(vertex_descriptor u, vertex_descriptor w) const
+  {
+    const Vec pu = P(u), pw = P(w);
+    const Quadric q = (*quadrics_)[u] + (*quadrics_)[w];
+    Vec x;
+    const double len = norm(sub(pu, pw));
+    if(q.minimizer(x))
+    {
+      const Vec m = mul(add(pu, pw), 0.5);
+      if(norm(sub(x, m)) <= len) return x;
+    }
+    return q.best_on_segment(pu, pw);
+  }
+
+  // face frame: centroid, unit normal (reference normal of the quad)
+  bool face_frame(halfedge_descriptor h, std::array<Vec, 4>& q, Vec& c, Vec& n) const
+  {
+    halfedge_descriptor k = h;
+    for(int i = 0; i < 4; ++i) { q[std::size_t(i)] = P(source(k, pm_)); k = next(k, pm_); }
+    c = mul(add(add(q[0], q[1]), add(q[2], q[3])), 0.25);
+    n = cross(sub(q[2], q[0]), sub(q[3], q[1]));
+    return normalize(n);
+  }
+
+  // 4-RoSy average of the corner alignment vectors of the quad in its tangent plane
+  bool face_alignment(halfedge_descriptor h, const Vec& n, const Vec& u, Vec& x) const
+  {
+    const Vec w = cross(n, u);
+    double C = 0., S = 0.;
+    halfedge_descriptor k = h;
+    for(int i = 0; i < 4; ++i, k = next(k, pm_))
+    {
+      const Vec a = get(align_, source(k, pm_));
+      const double au = dot(a, u), aw = dot(a, w);
+      const double r = std::sqrt(au * au + aw * aw);
+      if(!(r > 1e-12)) continue;
+      const double th = std::atan2(aw, au);
+      C += r * std::cos(4. * th);
+      S += r * std::sin(4. * th);
+    }
+    if(!(C * C + S * S > 1e-24)) return false;
+    const double th = std::atan2(S, C) / 4.;
+    x = add(mul(u, std::cos(th)), mul(w, std::sin(th)));
+    return true;
+  }
+
+  // alignment metric of the quad of h (seed 4.3.3), its unit alignment vector and normal
+  double quad_alignment(halfedge_descriptor h, Vec& x, bool& has_x, Vec& n) const
+  {
+    std::array<Vec, 4> q;
+    Vec c;
+    has_x = false;
+    if(!face_frame(h, q, c, n)) return 1.;
+    Vec chord[4];
+    bool ok[4];
+    for(int i = 0; i < 4; ++i)
+      ok[i] = tangent_dir(sub(mul(add(q[std::size_t(i)], q[std::size_t((i + 1) % 4)]), 0.5), c), n, chord[i]);
+    if(!ok[0]) return 1.;
+    has_x = face_alignment(h, n, chord[0], x);
+    if(!has_x) return 1.;
+    double s = 0.;
+    int m = 0;
+    for(int i = 0; i < 4; ++i)
+      if(ok[i]) { s += align_term(x, true, chord[i]); ++m; }
+    return m ? s / m : 1.;
+  }
+
+  int ideal(bool border) const { return border ? 3 : 4; }
+
+  // V and the worst-valence switch over (valence, border) lists
+  struct Valence_set
+  {
+    std::vector<std::pair<int, bool>> v;
+    void clear() { v.clear(); }
+    void add(int val, bool border) { v.emplace_back(val, border); }
+  };
+  void valence_terms(const Valence_set& s, double& ratio_ideal, int& worst_dev, int& worst_val) const
+  {
+    std::size_t n_ideal = 0;
+    worst_dev = -1;
+    worst_val = 0;
+    for(const auto& x : s.v)
+    {
+      const int id = ideal(x.second);
+      if(x.first == id) ++n_ideal;
+      const int dev = std::abs(x.first - id);
+      if(dev > worst_dev || (dev == worst_dev && x.first > worst_val)) { worst_dev = dev; worst_val = x.first; }
+    }
+    ratio_ideal = s.v.empty() ? 1. : double(n_ideal) / double(s.v.size());
+    if(!s.v.empty() && n_ideal == 0) ratio_ideal = 0.;
+  }
+
+  double combine(const Valence_set& before, const Valence_set& after, double D, double A_before, double A_after) const
+  {
+    double Vb, Va;
+    int db, dv_b, da, dv_a;
+    valence_terms(before, Vb, db, dv_b);
+    valence_terms(after, Va, da, dv_a);
+    const double Va_c = (std::max)(Va, 0.5 / double((std::max)(std::size_t(1), after.v.size())));
+    const double Aa_c = (std::max)(A_after, s_.a);
+    const double a = s_.a;
+    const double t1 = Vb / Va_c + a, t2 = D + a, t3 = A_before / Aa_c + a;
+    double E = t1 * t1 * t2 * t2 * t3 * t3;
+    if(da > db) E += s_.beta * double(dv_a);
+    return E;
+  }
+
+  std::size_t val(vertex_descriptor v) const { return Operators::valence(v, pm_); }
+
+  // ---------------------------------------------------------------- candidate costs
+  // quMerge of source(h) and target(next(h)); false if obviously invalid
+  bool cost_qu(halfedge_descriptor h, double& E)
+  {
+    ++report_.evaluations;
+    if(Operators::degree_of_face(face(h, pm_), pm_) != 4) return false;
+    const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
+                            d = target(next(next(h, pm_), pm_), pm_);
+    const bool ba = is_border_v(a), bc = is_border_v(c);
+    if(ba && bc) return false;
+    const bool ca = ba || Operators::is_feature_vertex(a, pm_, ecm_), cc = bc || Operators::is_feature_vertex(c, pm_, ecm_);
+    if(ca && cc) return false;
+    const int va = int(val(a)), vb = int(val(b)), vc = int(val(c)), vd = int(val(d));
+    const bool bb = is_border_v(b), bd = is_border_v(d);
+    before_.clear();
+    after_.clear();
+    before_.add(va, ba); before_.add(vb, bb); before_.add(vc, bc); before_.add(vd, bd);
+    int ndbl = 0;
+    // doublets: interior corner of valence 3; y = its third neighbour
+    vertex_descriptor ys[2];
+    int nys = 0;
+    for(vertex_descriptor x : { b, d })
+    {
+      const bool bx = (x == b) ? bb : bd;
+      const int vx = (x == b) ? vb : vd;
+      if(!bx && vx == 3)
+      {
+        ++ndbl;
+        for(halfedge_descriptor k : CGAL::halfedges_around_target(x, pm_))
+        {
+          const vertex_descriptor y = source(k, pm_);
+          if(y != a && y != c) { ys[nys++] = y; break; }
+        }
+      }
+      else
+        after_.add(vx - 1, bx);
+    }
+    if(nys == 2 && ys[0] == ys[1])
+    {
+      before_.add(int(val(ys[0])), is_border_v(ys[0]));
+      after_.add(int(val(ys[0])) - 2, is_border_v(ys[0]));
+    }
+    else
+      for(int i = 0; i < nys; ++i)
+      {
+        before_.add(int(val(ys[i])), is_border_v(ys[i]));
+        after_.add(int(val(ys[i])) - 1, is_border_v(ys[i]));
+      }
+    after_.add(va + vc - 2 - ndbl, ba || bc);
+
+    Vec pm;
+    if(ca) pm = P(a);
+    else if(cc) pm = P(c);
+    else pm = qem_position(a, c);
+    const double imp = 0.25 * (get(imp_, a) + get(imp_, b) + get(imp_, c) + get(imp_, d));
+    const double D = imp * norm(sub(P(a), P(c))) / diag_;
+    Vec x, n;
+    bool has_x;
+    const double Ab = quad_alignment(h, x, has_x, n);
+    double Aa = 1.;
+    if(has_x)
+    {
+      Vec e1, e2;
+      double s = 0.;
+      int m = 0;
+      if(tangent_dir(sub(P(b), pm), n, e1)) { s += align_term(x, true, e1); ++m; }
+      if(tangent_dir(sub(P(d), pm), n, e2)) { s += align_term(x, true, e2); ++m; }
+      Aa = m ? s / m : 1.;
+    }
+    E = combine(before_, after_, D, Ab, Aa);
+    return std::isfinite(E);
+  }
+
+  // qeMerge onto edge(h)
+  bool cost_qe(halfedge_descriptor h, double& E)
+  {
+    ++report_.evaluations;
+    const halfedge_descriptor h2 = opposite(h, pm_);
+    if(is_border(h, pm_) || is_border(h2, pm_)) return false;
+    if(Operators::degree_of_face(face(h, pm_), pm_) != 4 || Operators::degree_of_face(face(h2, pm_), pm_) != 4) return false;
+    for(halfedge_descriptor k : { prev(h, pm_), next(h, pm_), next(h2, pm_), prev(h2, pm_) })
+      if(get(ecm_, edge(k, pm_))) return false;
+    Operators::QE_side<PolygonMesh> sa, sb;
+    if(!Operators::qe_side(h, pm_, sa) || !Operators::qe_side(h2, pm_, sb)) return false;
+    const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
+                            d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
+                            g = target(next(next(h2, pm_), pm_), pm_);
+    before_.clear();
+    after_.clear();
+    for(vertex_descriptor v : { a, b, c, d, e, g }) before_.add(int(val(v)), is_border_v(v));
+    after_.add(int(val(d)) + int(val(e)) - 3, is_border_v(a));
+    after_.add(int(val(c)) + int(val(g)) - 3, is_border_v(b));
+    for(const Operators::QE_side<PolygonMesh>* s : { &sa, &sb })
+    {
+      if(s->on_border) continue;
+      for(std::size_t j = 1; j < s->seq.size(); j += 2)
+      {
+        const vertex_descriptor q = s->seq[j];
+        const int vq = int(val(q));
+        const bool bq = is_border_v(q);
+        before_.add(vq, bq);
+        after_.add(vq - 1, bq);
+      }
+      for(std::size_t j = 2; j + 2 < s->seq.size(); j += 2)
+      {
+        const vertex_descriptor q = s->seq[j];
+        const int vq = int(val(q));
+        const bool bq = is_border_v(q);
+        before_.add(vq, bq);
+        after_.add(vq + 1, bq);
+      }
+    }
+    const Vec pa = P(a), pb = P(b), pc = P(c), pd = P(d), pe = P(e), pg = P(g);
+    const Vec ca = mul(add(add(pa, pd), pe), 1. / 3.), cb = mul(add(add(pb, pc), pg), 1. / 3.);
+    const double spread_a = (norm(sub(pa, ca)) + norm(sub(pd, ca)) + norm(sub(pe, ca))) / 3.;
+    const double spread_b = (norm(sub(pb, cb)) + norm(sub(pc, cb)) + norm(sub(pg, cb))) / 3.;
+    double imp = 0.;
+    for(vertex_descriptor v : { a, b, c, d, e, g }) imp += get(imp_, v);
+    imp /= 6.;
+    const double D = imp * 0.5 * (spread_a + spread_b) / diag_;
+    double Ab = 0., Aa = 0.;
+    for(halfedge_descriptor k : { h, h2 })
+    {
+      Vec x, n;
+      bool has_x;
+      Ab += 0.5 * quad_alignment(k, x, has_x, n);
+      Vec t;
+      Aa += 0.5 * ((has_x && tangent_dir(sub(cb, ca), n, t)) ? align_term(x, true, t) : 1.);
+    }
+    E = combine(before_, after_, D, Ab, Aa);
+    return std::isfinite(E);
+  }
+
+  // ---------------------------------------------------------------- queue
+  std::uint64_t next_tie() { return (std::uint64_t(rng_.get_int(0, 1 << 30)) << 32) | std::uint64_t(++push_count_ & 0xffffffffu); }
+
+  void push_candidates(const std::vector<face_descriptor>& fs)
+  {
+    ++update_;
+    for(face_descriptor f : fs) put(fver_, f, ++version_);
+    for(face_descriptor f : fs)
+    {
+      const halfedge_descriptor h0 = halfedge(f, pm_);
+      if(Operators::degree_of_face(f, pm_) != 4) continue;
+      double E;
+      for(halfedge_descriptor h : { h0, next(h0, pm_) })
+        if(cost_qu(h, E)) heap_.push(Entry{ E, next_tie(), h, f, f, get(fver_, f), get(fver_, f), false });
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, pm_))
+      {
+        const edge_descriptor ed = edge(h, pm_);
+        if(get(estamp_, ed) == update_) continue;
+        put(estamp_, ed, update_);
+        if(is_border(opposite(h, pm_), pm_)) continue;
+        if(cost_qe(h, E))
+        {
+          const face_descriptor g = face(opposite(h, pm_), pm_);
+          heap_.push(Entry{ E, next_tie(), h, f, g, get(fver_, f), get(fver_, g), true });
+        }
+      }
+    }
+  }
+
+  // faces around the seeds (stamped, no duplicates), in traversal order
+  void faces_around(const std::vector<vertex_descriptor>& seeds, std::vector<face_descriptor>& out)
+  {
+    ++stamp_;
+    out.clear();
+    for(vertex_descriptor v : seeds)
+      for(halfedge_descriptor k : CGAL::halfedges_around_target(v, pm_))
+      {
+        if(is_border(k, pm_)) continue;
+        const face_descriptor f = face(k, pm_);
+        if(get(fstamp_, f) == stamp_) continue;
+        put(fstamp_, f, stamp_);
+        out.push_back(f);
+      }
+  }
+
+  void invalidate(const std::vector<face_descriptor>& fs)
+  {
+    for(face_descriptor f : fs) put(fver_, f, ++version_);
+  }
+
+  // candidates of the two-ring of the kept vertices
+  void update(const std::vector<vertex_descriptor>& kept)
+  {
+    std::vector<face_descriptor> f1;
+    faces_around(kept, f1);
+    ++vstamp_count_;
+    std::vector<vertex_descriptor> v1;
+    for(face_descriptor f : f1)
+      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm_), pm_))
+      {
+        const vertex_descriptor v = target(k, pm_);
+        if(get(vstamp_, v) == vstamp_count_) continue;
+        put(vstamp_, v, vstamp_count_);
+        v1.push_back(v);
+      }
+    std::vector<face_descriptor> f2;
+    faces_around(v1, f2);
+    push_candidates(f2);
+  }
+
+  bool check_error(const Vec& p)
+  {
+    if(!ref_) return true;
+    const double d = std::sqrt(ref_->squared_distance(typename GT::Point_3(p[0], p[1], p[2]))) / diag_;
+    if(d > s_.max_error) { ++report_.error_bound_refusals; return false; }
+    report_.max_vertex_error = (std::max)(report_.max_vertex_error, d);
+    return true;
+  }
+
+  void refused(bool qe, const Operation_result& r)
+  {
+    ++report_.refusals[std::size_t(r.status())];
+    vis_.on_refused(qe ? Coarsening_operation::qe_merge : Coarsening_operation::qu_merge, r.status());
+  }
+
+  bool apply_qu(halfedge_descriptor h)
+  {
+    Operators::Diagonal_collapse_plan<PolygonMesh, Point> plan;
+    const QEM_placement placement{ this };
+    const Operation_result r = Operators::check_collapse_diagonal(h, pm_, vpm_, ecm_, gt_, placement, plan);
+    if(!r) { refused(false, r); return false; }
+    const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
+                     CGAL::to_double(plan.position.z()) } };
+    if(!check_error(pos)) return false;
+    const Quadric q = (*quadrics_)[plan.a] + (*quadrics_)[plan.c];
+    const double imp = 0.5 * (get(imp_, plan.a) + get(imp_, plan.c));
+    Vec al = get(align_, plan.a);
+    if(norm(al) == 0.) al = get(align_, plan.c);
+    std::vector<face_descriptor> before;
+    faces_around({ plan.a, plan.b, plan.c, plan.d }, before);
+    invalidate(before);
+    const vertex_descriptor v = Operators::apply_collapse_diagonal(plan, pm_, vpm_, ecm_);
+    quadrics_->set(v, q);
+    put(imp_, v, imp);
+    put(align_, v, al);
+    nfaces_ -= std::size_t(1 + (plan.doublet_b ? 1 : 0) + (plan.doublet_d ? 1 : 0));
+    ++report_.qu_merges;
+    update({ v });
+    return true;
+  }
+
+  bool apply_qe(halfedge_descriptor h)
+  {
+    const halfedge_descriptor h2 = opposite(h, pm_);
+    const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
+                            d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
+                            g = target(next(next(h2, pm_), pm_), pm_);
+    // predicted positions (the operator's placement: feature vertex or group centroid)
+    auto group_pos = [&](vertex_descriptor x, vertex_descriptor y, vertex_descriptor z) {
+      for(vertex_descriptor w : { x, y, z })
+        if(Operators::is_feature_vertex(w, pm_, ecm_)) return P(w);
+      return mul(add(add(P(x), P(y)), P(z)), 1. / 3.);
+    };
+    if(std::isfinite(s_.max_error) && (!check_error(group_pos(d, a, e)) || !check_error(group_pos(c, b, g))))
+      return false;
+    const Quadric qa = (*quadrics_)[a] + (*quadrics_)[d] + (*quadrics_)[e];
+    const Quadric qb = (*quadrics_)[b] + (*quadrics_)[c] + (*quadrics_)[g];
+    const double ia = (get(imp_, a) + get(imp_, d) + get(imp_, e)) / 3.;
+    const double ib = (get(imp_, b) + get(imp_, c) + get(imp_, g)) / 3.;
+    std::vector<face_descriptor> before;
+    faces_around({ a, b, c, d, e, g }, before);
+    const std::size_t n_before = before.size();
+    const Operation_result r =
+        merge_quad_edge(h, pm_, parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
+    if(!r) { refused(true, r); return false; }
+    invalidate(before); // the removed faces (their descriptors may be recycled: new faces get new versions below)
+    quadrics_->set(a, qa);
+    quadrics_->set(b, qb);
+    put(imp_, a, ia);
+    put(imp_, b, ib);
+    std::vector<face_descriptor> after;
+    faces_around({ a, b }, after);
+    nfaces_ -= (n_before - after.size());
+    if(!std::isfinite(s_.max_error) && ref_)
+    {
+      check_error(P(a));
+      check_error(P(b));
+    }
+    ++report_.qe_merges;
+    update({ a, b });
+    return true;
+  }
+
+  static double seconds_since(std::chrono::steady_clock::time_point t)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+
+private:
+  PolygonMesh& pm_;
+  VPM vpm_;
+  GT gt_;
+  ECM ecm_;
+  Visitor& vis_;
+  Settings s_;
+  CGAL::Random rng_;
+  VDouble imp_;
+  VVec align_;
+  VStamp vstamp_;
+  FStamp fver_, fstamp_;
+  EStamp estamp_;
+  std::unique_ptr<Quad_quadrics<PolygonMesh>> quadrics_;
+  std::unique_ptr<Reference_surface<GT>> ref_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+  Valence_set before_, after_;
+  double diag_ = 1.;
+  std::size_t nfaces_ = 0;
+  std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
+  Simplification_report report_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+} // namespace qCoarsen
+} // namespace internal
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_INTERNAL_QCOARSEN_COARSENER_H

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_QCOARSEN_H
+#define CGAL_QUAD_MESH_PROCESSING_QCOARSEN_H
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/internal/qCoarsen/Coarsener.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+#include <cstddef>
+#include <limits>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+namespace internal_np {
+using namespace CGAL::internal_np;
+enum target_face_count_t { target_face_count };
+enum max_relative_error_t { max_relative_error };
+enum face_importance_map_t { face_importance_map };
+enum face_alignment_map_t { face_alignment_map };
+enum cost_offset_t { cost_offset };
+enum valence_penalty_t { valence_penalty };
+} // namespace internal_np
+
+namespace parameters {
+using namespace CGAL::parameters;
+
+#define CGAL_QMP_QC_PARAM(NAME)                                                                  \
+  template <typename T, typename NP = CGAL::parameters::Default_named_parameters>                \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>                                  \
+  NAME(const T& value, const NP& np = CGAL::parameters::default_values())                        \
+  {                                                                                              \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>(value, np);             \
+  }
+
+/// \ingroup PkgQuadMeshProcessingRef
+/// stop condition of `qcoarsen()`: the number of faces to reach (`std::size_t`). Default: 0 (no face-count limit).
+CGAL_QMP_QC_PARAM(target_face_count)
+/// \ingroup PkgQuadMeshProcessingRef
+/// error bound of `qcoarsen()` (`double`), relative to the bounding-box diagonal of the input: an
+/// operation whose new vertex positions are farther than this from the input surface is refused.
+/// Default: infinite (no bound).
+CGAL_QMP_QC_PARAM(max_relative_error)
+/// \ingroup PkgQuadMeshProcessingRef
+/// a readable property map from faces to `double`: the importance scalar of each face (seed 4.3.2);
+/// it is rescaled linearly to `[1, 3]`. Default: `compute_curvature_attributes()`.
+CGAL_QMP_QC_PARAM(face_importance_map)
+/// \ingroup PkgQuadMeshProcessingRef
+/// a readable property map from faces to `std::array<double, 3>`: the alignment vector of each face
+/// (a null vector means no alignment). Default: `compute_curvature_attributes()`.
+CGAL_QMP_QC_PARAM(face_alignment_map)
+/// \ingroup PkgQuadMeshProcessingRef
+/// the constant `a` added to each factor of the qCoarsen cost (`double`). Default: 0.01.
+CGAL_QMP_QC_PARAM(cost_offset)
+/// \ingroup PkgQuadMeshProcessingRef
+/// the constant `beta` of the worst-valence penalty of the qCoarsen cost (`double`). Default: 100.
+CGAL_QMP_QC_PARAM(valence_penalty)
+
+#undef CGAL_QMP_QC_PARAM
+} // namespace parameters
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * qCoarsen (seed section 4.3): local, attribute-aware simplification of the
+ * quad mesh `pmesh`, keeping it quad-only, manifold and of the same topology.
+ *
+ * <b>Operations.</b> One priority queue holds a candidate `merge_quad_edge()`
+ * (qeMerge, seed 4.3.1.1) for every interior edge between two quads and two
+ * candidate `collapse_diagonal()` (quMerge, one per diagonal) for every quad.
+ * The cheapest candidate is popped and given to its operator, which decides
+ * validity (topology, boundary, features, inversion; transactional); a refused
+ * candidate is dropped and only re-queued when its neighbourhood changes.
+ * After each applied operation, the candidates of the faces in the two-ring of
+ * the kept vertices are re-evaluated (stale entries are recognized by face
+ * version stamps); candidates farther away keep their cost.
+ *
+ * <b>Cost</b> (seed 4.3.3):
+ * `E = (V_b / V_a + a)^2 (D + a)^2 (A_b / A_a + a)^2`, plus `beta * V^w_a`
+ * when the worst valence after is farther from ideal than the worst before.
+ * - `V`: share of ideal vertices (valence 4 inside, 3 on the boundary) among the
+ *   vertices whose valence the operation changes, before and after. The valences
+ *   after are predicted combinatorially (no dry run): for quMerge of `a` and `c` the
+ *   merged vertex gets `val(a) + val(c) - 2`, the two other corners lose one edge, and
+ *   a corner left with valence 2 is counted as the removed doublet (its third
+ *   neighbour loses one edge, the merged vertex too); for qeMerge the merged vertices
+ *   get `val(d) + val(e) - 3` and `val(c) + val(g) - 3`, the one-ring vertices `q_j`
+ *   lose one edge and the `s_j` gain one. `V_a` is clamped from below to
+ *   half an ideal vertex (`0.5 / n`) to avoid a division by zero.
+ *   The worst valence `V^w` is the valence farthest from ideal in the same set.
+ * - `D`: importance-weighted merge distance relative to the bounding-box diagonal
+ *   `d_B` of the input: quMerge, `|a - c|`; qeMerge, the mean distance of the two
+ *   merged vertex groups to their centroids; weighted by the mean importance of the corners.
+ * - `A`: the alignment metric of a quad, the mean over its 4 dual chords `c_i`
+ *   (centroid to edge midpoint, projected on the tangent plane of the quad's normal)
+ *   of `(2 <x, c_i>^2 - 1)^2`, `x` the unit alignment vector of the quad (1 for a null
+ *   vector); after the operation, the same metric against the edges the quads collapse
+ *   to (qeMerge: the merged edge; quMerge: the two edges from the merged vertex to the
+ *   remaining corners). `A_a` is clamped from below to `a`.
+ *
+ * Importance and alignment are carried by the vertices during the simplification
+ * (a vertex takes the mean importance of its incident faces and the alignment of
+ * one of them, merged vertices the mean importance of the group); a quad's
+ * importance is the mean of its corners, its alignment vector the 4-RoSy average
+ * of its corners' vectors in its tangent plane.
+ *
+ * <b>Placement.</b> quMerge places the merged vertex at the minimizer of the
+ * sum of the two quadrics (`Quad_quadrics`, seed 4.3.3.1; the best point of
+ * the diagonal when the minimizer is ill-conditioned or farther than the
+ * diagonal's length); qeMerge uses the operator's placement (group centroids).
+ * The quadrics of merged vertices are summed and never recomputed after smoothing.
+ *
+ * <b>Stop.</b> The loop ends when the face count is at most `target_face_count`
+ * (within one operation: a qeMerge removes up to 4 faces), when no candidate is
+ * left, or when the visitor cancels. `max_relative_error` bounds, cheaply, the
+ * distance of the new vertex positions (merged vertices) to the input surface (an
+ * AABB tree of the input, `Reference_surface`), checked before each operation;
+ * this is not a full Hausdorff distance (one-ring vertices relaxed by qeMerge and the
+ * final smoothing are not checked against it; the final smoothing projects onto the input).
+ *
+ * <b>Smoothing.</b> Once at the end, as the seed reports is fastest (4.3.4):
+ * `smooth_quad_mesh()` with the importance as face weights, projected onto the
+ * input (`Reference_surface` of the input with its feature edges); it never inverts a quad.
+ *
+ * The result is deterministic: the queue breaks ties with pseudo-random numbers
+ * drawn from `random_seed`, all traversals follow the mesh's own orders.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph` whose faces are quads
+ *         (e.g. `Surface_mesh`, `Polyhedron_3`)
+ * \param pmesh the quad mesh, simplified in place
+ * \param np optional named parameters among the ones below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{target_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::target_face_count()`} \cgalParamDefault{0} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`, relative to `d_B`} \cgalParamDefault{infinite} \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{a read-write property map marking the feature edges; passed to the operators, which preserve the feature graph} \cgalParamDefault{no feature} \cgalParamNEnd
+ *   \cgalParamNBegin{face_importance_map} \cgalParamDescription{`Quad_mesh_processing::parameters::face_importance_map()`} \cgalParamDefault{`compute_curvature_attributes()` (importance 1 when the mesh has fewer than 24 vertices)} \cgalParamNEnd
+ *   \cgalParamNBegin{face_alignment_map} \cgalParamDescription{`Quad_mesh_processing::parameters::face_alignment_map()`} \cgalParamDefault{`compute_curvature_attributes()` (null when the mesh has fewer than 24 vertices)} \cgalParamNEnd
+ *   \cgalParamNBegin{cost_offset} \cgalParamDescription{the constant `a`} \cgalParamDefault{0.01} \cgalParamNEnd
+ *   \cgalParamNBegin{valence_penalty} \cgalParamDescription{the constant `beta`} \cgalParamDefault{100} \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none)} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
+ *   \cgalParamNBegin{random_seed} \cgalParamDescription{seed of the tie-breaking between equal costs (`unsigned int`)} \cgalParamDefault{0} \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits} \cgalParamDefault{a \cgal Kernel deduced from the point type} \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \pre `pmesh` is a valid quad mesh (`check_mesh_validity(pmesh).is_valid_quad_mesh()`)
+ * \returns a `Simplification_report`.
+ */
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GetVertexPointMap<PolygonMesh, CGAL_NP_CLASS>::type VPM;
+  typedef typename GetGeomTraits<PolygonMesh, CGAL_NP_CLASS>::type GT;
+  typedef Static_boolean_property_map<typename GTr::edge_descriptor, false> Default_ECM;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::edge_is_constrained_t, CGAL_NP_CLASS, Default_ECM>::type ECM;
+
+  internal::qCoarsen::Settings s;
+  s.target = choose_parameter(get_parameter(np, internal_np::target_face_count), std::size_t(0));
+  s.max_error = choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
+  s.a = choose_parameter(get_parameter(np, internal_np::cost_offset), 0.01);
+  s.beta = choose_parameter(get_parameter(np, internal_np::valence_penalty), 100.);
+  s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
+  s.seed = choose_parameter(get_parameter(np, internal_np::random_seed), 0u);
+
+  VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
+  GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
+  ECM ecm = choose_parameter<Default_ECM>(get_parameter(np, internal_np::edge_is_constrained));
+
+  typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, CGAL_NP_CLASS,
+                                                       Quad_coarsening_visitor_base>::type Visitor_arg;
+  Visitor_arg visitor_arg = choose_parameter<Visitor_arg>(get_parameter(np, internal_np::visitor));
+  auto& vis = internal::qCoarsen::unwrap(visitor_arg);
+
+  typedef internal::qCoarsen::Coarsener<PolygonMesh, VPM, GT, ECM, std::remove_reference_t<decltype(vis)>> Engine;
+  Engine engine(pmesh, vpm, gt, ecm, vis, s);
+  const bool has_imp = !is_default_parameter<CGAL_NP_CLASS, internal_np::face_importance_map_t>::value;
+  const bool has_align = !is_default_parameter<CGAL_NP_CLASS, internal_np::face_alignment_map_t>::value;
+  engine.init_attributes(
+      has_imp, has_align,
+      choose_parameter(get_parameter(np, internal_np::face_importance_map),
+                       CGAL::Constant_property_map<typename GTr::face_descriptor, double>(1.)),
+      choose_parameter(get_parameter(np, internal_np::face_alignment_map),
+                       CGAL::Constant_property_map<typename GTr::face_descriptor, std::array<double, 3>>(
+                           std::array<double, 3>{ { 0., 0., 0. } })));
+  return engine.run();
+}
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_QCOARSEN_H

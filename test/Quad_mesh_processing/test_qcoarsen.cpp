@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// qcoarsen(): exact and property checks on generated meshes (torus, cube,
+// grid with boundary, CAD-like cube with feature edges), on Surface_mesh and
+// Polyhedron_3: valid quad-only manifold, same topology, no inverted quad,
+// monotone face count, stop conditions, determinism, cancel.
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/qcoarsen.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
+
+#include <functional>
+#include <map>
+#include <set>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+using namespace qmp_test;
+
+// Records the face counts the visitor sees; cancels after `cancel_after` operations (0: never).
+struct Recording_visitor : QMP::Quad_coarsening_visitor_base
+{
+  std::size_t started = 0, ops = 0, refusals = 0, cancel_after = 0, last = 0;
+  bool monotone = true, finished = false;
+  template <class Mesh>
+  bool on_started(const Mesh&, std::size_t f) { started = last = f; return true; }
+  template <class Mesh>
+  bool on_operation(const Mesh& m, QMP::Coarsening_operation, std::size_t f)
+  {
+    ++ops;
+    if(f >= last) monotone = false;
+    if(ops % 97 == 1 && f != count_faces(m)) monotone = false; // the count the visitor sees is the real one
+    last = f;
+    return cancel_after == 0 || ops < cancel_after;
+  }
+  void on_refused(QMP::Coarsening_operation, QMP::Operation_status) { ++refusals; }
+  void on_finished(const QMP::Simplification_report&) { finished = true; }
+};
+
+struct Topo
+{
+  long euler = 0;
+  std::size_t loops = 0, components = 0;
+};
+template <class Mesh>
+Topo topo(const Mesh& m)
+{
+  const auto s = QMP::compute_statistics(m);
+  return Topo{ s.euler_characteristic, s.boundary_loops, s.connected_components };
+}
+
+// The invariants every run must keep; returns the statistics of the result.
+template <class Mesh, class NP>
+QMP::Quad_mesh_statistics run_checked(Mesh& m, const std::string& what, std::size_t target, const NP& np,
+                                     QMP::Simplification_report* out = nullptr, Recording_visitor* vout = nullptr)
+{
+  const Topo t0 = topo(m);
+  const std::size_t f0 = count_faces(m);
+  Recording_visitor vis;
+  if(vout) vis.cancel_after = vout->cancel_after;
+  const QMP::Simplification_report r =
+      QMP::qcoarsen(m, np.visitor(std::ref(vis)).random_seed(3u));
+  const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
+  QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+  const Topo t1 = topo(m);
+  QMP_EXPECT_EQ(t1.euler, t0.euler, what << ": Euler characteristic");
+  QMP_EXPECT_EQ(t1.loops, t0.loops, what << ": boundary loops");
+  QMP_EXPECT_EQ(t1.components, t0.components, what << ": components");
+  const auto s = QMP::compute_statistics(m);
+  QMP_EXPECT(s.scaled_jacobian.min > 0., what << ": min scaled Jacobian " << s.scaled_jacobian.min);
+  QMP_EXPECT_EQ(r.faces_before, f0, what << ": report faces before");
+  QMP_EXPECT_EQ(r.faces_after, count_faces(m), what << ": report faces after");
+  QMP_EXPECT(vis.monotone, what << ": the face count seen by the visitor must decrease at every operation");
+  QMP_EXPECT_EQ(vis.started, f0, what << ": on_started");
+  QMP_EXPECT(vis.finished, what << ": on_finished");
+  QMP_EXPECT_EQ(vis.ops, r.qe_merges + r.qu_merges, what << ": one on_operation per applied operation");
+  QMP_EXPECT_EQ(vis.refusals, r.total_refusals(), what << ": one on_refused per refusal");
+  if(r.stop_reason == QMP::Simplification_report::target_reached)
+  {
+    QMP_EXPECT(r.faces_after <= target && r.faces_after + 4 > target,
+               what << ": target " << target << " reached within one operation, got " << r.faces_after);
+  }
+  else if(r.stop_reason == QMP::Simplification_report::queue_empty)
+    QMP_EXPECT(r.faces_after > target, what << ": queue empty before the target");
+  std::cout << what << ": " << f0 << " -> " << r.faces_after << " faces, qe " << r.qe_merges << ", qu " << r.qu_merges
+            << ", ideal " << s.valence.percent_ideal << " %, SJ min " << s.scaled_jacobian.min << " median "
+            << s.scaled_jacobian.median << ", " << r.time_total << " s" << std::endl;
+  if(out) *out = r;
+  if(vout) *vout = vis;
+  return s;
+}
+
+template <class Mesh>
+void test_torus()
+{
+  const std::string what = std::string("torus 24x16, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_torus(24, 16, m, 2., 0.7);
+  QMP::Simplification_report r;
+  const auto s = run_checked(m, what, 96, QMP::parameters::target_face_count(std::size_t(96)), &r);
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": target reached");
+  QMP_EXPECT(s.valence.percent_ideal >= 90., what << ": ideal vertices " << s.valence.percent_ideal);
+}
+
+template <class Mesh>
+void test_torus_regular_steps()
+{
+  // A regular torus: the first operations keep it regular as long as the queue offers a regular result.
+  const std::string what = std::string("torus 12x8 regularity, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_torus(12, 8, m, 2., 0.7);
+  const auto s = run_checked(m, what, 48, QMP::parameters::target_face_count(std::size_t(48)));
+  QMP_EXPECT(s.valence.percent_ideal >= 90., what << ": ideal vertices " << s.valence.percent_ideal);
+}
+
+template <class Mesh>
+void test_cube()
+{
+  const std::string what = std::string("cube 8x8, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_cube(8, m);
+  QMP::Simplification_report r;
+  run_checked(m, what, 24, QMP::parameters::target_face_count(std::size_t(24)), &r);
+  QMP_EXPECT(r.faces_after <= 48, what << ": reaches a small face count, got " << r.faces_after);
+}
+
+template <class Mesh>
+void test_grid()
+{
+  const std::string what = std::string("grid 16x16, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_grid(16, 16, m, 16., 16.);
+  QMP::Simplification_report r;
+  const auto s = run_checked(m, what, 64, QMP::parameters::target_face_count(std::size_t(64)), &r);
+  QMP_EXPECT(r.faces_after <= 96, what << ": face count " << r.faces_after);
+  // the grid is planar: every vertex stays in z = 0
+  for(auto v : vertices(m)) QMP_EXPECT(std::fabs(get(CGAL::vertex_point, m, v).z()) < 1e-12, what << ": planar");
+  (void)s;
+}
+
+// feature graph: corners (feature degree != 2) and curves (chains of feature edges between corners, or loops)
+template <class Mesh, class ECM>
+std::pair<std::size_t, std::size_t> feature_graph(const Mesh& m, const ECM& ecm, std::size_t& n_edges)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor V;
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor H;
+  std::map<V, std::size_t> deg;
+  n_edges = 0;
+  for(auto e : edges(m))
+    if(get(ecm, e)) { ++n_edges; ++deg[source(e, m)]; ++deg[target(e, m)]; }
+  std::size_t corners = 0;
+  for(const auto& d : deg) if(d.second != 2) ++corners;
+  // curves: walk from each corner along each feature edge
+  std::set<std::pair<V, V>> used;
+  std::size_t curves = 0;
+  for(const auto& d : deg)
+  {
+    if(d.second == 2) continue;
+    for(H h : CGAL::halfedges_around_source(d.first, m))
+    {
+      if(!get(ecm, edge(h, m))) continue;
+      const V a = source(h, m), b = target(h, m);
+      if(used.count(std::make_pair(a, b))) continue;
+      ++curves;
+      H k = h;
+      for(;;)
+      {
+        used.insert(std::make_pair(source(k, m), target(k, m)));
+        used.insert(std::make_pair(target(k, m), source(k, m)));
+        const V t = target(k, m);
+        if(deg[t] != 2) break;
+        H nk = k;
+        for(H o : CGAL::halfedges_around_source(t, m))
+          if(get(ecm, edge(o, m)) && target(o, m) != source(k, m)) { nk = o; break; }
+        if(nk == k) break;
+        k = nk;
+      }
+    }
+  }
+  return { corners, curves };
+}
+
+template <class Mesh>
+void test_feature_cube()
+{
+  const std::string what = std::string("feature cube 6x6, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_cube(6, m, 6.);
+  auto ecm = get(CGAL::dynamic_edge_property_t<bool>(), m);
+  auto vpm = get(CGAL::vertex_point, m);
+  auto normal = [&](typename boost::graph_traits<Mesh>::face_descriptor f) {
+    const auto q = QMP::internal::Operators::quad_points<decltype(vpm)>(f, m, vpm);
+    return CGAL::cross_product(q[2] - q[0], q[3] - q[1]);
+  };
+  for(auto e : edges(m))
+  {
+    const auto n1 = normal(face(halfedge(e, m), m)), n2 = normal(face(opposite(halfedge(e, m), m), m));
+    put(ecm, e, n1 * n2 < 0.5 * std::sqrt(n1.squared_length() * n2.squared_length()));
+  }
+  std::size_t e0 = 0, e1 = 0;
+  const auto g0 = feature_graph(m, ecm, e0);
+  QMP_EXPECT_EQ(g0.first, std::size_t(8), what << ": 8 corners before");
+  QMP_EXPECT_EQ(g0.second, std::size_t(12), what << ": 12 curves before");
+  QMP_EXPECT_EQ(e0, std::size_t(72), what << ": 72 feature edges before");
+  QMP::Simplification_report r;
+  run_checked(m, what, 54, QMP::parameters::target_face_count(std::size_t(54), CGAL::parameters::edge_is_constrained_map(ecm)), &r);
+  const auto g1 = feature_graph(m, ecm, e1);
+  QMP_EXPECT_EQ(g1.first, g0.first, what << ": same number of feature corners");
+  QMP_EXPECT_EQ(g1.second, g0.second, what << ": same number of feature curves");
+  QMP_EXPECT(e1 <= e0 && e1 >= 12, what << ": feature edges " << e0 << " -> " << e1);
+  // corners stay at the cube's corners
+  std::size_t at_corner = 0;
+  for(auto v : vertices(m))
+  {
+    const auto p = get(vpm, v);
+    if((p.x() == 0. || p.x() == 6.) && (p.y() == 0. || p.y() == 6.) && (p.z() == 0. || p.z() == 6.)) ++at_corner;
+  }
+  QMP_EXPECT_EQ(at_corner, std::size_t(8), what << ": the 8 corners do not move");
+  std::cout << what << ": feature edges " << e0 << " -> " << e1 << ", corners " << g1.first << ", curves " << g1.second << std::endl;
+}
+
+template <class Mesh>
+void test_determinism_and_cancel()
+{
+  const std::string what = std::string("split icosahedron, ") + mesh_name<Mesh>();
+  Mesh m1, m2;
+  QMP::make_split_icosahedron(3, m1);
+  QMP::make_split_icosahedron(3, m2);
+  const std::size_t f0 = count_faces(m1);
+  run_checked(m1, what + " run 1", f0 / 4, QMP::parameters::target_face_count(f0 / 4));
+  run_checked(m2, what + " run 2", f0 / 4, QMP::parameters::target_face_count(f0 / 4));
+  const Soup s1 = to_soup(m1), s2 = to_soup(m2);
+  QMP_EXPECT(s1.faces == s2.faces, what << ": two runs give the same faces");
+  QMP_EXPECT(s1.points == s2.points, what << ": two runs give the same points");
+
+  // cancel after 25 operations
+  Mesh m3;
+  QMP::make_split_icosahedron(3, m3);
+  Recording_visitor cv;
+  cv.cancel_after = 25;
+  QMP::Simplification_report r;
+  run_checked(m3, what + " cancelled", f0 / 4, QMP::parameters::target_face_count(f0 / 4), &r, &cv);
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::cancelled, what << ": cancelled");
+  QMP_EXPECT_EQ(cv.ops, std::size_t(25), what << ": exactly 25 operations before the cancel");
+
+  // the error bound: a tiny bound allows (almost) nothing
+  Mesh m4;
+  QMP::make_split_icosahedron(3, m4);
+  run_checked(m4, what + " error bound", f0 / 4,
+              QMP::parameters::target_face_count(f0 / 4, QMP::parameters::max_relative_error(1e-3)), &r);
+  QMP_EXPECT(r.max_vertex_error <= 1e-3, what << ": max vertex error " << r.max_vertex_error);
+  QMP_EXPECT(r.error_bound_refusals > 0, what << ": the bound refused candidates");
+}
+
+template <class Mesh>
+void run_all()
+{
+  test_torus<Mesh>();
+  test_torus_regular_steps<Mesh>();
+  test_cube<Mesh>();
+  test_grid<Mesh>();
+  test_feature_cube<Mesh>();
+  test_determinism_and_cancel<Mesh>();
+}
+
+int main()
+{
+  run_all<SM>();
+  run_all<Polyhedron>();
+  return report("test_qcoarsen");
+}
