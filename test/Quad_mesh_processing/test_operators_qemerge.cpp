@@ -7,8 +7,10 @@
 //   0-triangle cases (interior edge, one end on the boundary, both ends on the
 //   boundary), a high-valence end, features, Surface_mesh and Polyhedron_3;
 // - every refusal reason triggered at least once, with the mesh unchanged;
-// - a randomized property test (fixed seeds) on generated meshes of genus
-//   0, 1, 2 and with boundary: after each application the mesh is a valid
+// - a randomized property test (fixed seeds) on 14 generated meshes of genus
+//   0, 1, 2 and with boundary, plus the linear quad splits of CGAL's
+//   fandisk.off (sharp edges as features) and elephant.off when
+//   QMP_CGAL_DATA_DIR points to CGAL's data set (attempts / 500 each): after each application the mesh is a valid
 //   quad-only manifold with unchanged topology and feature-graph topology and
 //   every quad passes the exact corner test against its own normal; after
 //   each refusal the mesh is identical.
@@ -22,9 +24,14 @@
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/linear_quad_split.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <map>
@@ -197,8 +204,10 @@ void check_applied(World<Mesh>& w, const std::string& sig_before, const std::str
   QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
   QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
   QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
+  // topology of the feature graph (a split feature edge adds one feature edge and one degree-2 vertex)
+  auto topo = [](const std::string& s) { return s.substr(s.find(' ') + 1); };
   const std::string sig = feature_signature(w.m, w.ft);
-  QMP_CHECK(sig == sig_before, what << ": feature graph " << sig << " vs " << sig_before);
+  QMP_CHECK(topo(sig) == topo(sig_before), what << ": feature graph " << sig << " vs " << sig_before);
   for(auto f : faces(w.m))
   {
     std::array<double, 3> n{ 0, 0, 0 };
@@ -263,14 +272,24 @@ struct Mesh_case
   std::string name;
   std::function<void(Mesh&)> make;
   bool features;
+  bool large = false; // a real mesh of tens of thousands of quads: fewer attempts (each check is O(mesh))
 };
+
+inline std::string data_file(const char* name)
+{
+  const char* d = std::getenv("QMP_CGAL_DATA_DIR");
+  if(!d || !*d) return std::string();
+  const std::string f = std::string(d) + "/meshes/" + name;
+  std::ifstream in(f);
+  return in ? f : std::string();
+}
 
 template <class Mesh>
 std::vector<Mesh_case<Mesh>> cases()
 {
   auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
   auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
-  return {
+  std::vector<Mesh_case<Mesh>> r = {
     { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
     { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
     { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
@@ -286,6 +305,20 @@ std::vector<Mesh_case<Mesh>> cases()
     { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
     { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
   };
+  // Linear quad splits of CGAL's fandisk (sharp edges as features) and elephant, when the data set is there.
+  for(const char* f : { "fandisk.off", "elephant.off" })
+  {
+    const std::string file = data_file(f);
+    if(file.empty()) { std::cout << "CGAL data set not found, skipping " << f << std::endl; continue; }
+    const bool fandisk = std::string(f) == "fandisk.off";
+    Mesh_case<Mesh> mc{ std::string(f) + " split" + (fandisk ? "+features" : ""), [file](Mesh& m) {
+                          QMP_EXPECT(CGAL::IO::read_polygon_mesh(file, m), "cannot read " << file);
+                          QMP::linear_quad_split(m);
+                        }, fandisk };
+    mc.large = true;
+    r.push_back(mc);
+  }
+  return r;
 }
 
 
@@ -523,13 +556,19 @@ template <class Mesh>
 void run(std::size_t attempts, unsigned seed)
 {
   const auto cs = cases<Mesh>();
+  // large (real) meshes get attempts / 500 each, the generated ones share the rest
+  std::size_t nl = 0;
+  for(const auto& c : cs) nl += c.large ? 1 : 0;
+  const std::size_t large_share = attempts / 500, rest = attempts - nl * large_share, ns = cs.size() - nl;
+  std::size_t si = 0;
   for(std::size_t ci = 0; ci < cs.size(); ++ci)
   {
     std::mt19937 rng(seed + unsigned(ci) * 7919u);
     std::unique_ptr<World<Mesh>> wp(new World<Mesh>());
     const std::string name = std::string(mesh_name<Mesh>()) + " " + cs[ci].name;
     init_world(*wp, cs[ci].make, cs[ci].features, name);
-    const std::size_t per_case = attempts / cs.size() + (ci < attempts % cs.size() ? 1 : 0);
+    const std::size_t per_case = cs[ci].large ? large_share : rest / ns + (si < rest % ns ? 1 : 0);
+    if(!cs[ci].large) ++si;
     for(std::size_t k = 0; k < per_case; ++k)
     {
       if(count_faces(wp->m) * 2 < wp->initial_faces || count_faces(wp->m) < 12)
