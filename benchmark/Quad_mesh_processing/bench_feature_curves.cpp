@@ -12,6 +12,7 @@
 // bench_feature_curves [--model FILE] [--points N] [--noise uniform|gaussian]
 //                      [--levels 0,0.01,...] [--seed S] [--angle DEG]
 //                      [--radius-factors 6,...] [--no-vcm] [--vcm-threshold T]
+//                      [--vcm-offset 5,10] [--vcm-convolution 3,6]   (VCM radii, x spacing)
 //                      [--write-points PREFIX]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -120,6 +121,7 @@ int main(int argc, char** argv)
   double angle = 30., vcm_threshold = 0.16;
   bool vcm = true;
   std::string write_points;
+  std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
   for(int i = 1; i < argc; ++i)
   {
     std::string a = argv[i];
@@ -137,6 +139,8 @@ int main(int argc, char** argv)
     else if(a == "--no-vcm") vcm = false;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
     else if(a == "--write-points") write_points = next();
+    else if(a == "--vcm-offset") vcm_offset = parse_list(next());
+    else if(a == "--vcm-convolution") vcm_convolution = parse_list(next());
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
   if(noise_kind != "uniform" && noise_kind != "gaussian") { std::cerr << "--noise uniform|gaussian\n"; return 2; }
@@ -237,9 +241,8 @@ int main(int argc, char** argv)
     {
       Row best;
       bool have = false;
-      const double Rf[2] = {5., 10.}, rf[2] = {3., 6.};
-      for(double Rk : Rf)
-        for(double rk : rf)
+      for(double Rk : vcm_offset)
+        for(double rk : vcm_convolution)
         {
           Row r;
           bool ok = in_child([&]() {

@@ -108,6 +108,7 @@ struct Local_surface
   double c[6] = {0, 0, 0, 0, 0, 0};   // g = c0 + c1 u + c2 v + c3 u^2 + c4 u v + c5 v^2
   int degree = 1;
   std::size_t support = 0;             // number of points the surface was fit to
+  double band = 0;                     // inlier half-width used by the robust fit
 
   /// signed implicit value F(x) = <x - origin, n> - scale * g(u, v): the
   /// offset of x from the height field along n.

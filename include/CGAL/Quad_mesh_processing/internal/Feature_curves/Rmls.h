@@ -269,6 +269,7 @@ private:
     inliers = in;
     best_surface = s;
     best_surface.support = in.size();
+    best_surface.band = thr;
     return true;
   }
 
