@@ -185,6 +185,14 @@ void expect_refusal(Mesh& m, const ECM& ecm, Status reason, const Op& op, const 
   QMP_EXPECT(full_state(m, ecm) == before, what << ": the refused operation modified the mesh");
 }
 
+// Collects the vertices the operators report as changed.
+template <class Mesh>
+struct Collecting_visitor
+{
+  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>* out;
+  void on_changed_vertex(typename boost::graph_traits<Mesh>::vertex_descriptor v) const { out->push_back(v); }
+};
+
 struct Far_placement
 {
   template <class Mesh, class VPM>
@@ -231,6 +239,23 @@ void test_collapse_diagonal()
     QMP_EXPECT(mv.is_valid_quad_mesh(), T << ": " << mv.first_problem());
     QMP_EXPECT_EQ(mv.euler_characteristic, 1L, T);
     QMP_EXPECT_EQ(mv.boundary_loops, 1u, T);
+  }
+  // The visitor is told the changed region (the merged vertex and the corners of its
+  // faces), only for a committed operation.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    const double t = 1. / 3.;
+    std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> changed;
+    Collecting_visitor<Mesh> vis{ &changed };
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    QMP_EXPECT(!QMP::collapse_diagonal(halfedge_from(f, m, t, t, 0.), m, CGAL::parameters::visitor(vis).get_placement(Far_placement())),
+               T << ": far placement must be refused");
+    QMP_EXPECT_EQ(changed.size(), 0u, T << ": the visitor was called for a refused operation");
+    QMP_EXPECT(bool(QMP::collapse_diagonal(halfedge_from(f, m, t, t, 0.), m, CGAL::parameters::visitor(vis))), T);
+    // merged vertex + the corners of its 6 quads: all 15 vertices but the grid corners (1,0) and (0,1)
+    QMP_EXPECT_EQ(changed.size(), 13u, T << ": changed region");
+    QMP_EXPECT(std::find(changed.begin(), changed.end(), vertex_at(m, 0.5, 0.5, 0.)) != changed.end(), T << ": merged vertex reported");
   }
   // Boundary-interior merge on a corner quad: the boundary vertex stays in place.
   // (On a straight boundary the neighbouring quads would get a 180 degree corner,

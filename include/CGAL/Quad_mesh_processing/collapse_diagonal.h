@@ -301,18 +301,21 @@ struct Operator_parameters
   typedef Static_boolean_property_map<typename GTr::edge_descriptor, false> Default_ECM;
   typedef typename internal_np::Lookup_named_param_def<internal_np::edge_is_constrained_t, NP, Default_ECM>::type ECM;
   typedef typename internal_np::Lookup_named_param_def<internal_np::get_placement_policy_t, NP, Midpoint_placement>::type Placement;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, NP, Default_operator_visitor>::type Visitor;
 
   VPM vpm;
   GT gt;
   ECM ecm;
   Placement placement;
+  Visitor visitor;
 
   Operator_parameters(PolygonMesh& pm, const NP& np)
     : vpm(parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
                                        get_property_map(CGAL::vertex_point, pm))),
       gt(parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits))),
       ecm(parameters::choose_parameter<Default_ECM>(parameters::get_parameter(np, internal_np::edge_is_constrained))),
-      placement(parameters::choose_parameter<Midpoint_placement>(parameters::get_parameter(np, internal_np::get_placement_policy)))
+      placement(parameters::choose_parameter<Midpoint_placement>(parameters::get_parameter(np, internal_np::get_placement_policy))),
+      visitor(parameters::choose_parameter<Default_operator_visitor>(parameters::get_parameter(np, internal_np::visitor)))
   {}
 };
 
@@ -395,6 +398,10 @@ struct Operator_parameters
  *                           a functor with the signature of `Midpoint_placement`}
  *     \cgalParamDefault{`Midpoint_placement()`}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{visitor}
+ *     \cgalParamDescription{a visitor with the interface of `Default_operator_visitor`, told the vertices of the changed region after a committed operation}
+ *     \cgalParamDefault{`Default_operator_visitor()`}
+ *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns an `Operation_result` that converts to `true` iff the merge was applied.
@@ -408,7 +415,8 @@ Operation_result collapse_diagonal(typename boost::graph_traits<PolygonMesh>::ha
   internal::Operators::Diagonal_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
   Operation_result r = internal::Operators::check_collapse_diagonal(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
   if(!r) return r;
-  internal::Operators::apply_collapse_diagonal(plan, pmesh, prm.vpm, prm.ecm);
+  const auto v = internal::Operators::apply_collapse_diagonal(plan, pmesh, prm.vpm, prm.ecm);
+  internal::Operators::notify_changed(std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>{ v }, pmesh, prm.visitor);
   return r;
 }
 

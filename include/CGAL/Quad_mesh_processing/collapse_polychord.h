@@ -368,8 +368,10 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   return Operation_result();
 }
 
+// Returns the surviving vertices whose incident faces changed (for the visitor).
 template <typename PolygonMesh, typename VPM, typename ECM, typename Point>
-void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, PolygonMesh& pm, VPM vpm, ECM ecm)
+std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>
+apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, PolygonMesh& pm, VPM vpm, ECM ecm)
 {
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
@@ -405,12 +407,14 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
     final_vertex[plan.rep[i]] = v;
     final_rep[v] = plan.rep[i];
   }
+  std::vector<vertex_descriptor> cores;
   // 3a. The doublets created at merged vertices: merge their two quads.
   for(std::size_t X : plan.doublets)
   {
     const vertex_descriptor v = final_vertex.at(X);
     CGAL_assertion(valence(v, pm) == 2 && !is_border_vertex(v, pm));
-    CGAL::Euler::remove_center_vertex(halfedge(v, pm), pm);
+    const halfedge_descriptor hf = CGAL::Euler::remove_center_vertex(halfedge(v, pm), pm);
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(hf, pm)) cores.push_back(target(g, pm));
     final_rep.erase(v);
     final_vertex.erase(X);
   }
@@ -427,7 +431,10 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
       CGAL_assertion(f != plan.feature.end());
       if(f != plan.feature.end()) put(ecm, edge(g, pm), f->second);
     }
+    cores.push_back(fv.second);
   }
+  // doublet corners may have been removed by nothing else; keep the surviving ones only
+  return cores;
 }
 
 } // namespace Operators
@@ -502,6 +509,10 @@ void apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan,
  *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
  *     \cgalParamDefault{no edge is constrained}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{visitor}
+ *     \cgalParamDescription{a visitor with the interface of `Default_operator_visitor`, told the vertices of the changed region after a committed operation}
+ *     \cgalParamDefault{`Default_operator_visitor()`}
+ *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns an `Operation_result` that converts to `true` iff the polychord was collapsed.
@@ -515,7 +526,8 @@ Operation_result collapse_polychord(typename boost::graph_traits<PolygonMesh>::h
   internal::Operators::Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
   Operation_result r = internal::Operators::check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, plan);
   if(!r) return r;
-  internal::Operators::apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
+  const auto cores = internal::Operators::apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
+  internal::Operators::notify_changed(cores, pmesh, prm.visitor);
   return r;
 }
 

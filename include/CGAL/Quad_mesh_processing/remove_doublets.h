@@ -30,7 +30,8 @@ bool is_doublet_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descrip
 template <typename PolygonMesh, typename VPM, typename ECM, typename GT>
 Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v,
                                      PolygonMesh& pm, VPM vpm, ECM ecm, const GT& gt,
-                                     typename boost::graph_traits<PolygonMesh>::vertex_descriptor* removed_vertex = nullptr)
+                                     typename boost::graph_traits<PolygonMesh>::vertex_descriptor* removed_vertex = nullptr,
+                                     std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>* cores = nullptr)
 {
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
@@ -74,6 +75,7 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
     {
       const vertex_descriptor kept = apply_collapse_diagonal(plan, pm, vpm, ecm);
       if(removed_vertex) *removed_vertex = (kept == plan.a) ? plan.c : plan.a;
+      if(cores) cores->push_back(kept);
       return r1;
     }
     Operation_result r2 = check_collapse_diagonal(in_f2, pm, vpm, ecm, gt, placement, plan);
@@ -81,6 +83,7 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
     {
       const vertex_descriptor kept = apply_collapse_diagonal(plan, pm, vpm, ecm);
       if(removed_vertex) *removed_vertex = (kept == plan.a) ? plan.c : plan.a;
+      if(cores) cores->push_back(kept);
       return r2;
     }
     return Operation_result(r1.status(), "remove_doublet (feature doublet): neither quad can be collapsed onto the feature: " +
@@ -100,6 +103,7 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
 
   CGAL::Euler::remove_center_vertex(h, pm);
   if(removed_vertex) *removed_vertex = v;
+  if(cores) { cores->push_back(x1); cores->push_back(y1); }
   return Operation_result();
 }
 
@@ -154,6 +158,10 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
  *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
  *     \cgalParamDefault{no edge is constrained}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{visitor}
+ *     \cgalParamDescription{a visitor with the interface of `Default_operator_visitor`, told the vertices of the changed region after a committed operation}
+ *     \cgalParamDefault{`Default_operator_visitor()`}
+ *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns an `Operation_result` that converts to `true` iff the doublet was removed.
@@ -163,7 +171,10 @@ Operation_result remove_doublet(typename boost::graph_traits<PolygonMesh>::verte
                                 PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
   internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> prm(pmesh, np);
-  return internal::Operators::remove_doublet_impl(v, pmesh, prm.vpm, prm.ecm, prm.gt);
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> cores;
+  Operation_result r = internal::Operators::remove_doublet_impl(v, pmesh, prm.vpm, prm.ecm, prm.gt, nullptr, &cores);
+  if(r) internal::Operators::notify_changed(cores, pmesh, prm.visitor);
+  return r;
 }
 
 /*!
@@ -179,7 +190,8 @@ Operation_result remove_doublet(typename boost::graph_traits<PolygonMesh>::verte
  * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
  *
  * \param pmesh the quad mesh
- * \param np optional named parameters, as for `remove_doublet()`
+ * \param np optional named parameters, as for `remove_doublet()` (the visitor is told
+ *           the changed region of every removal)
  *
  * \returns the number of doublets removed.
  */
@@ -209,8 +221,10 @@ std::size_t remove_doublets(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parame
       for(auto h : CGAL::halfedges_around_face(halfedge(v, pmesh), pmesh)) ring.push_back(target(h, pmesh));
       for(auto h : CGAL::halfedges_around_face(opposite(next(halfedge(v, pmesh), pmesh), pmesh), pmesh)) ring.push_back(target(h, pmesh));
       vertex_descriptor gone = GTr::null_vertex();
-      if(internal::Operators::remove_doublet_impl(v, pmesh, prm.vpm, prm.ecm, prm.gt, &gone))
+      std::vector<vertex_descriptor> cores;
+      if(internal::Operators::remove_doublet_impl(v, pmesh, prm.vpm, prm.ecm, prm.gt, &gone, &cores))
       {
+        internal::Operators::notify_changed(cores, pmesh, prm.visitor);
         ++removed;
         dead.insert(gone);
         for(vertex_descriptor w : ring)

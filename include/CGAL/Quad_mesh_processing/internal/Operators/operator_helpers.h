@@ -18,6 +18,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -25,8 +26,45 @@
 namespace CGAL {
 namespace Quad_mesh_processing {
 
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * The default visitor of the transactional operators (named parameter
+ * `visitor`): it does nothing. A visitor is copied by the operator; it must
+ * provide `on_changed_vertex(v)`, called once after a committed operation for
+ * every vertex of the faces around the vertices the operation created or
+ * rewired (the changed region), so that an algorithm can update its priorities
+ * locally. It is never called for a refused operation.
+ */
+struct Default_operator_visitor
+{
+  /// called for each vertex of the changed region after a committed operation
+  template <typename VertexDescriptor>
+  void on_changed_vertex(VertexDescriptor) const {}
+};
+
 namespace internal {
 namespace Operators {
+
+// Calls visitor.on_changed_vertex for every vertex of the faces around `cores` (and the cores).
+template <typename PolygonMesh, typename Visitor>
+void notify_changed(const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& cores,
+                    const PolygonMesh& pm, Visitor& visitor)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> out;
+  for(auto v : cores)
+  {
+    out.push_back(v);
+    for(auto h : CGAL::halfedges_around_target(v, pm))
+    {
+      if(is_border(h, pm)) continue;
+      for(auto g : CGAL::halfedges_around_face(h, pm)) out.push_back(target(g, pm));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  for(auto v : out) visitor.on_changed_vertex(v);
+}
 
 template <typename PolygonMesh>
 bool is_border_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm)
