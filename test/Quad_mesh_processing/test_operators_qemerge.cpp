@@ -324,6 +324,17 @@ std::vector<Mesh_case<Mesh>> cases()
 
 // ---------------------------------------------------------------- exact cases
 
+// a user group placement: the first vertex of the group
+struct First_of_group
+{
+  template <class PM, class VPM>
+  typename boost::property_traits<VPM>::value_type
+  operator()(const std::array<typename boost::graph_traits<PM>::vertex_descriptor, 3>& g, const PM&, const VPM& vpm) const
+  {
+    return get(vpm, g[0]);
+  }
+};
+
 template <class Mesh>
 void test_exact()
 {
@@ -413,6 +424,16 @@ void test_exact()
       else std::cout << M << " valence-5 end, edge " << j << ": " << r << std::endl;
     }
     QMP_EXPECT(applied >= 1, M << " valence-5 end: at least one of the five edges merges (" << applied << ")");
+  }
+  { // user placement: each merged vertex goes to the first vertex of its group (d, resp. g)
+    Mesh m;
+    QMP::make_quad_grid(6, 6, m, 6., 6.);
+    const QMP::Operation_result r = QMP::merge_quad_edge(he(m, 2, 3, 3, 3), m, CGAL::parameters::get_placement(First_of_group()));
+    QMP_EXPECT(r, M << " user placement refused: " << r);
+    QMP_EXPECT(valid_quad(m), M << " user placement: valid");
+    // group {d, a, e} = {(2,4), (2,3), (2,2)} -> (2,4); group {g, b, c} = {(3,2), (3,3), (3,4)} -> (3,2)
+    QMP_EXPECT_EQ(QOP::valence(vertex_at(m, 2, 4), m), 5u, M << " user placement: A at d");
+    QMP_EXPECT_EQ(QOP::valence(vertex_at(m, 3, 2), m), 5u, M << " user placement: B at g");
   }
   { // feature line y = 4: the merged parallel edge stays constrained, the group ends are pinned
     Mesh m;

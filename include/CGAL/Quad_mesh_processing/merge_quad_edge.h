@@ -16,6 +16,33 @@
 
 namespace CGAL {
 namespace Quad_mesh_processing {
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * The default vertex placement of `merge_quad_edge()`: the centroid of a
+ * merged vertex group. A group placement is a functor called as
+ * `placement(group, pmesh, vpm)`, where `group` is a
+ * `std::array<vertex_descriptor, 3>` holding `{d, a, e}` (resp. `{g, b, c}`):
+ * the end of the merged edge in the middle, the two vertices merged into it
+ * around; it returns the new point of the merged vertex (by value).
+ */
+struct Group_centroid_placement
+{
+  /// returns the centroid of the three points of `group`.
+  template <typename PolygonMesh, typename VertexPointMap>
+  typename boost::property_traits<VertexPointMap>::value_type
+  operator()(const std::array<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, 3>& group,
+             const PolygonMesh&, const VertexPointMap& vpm) const
+  {
+    // copies, never references into the map
+    const auto p0 = get(vpm, group[0]);
+    const auto p1 = get(vpm, group[1]);
+    const auto p2 = get(vpm, group[2]);
+    return CGAL::centroid(p0, p1, p2);
+  }
+};
+
 namespace internal {
 namespace Operators {
 
@@ -110,9 +137,11 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
  * 3 whose two border edges are `(a, d)` and `(a, e)` (no triangle on that
  * side), `-2` when both ends are such border vertices. Vertex count: `-4`.
  *
- * Placement: each merged vertex goes to the centroid of its group, or, when
- * one vertex of the group is a feature vertex (incident to a constrained
- * edge), stays at the position of that vertex. The one-ring vertices `q_j`
+ * Placement: each merged vertex goes to the position returned by the
+ * placement functor (`get_placement`, by default `Group_centroid_placement`:
+ * the centroid of its group), or, when one vertex of the group is a feature
+ * vertex (incident to a constrained edge), stays at the position of that
+ * vertex. The one-ring vertices `q_j`
  * that lose their edge to the merged end (on a regular grid, the new quad
  * `(x, p, q1, r)` has a flat angle at `q1`) are relaxed to the centroid of
  * their remaining neighbours, as the seed smooths the one-ring after each
@@ -161,6 +190,11 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
  *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
  *     \cgalParamDefault{no edge is constrained}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{get_placement}
+ *     \cgalParamDescription{the placement of a merged vertex group without feature vertex,
+ *                           a functor with the signature of `Group_centroid_placement`}
+ *     \cgalParamDefault{`Group_centroid_placement()`}
+ *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns an `Operation_result` that converts to `true` iff the merge was applied.
@@ -178,6 +212,10 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
   typedef typename boost::property_traits<typename P::VPM>::value_type Point;
   P prm(pmesh, np);
   const PolygonMesh& pm = pmesh;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::get_placement_policy_t, CGAL_NP_CLASS,
+                                                       Group_centroid_placement>::type Group_placement;
+  const Group_placement group_placement = parameters::choose_parameter<Group_centroid_placement>(
+      parameters::get_parameter(np, internal_np::get_placement_policy));
 
   if(h == GTr::null_halfedge() || is_border(h, pm) || is_border(opposite(h, pm), pm))
     return refuse(Operation_status::invalid_input, "merge_quad_edge: the halfedge is null or on the border");
@@ -241,11 +279,7 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
     for(vertex_descriptor v : grp)
       if(is_feature_vertex(v, pm, ecm)) { ++nf; p = get(prm.vpm, v); }
     if(nf > 1) return false;
-    if(nf == 0)
-    {
-      const Point p0 = get(prm.vpm, s.dd), p1 = get(prm.vpm, s.x), p2 = get(prm.vpm, s.ee);
-      p = CGAL::centroid(p0, p1, p2);
-    }
+    if(nf == 0) p = group_placement(grp, pm, prm.vpm);
     return true;
   };
   Point pa, pb;
