@@ -279,6 +279,9 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   // Vertex links of every vertex of the region after the collapse: a single
   // cycle (interior, valence >= 3) or a single path (boundary, valence >= 2).
   std::unordered_set<std::size_t> checked;
+  std::unordered_map<std::size_t, std::vector<std::size_t>> final_faces_of; // vertex -> final faces (linear total size)
+  for(std::size_t k = 0; k < final_faces.size(); ++k)
+    for(int c = 0; c < 4; ++c) final_faces_of[final_faces[k][c]].push_back(k);
   for(std::size_t k = 0; k < final_faces.size(); ++k)
   {
     for(int c = 0; c < 4; ++c)
@@ -287,8 +290,7 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
       if(!checked.insert(x).second) continue;
       // all result faces around x: region faces, plus unchanged faces if x is not merged
       std::vector<std::array<std::size_t, 4>> around;
-      for(std::size_t j = 0; j < final_faces.size(); ++j)
-        if(std::find(final_faces[j].begin(), final_faces[j].end(), x) != final_faces[j].end()) around.push_back(final_faces[j]);
+      for(std::size_t j : final_faces_of[x]) around.push_back(final_faces[j]);
       if(x >= n_members || classes.count(x) == 0)
       {
         // x is not a merged vertex: add its faces that are outside the region and the strip
