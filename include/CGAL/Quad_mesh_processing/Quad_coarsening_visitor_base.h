@@ -49,6 +49,7 @@ struct Simplification_report
   std::size_t queue_pops = 0;         ///< entries popped from the queue (including stale ones)
   std::size_t stale_pops = 0;         ///< popped entries whose neighbourhood had changed since their evaluation
   std::size_t evaluations = 0;        ///< candidate cost evaluations
+  std::size_t requeued = 0;           ///< popped candidates whose cost had grown since their evaluation (pushed back with the new cost)
   std::size_t smoothing_moves = 0;    ///< accepted vertex moves of the final smoothing
   double max_vertex_error = 0.;       ///< largest distance, relative to `d_B`, of a merged vertex to the input when it was placed
   double bbox_diagonal = 0.;          ///< `d_B` of the input
@@ -77,7 +78,7 @@ inline std::ostream& operator<<(std::ostream& os, const Simplification_report& r
   for(std::size_t i = 1; i < r.refusals.size(); ++i)
     if(r.refusals[i]) os << " " << to_string(Operation_status(i)) << "=" << r.refusals[i];
   os << " error_bound=" << r.error_bound_refusals << "\n"
-     << "pops " << r.queue_pops << " (stale " << r.stale_pops << "), evaluations " << r.evaluations << "\n"
+     << "pops " << r.queue_pops << " (stale " << r.stale_pops << ", requeued " << r.requeued << "), evaluations " << r.evaluations << "\n"
      << "max vertex error " << r.max_vertex_error << " d_B, smoothing moves " << r.smoothing_moves << "\n"
      << "time: attributes " << r.time_attributes << " s, simplification " << r.time_simplification
      << " s, smoothing " << r.time_smoothing << " s, total " << r.time_total << " s\n"

@@ -220,6 +220,17 @@ public:
            !vis_.on_progress(double(report_.faces_before - nfaces_) / (total > 0. ? total : 1.)))
         { cancelled = true; break; }
         if(get(fver_, e.f) != e.vf || (e.qe && get(fver_, e.g) != e.vg)) { ++report_.stale_pops; continue; }
+        // the costs of candidates beyond the updated two-ring may have grown: re-evaluate before applying
+        double E;
+        if(!(e.qe ? cost_qe(e.h, E) : cost_qu(e.h, E))) continue;
+        if(E > e.cost * (1. + 1e-12))
+        {
+          Entry r = e;
+          r.cost = E;
+          heap_.push(r);
+          ++report_.requeued;
+          continue;
+        }
         const bool applied = e.qe ? apply_qe(e.h) : apply_qu(e.h);
         if(!applied) continue;
         if(!vis_.on_operation(static_cast<const PolygonMesh&>(pm_),

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Speed and quality of qcoarsen() on the linear quad split of a triangle mesh
+// (default: CGAL's bunny00.off, 226k quads) to N quads (default 10,000),
+// side by side, in the same run, with CGAL's
+// Surface_mesh_simplification::edge_collapse with the Garland-Heckbert
+// policies on the triangulated split (2 triangles per quad) reduced to 2N
+// triangles, i.e. the same surface reduced by the same share of its faces.
+// Usage: bench_qcoarsen [mesh.off [N]]
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_policies.h>
+
+#include <CGAL/Quad_mesh_processing/hausdorff_error.h>
+#include <CGAL/Quad_mesh_processing/linear_quad_split.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/qcoarsen.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <iterator>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace QMP = CGAL::Quad_mesh_processing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace SMS = CGAL::Surface_mesh_simplification;
+
+static std::size_t nfaces(const Mesh& m) { return std::size_t(std::distance(faces(m).begin(), faces(m).end())); }
+
+int main(int argc, char** argv)
+{
+  const std::string file = argc > 1 ? argv[1] : std::string(QMP_CGAL_DATA_DIR) + "/meshes/bunny00.off";
+  const std::size_t target = argc > 2 ? std::size_t(std::atol(argv[2])) : 10000;
+  Mesh input;
+  if(!CGAL::IO::read_polygon_mesh(file, input)) { std::cerr << "cannot read " << file << "\n"; return EXIT_FAILURE; }
+  Mesh quads = input;
+  QMP::linear_quad_split(quads);
+  Mesh split = quads;
+  const auto s0 = QMP::compute_statistics(quads);
+  const std::size_t q0 = nfaces(quads);
+
+  // qCoarsen
+  const auto t0 = std::chrono::steady_clock::now();
+  const QMP::Simplification_report r = QMP::qcoarsen(quads, QMP::parameters::target_face_count(target));
+  const double t_qc = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto s1 = QMP::compute_statistics(quads);
+  const bool valid = QMP::check_mesh_validity(quads).is_valid_quad_mesh();
+  const double hd_qc = QMP::hausdorff_error(split, quads, 100000).relative;
+
+  // CGAL Garland-Heckbert edge collapse on the triangulated split
+  Mesh tri = split;
+  PMP::triangulate_faces(tri);
+  const std::size_t t_faces0 = nfaces(tri);
+  typedef SMS::GarlandHeckbert_plane_policies<Mesh, K> GH;
+  const auto t1 = std::chrono::steady_clock::now();
+  GH gh(tri);
+  // CGAL 5.5 counts edges: 2N triangles of a closed mesh have 3N edges
+  SMS::Count_stop_predicate<Mesh> stop(3 * target);
+  SMS::edge_collapse(tri, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
+  const double t_gh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  tri.collect_garbage();
+  const std::size_t t_faces1 = nfaces(tri);
+  const double hd_gh = QMP::hausdorff_error(split, tri, 100000).relative;
+
+  const double rate_qc = double(q0 - r.faces_after) / t_qc, rate_gh = double(t_faces0 - t_faces1) / t_gh;
+  std::printf("input %s: %zu triangles, split %zu quads (%.1f %% ideal)\n", file.c_str(), nfaces(input), q0,
+              s0.valence.percent_ideal);
+  std::printf("%-28s %10s %10s %9s %12s %8s %8s %8s %10s\n", "method", "faces", "->", "time (s)", "faces/s",
+              "ideal %", "SJ min", "SJ med", "Hausdorff");
+  std::printf("%-28s %10zu %10zu %9.3f %12.0f %8.2f %8.3f %8.3f %10.5f%s\n", "qcoarsen (quads)", q0, r.faces_after, t_qc,
+              rate_qc, s1.valence.percent_ideal, s1.scaled_jacobian.min, s1.scaled_jacobian.median, hd_qc,
+              valid ? "" : "  INVALID");
+  std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10.5f\n", "CGAL GH edge_collapse (tris)", t_faces0, t_faces1,
+              t_gh, rate_gh, "-", "-", "-", hd_gh);
+  std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f\n", rate_qc / rate_gh);
+  std::printf("qcoarsen phases: attributes %.3f s, simplification %.3f s, smoothing %.3f s\n", r.time_attributes,
+              r.time_simplification, r.time_smoothing);
+  std::cout << r;
+  return valid ? EXIT_SUCCESS : EXIT_FAILURE;
+}
