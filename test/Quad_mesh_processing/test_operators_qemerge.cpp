@@ -216,6 +216,13 @@ void check_applied(World<Mesh>& w, const std::string& sig_before, const std::str
   }
 }
 
+// with QMP_REFUSAL_MESSAGES set in the environment, the refusal messages are counted and printed
+std::map<std::string, std::size_t>& refusal_messages()
+{
+  static std::map<std::string, std::size_t> m;
+  return m;
+}
+
 template <class Mesh>
 void record(const std::string& op, const QMP::Operation_result& r)
 {
@@ -223,6 +230,7 @@ void record(const std::string& op, const QMP::Operation_result& r)
   ++s.attempts;
   if(r) ++s.applied;
   else ++s.refusals[QMP::to_string(r.status())];
+  if(!r && std::getenv("QMP_REFUSAL_MESSAGES")) ++refusal_messages()[op + ": " + r.message()];
 }
 
 template <class Mesh>
@@ -614,6 +622,7 @@ void print_stats(std::size_t attempts)
     for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
     std::cout << std::endl;
   }
+  for(const auto& m : refusal_messages()) std::cout << "  " << m.second << "  " << m.first << std::endl;
   std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
   QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
   QMP_EXPECT_EQ(violations(), 0u, "property violations");
