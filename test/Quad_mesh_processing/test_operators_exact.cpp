@@ -317,8 +317,11 @@ void test_collapse_diagonal()
     auto np = CGAL::parameters::edge_is_constrained_map(ft.map);
     auto f = face_near(m, 0.5, 0.5, 0.);
     auto h = halfedge(f, m);
-    expect_refusal(m, ft.map, Status::invalid_input, [&] { return QMP::collapse_diagonal(opposite(h, m) == h ? h : [&] {
-        for(auto g : halfedges(m)) if(is_border(g, m)) return g; return h; }(), m, np); }, T + " border halfedge");
+    auto border_h = h;
+    for(auto g : halfedges(m))
+      if(is_border(g, m)) { border_h = g; break; }
+    QMP_EXPECT(is_border(border_h, m), T << ": a grid has border halfedges");
+    expect_refusal(m, ft.map, Status::invalid_input, [&] { return QMP::collapse_diagonal(border_h, m, np); }, T + " border halfedge");
     expect_refusal(m, ft.map, Status::inversion, [&] {
         return QMP::collapse_diagonal(h, m, np.get_placement(Far_placement())); }, T + " far placement");
     // features at both merged vertices
