@@ -131,6 +131,7 @@ public:
    *   \cgalParamNBegin{spline_tolerance} \cgalParamDefault{s_max / 10} \cgalParamNEnd
    *   \cgalParamNBegin{spline_falloff} \cgalParamDefault{s_max / 2} \cgalParamNEnd
    *   \cgalParamNBegin{minimal_polyline_vertices} \cgalParamDefault{3} \cgalParamNEnd
+   *   \cgalParamNBegin{feature_angle} smallest normal angle (degrees) between two RMLS surfaces of a feature \cgalParamDefault{30} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
    *                    returning `false` stops the extraction \cgalParamDefault{none} \cgalParamNEnd
@@ -189,6 +190,9 @@ public:
     internal::Feature_curves::Rmls_options o;
     o.radius = R_;
     o.gaussian_scale = h / R_;
+    o.min_angle_deg = choose_parameter(get_parameter(np, internal_np::feature_angle), 30.);
+    if(!(o.min_angle_deg > 0 && o.min_angle_deg < 90))
+      throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: feature_angle must be in (0, 90) degrees");
     o.seed = seed_;
     rmls_.reset(new Engine(points_, o));
   }

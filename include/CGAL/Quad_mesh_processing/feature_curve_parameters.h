@@ -38,6 +38,7 @@ CGAL_QMP_FC_TAG(spline_tolerance)
 CGAL_QMP_FC_TAG(spline_falloff)
 CGAL_QMP_FC_TAG(segmentation_radius)
 CGAL_QMP_FC_TAG(minimal_polyline_vertices)
+CGAL_QMP_FC_TAG(feature_angle)
 #undef CGAL_QMP_FC_TAG
 } // namespace internal_np
 
@@ -95,6 +96,11 @@ CGAL_QMP_FC_PARAM(segmentation_radius, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// grown polylines with fewer vertices are discarded as noise. Default: 3.
 CGAL_QMP_FC_PARAM(minimal_polyline_vertices, std::size_t)
+/// \ingroup PkgQuadMeshProcessingRef
+/// smallest angle in degrees between the normals of two RMLS surfaces that
+/// makes a sharp feature (the same threshold as the ground truth of
+/// DESIGN.md section 4, `PMP::detect_sharp_edges`). Default: 30.
+CGAL_QMP_FC_PARAM(feature_angle, double)
 
 #undef CGAL_QMP_FC_PARAM
 } // namespace parameters

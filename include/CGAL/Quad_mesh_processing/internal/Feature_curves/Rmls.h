@@ -41,7 +41,7 @@ struct Rmls_options
   double noise_floor = 2e-3;       // minimal inlier band, as a fraction of R
   double min_support = 0.1;        // a surface needs this share of the neighbourhood ...
   std::size_t min_points = 8;      // ... and at least this many points
-  double min_angle_deg = 20.;      // two surfaces must differ by this normal angle
+  double min_angle_deg = 30.;      // two surfaces must differ by this normal angle
   std::size_t max_surfaces = 4;
   std::size_t max_neighbors = 256; // larger neighbourhoods are thinned (every k-th point, by index)
   std::uint64_t seed = 0;
