@@ -207,6 +207,63 @@ private:
   Map map_;
 };
 
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * returns the quadric of `v` computed from its current one-ring only
+ * ("memoryless" quadric): the area-weighted planes of the two centroid-split
+ * triangles of each incident face that contain `v` (seed section 4.2.4.2),
+ * plus, for each incident border edge, the plane through the edge orthogonal
+ * to its face with weight `constraint_weight` times the squared edge length.
+ * The cost is linear in the size of the one-ring.
+ */
+template <typename PolygonMesh, typename VertexPointMap>
+Quadric local_vertex_quadric(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm,
+                             const VertexPointMap& vpm, double constraint_weight = 1.)
+{
+  auto P = [&](typename boost::graph_traits<PolygonMesh>::vertex_descriptor x) {
+    const auto p = get(vpm, x);
+    return std::array<double, 3>{ CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) };
+  };
+  Quadric q;
+  if(halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge()) return q;
+  for(auto h : CGAL::halfedges_around_target(v, pm))
+  {
+    if(is_border(h, pm)) continue;
+    std::array<double, 3> c = { 0., 0., 0. };
+    std::size_t d = 0;
+    for(auto g : CGAL::halfedges_around_face(h, pm)) { const auto x = P(target(g, pm)); for(int k = 0; k < 3; ++k) c[k] += x[k]; ++d; }
+    for(double& x : c) x /= double(d);
+    const auto pv = P(v);
+    for(const auto& other : { P(source(h, pm)), P(target(next(h, pm), pm)) })
+    {
+      const double u[3] = { other[0] - pv[0], other[1] - pv[1], other[2] - pv[2] }, w[3] = { c[0] - pv[0], c[1] - pv[1], c[2] - pv[2] };
+      std::array<double, 3> n = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+      const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if(!(l > 0.)) continue;
+      for(double& x : n) x /= l;
+      q += Quadric::plane(pv, n, 0.5 * l);
+    }
+  }
+  for(auto h : CGAL::halfedges_around_target(v, pm))
+  {
+    for(auto g : { h, opposite(h, pm) })
+    {
+      if(!is_border(opposite(g, pm), pm) || is_border(g, pm)) continue;
+      // g is the interior side of a border edge incident to v
+      const auto a = P(source(g, pm)), b = P(target(g, pm)), x = P(target(next(g, pm), pm));
+      const double e[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, f[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+      const double fn[3] = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
+      std::array<double, 3> n = { e[1] * fn[2] - e[2] * fn[1], e[2] * fn[0] - e[0] * fn[2], e[0] * fn[1] - e[1] * fn[0] };
+      const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if(!(l > 0.)) continue;
+      for(double& y : n) y /= l;
+      q += Quadric::plane(a, n, constraint_weight * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]));
+    }
+  }
+  return q;
+}
+
 } // namespace Quad_mesh_processing
 } // namespace CGAL
 

@@ -1,0 +1,442 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_SIMPLIFY_QUAD_MESH_H
+#define CGAL_QUAD_MESH_PROCESSING_SIMPLIFY_QUAD_MESH_H
+
+#include <CGAL/Quad_mesh_processing/Bad_input_error.h>
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/Quad_quadrics.h>
+#include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/collapse_polychord.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/polychords.h>
+#include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+namespace internal_np {
+using namespace CGAL::internal_np;
+enum target_face_count_t { target_face_count };
+enum max_relative_error_t { max_relative_error };
+enum alpha_q_t { alpha_q };
+enum alpha_d_t { alpha_d };
+enum alpha_v_t { alpha_v };
+enum quad_batch_fraction_t { quad_batch_fraction };
+} // namespace internal_np
+
+namespace parameters {
+using namespace CGAL::parameters;
+#define CGAL_QMP_QMS_PARAM(NAME, TYPE)                                                       \
+  template <typename NP = CGAL::parameters::Default_named_parameters>                        \
+  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>                           \
+  NAME(const TYPE& value, const NP& np = CGAL::parameters::default_values())                 \
+  {                                                                                          \
+    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>(value, np);      \
+  }
+/// \ingroup PkgQuadMeshProcessingRef
+/// stop when the mesh has at most this many faces. Default: 0 (simplify as far as possible).
+CGAL_QMP_QMS_PARAM(target_face_count, std::size_t)
+/// \ingroup PkgQuadMeshProcessingRef
+/// refuse a deletion that would place a vertex farther than this fraction of
+/// the input's bounding-box diagonal from the input surface. Default: infinite.
+CGAL_QMP_QMS_PARAM(max_relative_error, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// weight `alpha_q` of the geometric (QEM) term of the QMS priority. Default 0.05.
+CGAL_QMP_QMS_PARAM(alpha_q, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// weight `alpha_d` of the edge-length term of the QMS priority. Default 0.05.
+CGAL_QMP_QMS_PARAM(alpha_d, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// weight `alpha_v` of the valence term of the QMS priority. Default 0.9.
+CGAL_QMP_QMS_PARAM(alpha_v, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// in the quad-merge state of QMS, at most this fraction of the faces is merged
+/// before the polychords are inspected again (at least one merge). Default 0.02.
+CGAL_QMP_QMS_PARAM(quad_batch_fraction, double)
+#undef CGAL_QMP_QMS_PARAM
+} // namespace parameters
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * What `simplify_quad_mesh()` did.
+ */
+struct Quad_simplification_report
+{
+  std::size_t initial_faces = 0, final_faces = 0;
+  std::size_t polychord_collapses = 0;   ///< applied polychord collapses
+  std::size_t diagonal_collapses = 0;    ///< applied quad vertex merges
+  std::size_t polychord_rounds = 0, quad_rounds = 0; ///< passes of the two states of figure 4.8
+  std::map<Operation_status, std::size_t> refusals; ///< refused candidates by reason
+  std::size_t smoothing_moves = 0;
+  bool cancelled = false;                ///< the visitor stopped the simplification
+  double seconds = 0.;                   ///< wall-clock time of the whole call
+};
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * The default visitor of `simplify_quad_mesh()`: every hook does nothing and
+ * `on_progress()` returns `true`. Derive from it and pass an instance with
+ * `CGAL::parameters::visitor()`; returning `false` from `on_progress()`
+ * cancels the simplification, which stops after the current deletion and
+ * leaves a valid mesh (smoothing is skipped).
+ */
+struct Quad_simplification_visitor_base
+{
+  /// called once, before the first deletion.
+  void on_started(std::size_t /*faces*/) {}
+  /// called after every applied deletion with the current number of faces; return `false` to cancel.
+  bool on_progress(std::size_t /*faces*/, std::size_t /*target*/) { return true; }
+  /// called once at the end.
+  void on_finished(const Quad_simplification_report&) {}
+};
+
+namespace internal {
+namespace QMS {
+
+template <typename PolygonMesh>
+std::size_t face_count(const PolygonMesh& pm) { return static_cast<std::size_t>(num_faces(pm)); }
+template <typename P>
+std::size_t face_count(const CGAL::Surface_mesh<P>& sm) { return sm.number_of_faces(); }
+
+inline double ideal_valence(bool boundary) { return boundary ? 3. : 4.; }
+
+// sigma(x) = 1 - exp(-x) for x >= 0, -(1 - exp(x)) for x < 0: the seed's scaling, made odd
+// so that deteriorations are penalized as much as improvements are rewarded.
+inline double scaled(double x) { return x >= 0. ? 1. - std::exp(-x) : -(1. - std::exp(x)); }
+
+template <typename PolygonMesh, typename VPM>
+std::array<double, 3> point(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const VPM& vpm)
+{
+  const auto p = get(vpm, v);
+  return { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) };
+}
+
+inline std::array<double, 3> mid(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+}
+inline double dist(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Valence improvement of one merged vertex group: sum over its members of the change of
+// the distance to the ideal valence (positive: better), with the seed's worst case.
+struct Valence_term
+{
+  double worst = 0., sum = 0.;
+  std::size_t groups = 0;
+  void add_group(const std::vector<double>& changes)
+  {
+    double s = 0.;
+    for(double c : changes) { s += c; if(std::fabs(c) > std::fabs(worst) || (std::fabs(c) == std::fabs(worst) && c < worst)) worst = c; }
+    if(!changes.empty()) sum += s / double(changes.size());
+    ++groups;
+  }
+  // max_i max_j beta (..) + 1/M sum_i 1/N_i sum_j beta (..), with signed changes
+  double value() const { return worst + (groups ? sum / double(groups) : 0.); }
+};
+
+// The faces incident to the vertices of the given faces: every face that a polychord
+// collapse or a quad vertex merge of these faces (with the doublet removals it
+// triggers at their corners) can delete or modify.
+template <typename PolygonMesh, typename FaceRange>
+void faces_around(const FaceRange& fs, const PolygonMesh& pm,
+                  std::unordered_set<typename boost::graph_traits<PolygonMesh>::face_descriptor>& out)
+{
+  for(auto f : fs)
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+      for(auto g : CGAL::halfedges_around_target(h, pm))
+        if(!is_border(g, pm)) out.insert(face(g, pm));
+}
+
+} // namespace QMS
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * simplifies the quad mesh `pmesh` with QMS, the global quad-only
+ * simplification of seed section 4.2: polychord collapses are preferred
+ * (state "polychord" of figure 4.8); when no acceptable polychord collapse
+ * is left, quad vertex merges (`collapse_diagonal()`) unwind the knots (state
+ * "quad"), after which the polychords are inspected again. Doublets are
+ * removed by the operators in the same transaction as the collapse that
+ * creates them. All validity decisions (topology, features, inversions) are
+ * the operators'; a refused candidate is skipped.
+ *
+ * <b>Priority.</b> A candidate deletion gets the score
+ * `S = alpha_v s(E_v) + alpha_q exp(-E_q) + alpha_d exp(-E_d)` and the
+ * highest score goes first, where
+ * - `E_v` is the seed's valence term: for every group of merging vertices the
+ *   change of `|valence - ideal|` from each member to the merged vertex
+ *   (positive when the merged vertex is closer to the ideal valence, 4
+ *   inside, 3 on the boundary), worst case plus average over the groups; for a
+ *   quad vertex merge the two other corners, which lose an edge, are counted
+ *   too; `s(x) = 1 - exp(-x)` for `x >= 0` and `-(1 - exp(x))` otherwise, so a
+ *   deterioration is penalized as much as an improvement is rewarded;
+ * - `E_q` is the worst QEM error of the merged groups at their new position
+ *   (the midpoint), with memoryless quadrics on the 4-triangle centroid split
+ *   of the current one-rings (`local_vertex_quadric()`), divided by the area
+ *   of the quadrics and by the squared mean edge length of the input;
+ * - `E_d` is the longest collapsed edge (the diagonal for a quad) divided by
+ *   the mean edge length of the input.
+ * The seed writes the geometric terms as `1 - exp(-E)` and prefers the
+ * maximum, which taken literally would favour the largest error; we use
+ * `exp(-E)` so that all three terms favour the same deletions (small error,
+ * short edges, better valences).
+ *
+ * A polychord collapse is acceptable only if no merged vertex gets farther
+ * from its ideal valence than all of its members were ("threshold tolerance"
+ * of the seed: no valence deterioration). Self-intersecting polychords are
+ * never collapsed (the operator refuses them); quad vertex merges unwind them.
+ *
+ * <b>Stop.</b> When the face count reaches `target_face_count` (a deletion
+ * that would go below it is skipped, so the result is at or just above the
+ * target), when no candidate is applicable, or when the visitor cancels.
+ * With `max_relative_error`, a deletion whose new vertex positions lie
+ * farther than that fraction of the input's bounding-box diagonal from the
+ * input surface is skipped (a bound on the vertex error, not on the full
+ * Hausdorff distance).
+ *
+ * <b>Smoothing.</b> At the end, `smooth_quad_mesh()` relaxes the vertices
+ * (`number_of_iterations` passes, default 5; 0 disables it) on the input
+ * surface and its feature curves (seed section 4.2.4.3).
+ *
+ * <b>Cost.</b> Each pass of a state scores all candidates of the current mesh
+ * (`O(n log n)`); within a pass, candidates with a face that an applied deletion
+ * deleted or modified are skipped until the next pass, so each deletion costs
+ * the size of its region plus its share of the pass.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{target_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::target_face_count()`} \cgalParamDefault{0} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`} \cgalParamDefault{infinite} \cgalParamNEnd
+ *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
+ *   \cgalParamNBegin{quad_batch_fraction} \cgalParamDefault{0.02} \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
+ *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * The result is deterministic: candidates are ordered by score, ties by
+ * their position in the iteration order of the mesh.
+ *
+ * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`).
+ */
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using namespace internal::QMS;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename GetGeomTraits<PolygonMesh, CGAL_NP_CLASS>::type Traits;
+  typedef typename Traits::Point_3 Point_3;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  require_valid_quad_mesh(pmesh, np);
+
+  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
+  typedef CGAL::Static_boolean_property_map<typename GTr::edge_descriptor, false> No_ecm;
+  auto ecm = choose_parameter<No_ecm>(get_parameter(np, internal_np::edge_is_constrained));
+  const std::size_t target_faces = choose_parameter(get_parameter(np, internal_np::target_face_count), std::size_t(0));
+  const double max_err = choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
+  const double aq = choose_parameter(get_parameter(np, internal_np::alpha_q), 0.05);
+  const double ad = choose_parameter(get_parameter(np, internal_np::alpha_d), 0.05);
+  const double av = choose_parameter(get_parameter(np, internal_np::alpha_v), 0.9);
+  const double batch_fraction = choose_parameter(get_parameter(np, internal_np::quad_batch_fraction), 0.02);
+  const unsigned int smoothing = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
+  Quad_simplification_visitor_base default_visitor;
+  auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), default_visitor);
+
+  Quad_simplification_report report;
+  report.initial_faces = face_count(pmesh);
+
+  // the input, for the error bound and the final smoothing
+  const Reference_surface<Traits> reference(pmesh, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(pmesh, parameters::vertex_point_map(vpm));
+  const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                CGAL::square(box.zmax() - box.zmin()));
+  double mean_edge = 0.;
+  {
+    std::size_t n = 0;
+    for(auto e : edges(pmesh)) { mean_edge += dist(point<PolygonMesh>(source(e, pmesh), vpm), point<PolygonMesh>(target(e, pmesh), vpm)); ++n; }
+    mean_edge = n ? mean_edge / double(n) : 1.;
+    if(!(mean_edge > 0.)) mean_edge = 1.;
+  }
+  const double L2 = mean_edge * mean_edge;
+  auto too_far = [&](const std::array<double, 3>& p) {
+    if(!std::isfinite(max_err)) return false;
+    return std::sqrt(reference.squared_distance(Point_3(p[0], p[1], p[2]))) > max_err * diag;
+  };
+  auto is_boundary = [&](vertex_descriptor v) { return internal::is_boundary_vertex(v, pmesh); };
+  auto valence = [&](vertex_descriptor v) { return double(internal::vertex_valence(v, pmesh)); };
+  auto qem = [&](vertex_descriptor u, vertex_descriptor w, const std::array<double, 3>& m) {
+    const Quadric q = local_vertex_quadric(u, pmesh, vpm) + local_vertex_quadric(w, pmesh, vpm);
+    const double area = q.A().trace(); // sum of the plane weights (unit normals)
+    return area > 0. ? q.error(m) / area : 0.;
+  };
+  auto op_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
+      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
+
+  visitor.on_started(report.initial_faces);
+  auto reached = [&]() { return target_faces > 0 && face_count(pmesh) <= target_faces; };
+  bool stop = reached();
+
+  while(!stop)
+  {
+    // ---------------------------------------------------------------- polychord state
+    ++report.polychord_rounds;
+    std::vector<Polychord<PolygonMesh>> pcs;
+    polychords(pmesh, std::back_inserter(pcs));
+    std::vector<std::pair<double, std::size_t>> order;
+    for(std::size_t i = 0; i < pcs.size(); ++i)
+    {
+      const Polychord<PolygonMesh>& p = pcs[i];
+      if(p.is_self_intersecting) continue;
+      if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) continue;
+      Valence_term ev;
+      double eq = 0., ed = 0.;
+      bool deteriorates = false, far = false;
+      for(std::size_t k = 0; k < p.halfedges.size(); ++k)
+      {
+        const halfedge_descriptor h = p.halfedges[k];
+        const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
+        const bool open_end = !p.is_closed && (k == 0 || k + 1 == p.halfedges.size());
+        const double merged_val = valence(u) + valence(w) - 2. - (open_end ? 1. : 2.);
+        const bool bnd = is_boundary(u) || is_boundary(w);
+        const double ideal = ideal_valence(bnd);
+        const double du = std::fabs(valence(u) - ideal_valence(is_boundary(u))), dw = std::fabs(valence(w) - ideal_valence(is_boundary(w)));
+        const double dm = std::fabs(merged_val - ideal);
+        if(dm > (std::max)(du, dw)) deteriorates = true;
+        ev.add_group({ du - dm, dw - dm });
+        const auto pu = point<PolygonMesh>(u, vpm), pw = point<PolygonMesh>(w, vpm);
+        const auto m = mid(pu, pw);
+        eq = (std::max)(eq, qem(u, w, m) / L2);
+        ed = (std::max)(ed, dist(pu, pw) / mean_edge);
+        if(too_far(m)) far = true;
+      }
+      if(deteriorates || far) continue;
+      const double score = av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed);
+      order.emplace_back(-score, i);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) { return a.first < b.first; });
+    std::unordered_set<face_descriptor> touched;
+    std::size_t applied = 0;
+    for(const auto& o : order)
+    {
+      const Polychord<PolygonMesh>& p = pcs[o.second];
+      bool clean = true;
+      for(face_descriptor f : p.faces) if(touched.count(f)) { clean = false; break; }
+      if(!clean) continue;
+      if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) continue;
+      std::unordered_set<face_descriptor> region;
+      faces_around(p.faces, pmesh, region);
+      const Operation_result r = collapse_polychord(p.halfedges.front(), pmesh, op_np);
+      if(!r) { ++report.refusals[r.status()]; continue; }
+      touched.insert(region.begin(), region.end());
+      ++applied;
+      ++report.polychord_collapses;
+      if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; break; }
+      if(reached()) { stop = true; break; }
+    }
+    if(stop) break;
+    if(applied > 0) continue;
+
+    // --------------------------------------------------------------------- quad state
+    ++report.quad_rounds;
+    std::vector<std::pair<double, std::pair<face_descriptor, halfedge_descriptor>>> qc;
+    for(face_descriptor f : faces(pmesh))
+    {
+      const halfedge_descriptor h0 = halfedge(f, pmesh);
+      for(halfedge_descriptor h : { h0, next(h0, pmesh) })
+      {
+        const vertex_descriptor a = source(h, pmesh), b = target(h, pmesh), c = target(next(h, pmesh), pmesh),
+                                d = target(next(next(h, pmesh), pmesh), pmesh);
+        const bool bnd = is_boundary(a) || is_boundary(c);
+        const double merged_val = valence(a) + valence(c) - 2.;
+        const double dm = std::fabs(merged_val - ideal_valence(bnd));
+        const double da = std::fabs(valence(a) - ideal_valence(is_boundary(a))), dc = std::fabs(valence(c) - ideal_valence(is_boundary(c)));
+        const double db0 = std::fabs(valence(b) - ideal_valence(is_boundary(b))), db1 = std::fabs(valence(b) - 1. - ideal_valence(is_boundary(b)));
+        const double dd0 = std::fabs(valence(d) - ideal_valence(is_boundary(d))), dd1 = std::fabs(valence(d) - 1. - ideal_valence(is_boundary(d)));
+        Valence_term ev;
+        ev.add_group({ da - dm, dc - dm });
+        ev.add_group({ db0 - db1 });
+        ev.add_group({ dd0 - dd1 });
+        const auto pa = point<PolygonMesh>(a, vpm), pc = point<PolygonMesh>(c, vpm);
+        const auto m = mid(pa, pc);
+        if(too_far(m)) continue;
+        const double eq = qem(a, c, m) / L2, ed = dist(pa, pc) / mean_edge;
+        qc.emplace_back(-(av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed)), std::make_pair(f, h));
+      }
+    }
+    std::stable_sort(qc.begin(), qc.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const std::size_t batch = (std::max)(std::size_t(1), static_cast<std::size_t>(batch_fraction * double(face_count(pmesh))));
+    std::unordered_set<face_descriptor> touched_q;
+    std::size_t merged = 0;
+    for(const auto& c : qc)
+    {
+      // The candidate is valid as long as its face was not deleted or modified by an
+      // applied merge: test the face descriptor first, never dereference a dead halfedge.
+      const face_descriptor f = c.second.first;
+      if(touched_q.count(f)) continue;
+      const halfedge_descriptor h = c.second.second;
+      std::unordered_set<face_descriptor> region;
+      faces_around(std::array<face_descriptor, 1>{ { f } }, pmesh, region);
+      const Operation_result r = collapse_diagonal(h, pmesh, op_np);
+      if(!r) { ++report.refusals[r.status()]; continue; }
+      touched_q.insert(region.begin(), region.end());
+      ++merged;
+      ++report.diagonal_collapses;
+      if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; break; }
+      if(reached()) { stop = true; break; }
+      if(merged >= batch) break;
+    }
+    if(merged == 0) break; // nothing applicable is left
+  }
+
+  if(!report.cancelled && smoothing > 0)
+    report.smoothing_moves = smooth_quad_mesh(pmesh, &reference,
+        parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(smoothing));
+  report.final_faces = face_count(pmesh);
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  visitor.on_finished(report);
+  return report;
+}
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_SIMPLIFY_QUAD_MESH_H

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// QMS (simplify_quad_mesh): exact results on generated meshes, feature
+// preservation, validity after every run, determinism and cancellation.
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
+
+#include <unordered_map>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+using namespace qmp_test;
+
+template <class Mesh>
+void expect_valid(const Mesh& m, long euler, std::size_t loops, const std::string& what)
+{
+  const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
+  QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+  QMP_EXPECT_EQ(v.euler_characteristic, euler, what);
+  QMP_EXPECT_EQ(v.boundary_loops, loops, what);
+  QMP_EXPECT_EQ(v.connected_components, std::size_t(1), what);
+  const QMP::Quad_mesh_statistics s = QMP::compute_statistics(m);
+  QMP_EXPECT(s.scaled_jacobian.min > 0., what << ": inverted or degenerate quad, SJ min " << s.scaled_jacobian.min);
+}
+
+struct Counting_visitor : QMP::Quad_simplification_visitor_base
+{
+  std::size_t* calls;
+  std::size_t* last;
+  bool* monotone;
+  std::size_t cancel_after;
+  Counting_visitor(std::size_t* c, std::size_t* l, bool* m, std::size_t cancel = 0) : calls(c), last(l), monotone(m), cancel_after(cancel) {}
+  void on_started(std::size_t f) { *last = f; }
+  bool on_progress(std::size_t f, std::size_t)
+  {
+    if(f >= *last) *monotone = false;
+    *last = f;
+    ++*calls;
+    return cancel_after == 0 || *calls < cancel_after;
+  }
+};
+
+template <class Mesh>
+void test_cube()
+{
+  const std::string what = std::string("QMS cube 4x4 -> 6, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_cube(4, m);
+  std::size_t calls = 0, last = 0;
+  bool monotone = true;
+  const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(6)).visitor(Counting_visitor(&calls, &last, &monotone)));
+  QMP_EXPECT_EQ(count_faces(m), std::size_t(6), what);
+  QMP_EXPECT_EQ(r.final_faces, std::size_t(6), what);
+  QMP_EXPECT_EQ(r.diagonal_collapses, std::size_t(0), what << ": a cube needs polychord collapses only");
+  QMP_EXPECT_EQ(r.polychord_collapses, std::size_t(9), what << ": 3 x (4 - 1) polychords");
+  QMP_EXPECT(monotone && calls == r.polychord_collapses, what << ": the face count decreases at every step");
+  expect_valid(m, 2, 0, what);
+  const auto s = QMP::compute_statistics(m);
+  QMP_EXPECT_EQ(s.valence.extraordinary, std::size_t(8), what);
+  QMP_EXPECT_EQ(s.vertices, std::size_t(8), what);
+}
+
+template <class Mesh>
+void test_torus()
+{
+  const std::string what = std::string("QMS torus 12x9 -> 3x3, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_torus(12, 9, m);
+  const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(9)));
+  QMP_EXPECT_EQ(count_faces(m), std::size_t(9), what);
+  QMP_EXPECT_EQ(r.polychord_collapses, std::size_t(15), what << ": 9 + 6 polychords");
+  expect_valid(m, 0, 0, what);
+  const auto s = QMP::compute_statistics(m);
+  QMP_EXPECT_NEAR(s.valence.percent_ideal, 100., 0., what);
+  // without a target the torus stops at 3 x 3: a 2 x k torus would not have four unique chords
+  Mesh t;
+  QMP::make_quad_torus(6, 5, t);
+  QMP::simplify_quad_mesh(t);
+  QMP_EXPECT_EQ(count_faces(t), std::size_t(9), what << ": as far as possible");
+  expect_valid(t, 0, 0, what);
+}
+
+template <class Mesh>
+void test_grid_and_genus2()
+{
+  const std::string name = mesh_name<Mesh>();
+  {
+    Mesh m;
+    QMP::make_quad_grid(8, 6, m);
+    QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(4)));
+    QMP_EXPECT_EQ(count_faces(m), std::size_t(4), "grid 8x6 -> 2x2, " << name);
+    expect_valid(m, 1, 1, "grid, " + name);
+  }
+  {
+    Mesh m;
+    QMP::make_quad_genus2(3, m);
+    const std::size_t f0 = count_faces(m);
+    const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(f0 / 4));
+    QMP_EXPECT(count_faces(m) >= f0 / 4 && count_faces(m) <= f0 / 4 + 30, "genus 2: " << count_faces(m) << " faces for target " << f0 / 4 << ", " << name);
+    expect_valid(m, -2, 0, "genus 2, " + name);
+    std::cout << "genus 2 (" << name << "): " << f0 << " -> " << count_faces(m) << " faces, " << r.polychord_collapses
+              << " polychord collapses, " << r.diagonal_collapses << " diagonal collapses" << std::endl;
+  }
+}
+
+template <class Mesh>
+void test_irregular()
+{
+  const std::string what = std::string("QMS split icosahedron, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_split_icosahedron(3, m); // 960 quads
+  const auto before = QMP::compute_statistics(m);
+  const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(240)));
+  const auto after = QMP::compute_statistics(m);
+  QMP_EXPECT(count_faces(m) >= 240 && count_faces(m) <= 260, what << ": " << count_faces(m) << " faces");
+  expect_valid(m, 2, 0, what);
+  std::cout << what << ": " << before.faces << " -> " << after.faces << " faces, ideal " << before.valence.percent_ideal
+            << "% -> " << after.valence.percent_ideal << "%, SJ min " << after.scaled_jacobian.min << ", "
+            << r.polychord_collapses << " polychord + " << r.diagonal_collapses << " diagonal collapses" << std::endl;
+}
+
+template <class Mesh>
+void test_features()
+{
+  const std::string what = std::string("QMS cube with feature edges, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_cube(6, m, 6.);
+  std::unordered_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> fm;
+  auto vpm = get(CGAL::vertex_point, m);
+  auto on_edge = [](const Point_3& p) {
+    int k = 0;
+    for(int i = 0; i < 3; ++i) k += (p[i] == 0. || p[i] == 6.) ? 1 : 0;
+    return k >= 2;
+  };
+  for(auto e : edges(m)) fm[e] = on_edge(get(vpm, source(e, m))) && on_edge(get(vpm, target(e, m)));
+  auto ecm = boost::make_assoc_property_map(fm);
+  const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(6)).edge_is_constrained_map(ecm));
+  expect_valid(m, 2, 0, what);
+  // the operators refuse to collapse a crossed feature edge, which blocks every ring of the cube:
+  // only quad vertex merges away from the edges remain (123 faces with the default weights)
+  QMP_EXPECT(count_faces(m) < 150, what << ": simplified from 216 to " << count_faces(m) << " faces");
+  QMP_EXPECT(r.refusals.count(QMP::Operation_status::feature_violation) > 0, what << ": the features did constrain it");
+  // feature graph: 8 corners of feature degree 3, every other feature vertex of degree 2, 12 curves
+  std::size_t corners = 0, curve = 0, bad = 0, fedges = 0;
+  for(auto v : vertices(m))
+  {
+    std::size_t d = 0;
+    for(auto h : CGAL::halfedges_around_target(v, m)) d += fm[edge(h, m)] ? 1 : 0;
+    if(d == 3) ++corners; else if(d == 2) ++curve; else if(d != 0) ++bad;
+  }
+  for(auto e : edges(m)) fedges += fm[e] ? 1 : 0;
+  QMP_EXPECT_EQ(corners, std::size_t(8), what);
+  QMP_EXPECT_EQ(bad, std::size_t(0), what);
+  QMP_EXPECT_EQ(fedges, curve + 12, what << ": 12 curves between the corners");
+  // every feature edge still lies on a cube edge
+  for(auto e : edges(m))
+    if(fm[e]) QMP_EXPECT(on_edge(get(vpm, source(e, m))) && on_edge(get(vpm, target(e, m))), what << ": feature edge off the cube edges");
+  std::cout << what << ": " << count_faces(m) << " faces, " << fedges << " feature edges" << std::endl;
+}
+
+template <class Mesh>
+void test_determinism_and_cancel()
+{
+  const std::string name = mesh_name<Mesh>();
+  Mesh a, b;
+  QMP::make_split_icosahedron(2, a);
+  QMP::make_split_icosahedron(2, b);
+  QMP::simplify_quad_mesh(a, QMP::parameters::target_face_count(std::size_t(80)));
+  QMP::simplify_quad_mesh(b, QMP::parameters::target_face_count(std::size_t(80)));
+  const Soup sa = to_soup(a), sb = to_soup(b);
+  QMP_EXPECT(sa.faces == sb.faces && sa.points == sb.points, "two runs give the same mesh, " << name);
+
+  Mesh c;
+  QMP::make_quad_cube(5, c);
+  std::size_t calls = 0, last = 0;
+  bool monotone = true;
+  const auto r = QMP::simplify_quad_mesh(c, QMP::parameters::target_face_count(std::size_t(6)).visitor(Counting_visitor(&calls, &last, &monotone, 3)));
+  QMP_EXPECT(r.cancelled && calls == 3, "cancel after 3 deletions, " << name);
+  QMP_EXPECT(count_faces(c) > 6, "cancelled before the target, " << name);
+  expect_valid(c, 2, 0, "cancelled run, " + name);
+
+  bool thrown = false;
+  Mesh tri;
+  CGAL::make_icosahedron(tri, Point_3(0, 0, 0), 1.);
+  try { QMP::simplify_quad_mesh(tri); } catch(const QMP::Bad_input_error& e) { thrown = e.reason() == QMP::Bad_input_error::NOT_QUAD; }
+  QMP_EXPECT(thrown, "a triangle mesh is refused, " << name);
+}
+
+int main()
+{
+  test_cube<SM>(); test_cube<Polyhedron>();
+  test_torus<SM>(); test_torus<Polyhedron>();
+  test_grid_and_genus2<SM>(); test_grid_and_genus2<Polyhedron>();
+  test_irregular<SM>(); test_irregular<Polyhedron>();
+  test_features<SM>(); test_features<Polyhedron>();
+  test_determinism_and_cancel<SM>(); test_determinism_and_cancel<Polyhedron>();
+  return qmp_test::report("test_qms");
+}
