@@ -286,6 +286,8 @@ struct Local_rebuild
       {
         if(is_border(h, pm) || in_region.count(face(h, pm))) continue;
         const face_descriptor g = face(h, pm);
+        if(degree_of_face(g, pm) != 4)
+          return refuse(Operation_status::not_quad, name + ": a face around a moved vertex is not a quad");
         std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q;
         int j = 0;
         for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
