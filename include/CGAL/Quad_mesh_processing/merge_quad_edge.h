@@ -131,6 +131,11 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
  * `(x, d, p, q1), (x, q1, s1, q2), ..., (x, q_{k-1}, r, e)`, the result is the
  * fan `(x, p, q1, s1), (x, s1, q2, s2), ..., (x, s_{k-2}, q_{k-1}, r)`: the
  * edges `(x, q_j)` are replaced by `(x, s_j)`, `k` faces become `k - 1`.
+ * When this remeshing fails the inversion test and `k >= 3`, the two other
+ * ways the triangle can wander are tried, in this order: pivoting at `p`
+ * (`(p, q_j, s_j, q_{j+1})` for `j = 1..k-2` and `(x, p, q_{k-1}, r)`) and
+ * pivoting at `r` (`(q_j, s_j, q_{j+1}, r)` and `(x, p, q1, r)`); the first
+ * combination (over both ends) that passes every test is committed.
  *
  * Face count: `-4` when both ends are interior (the two quads and one quad per
  * resolved pair of triangles), `-3` when one end is a border vertex of valence
@@ -247,14 +252,14 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
   for(face_descriptor f : sb.fan) fan_set.insert(f);
   if(fan_set.size() != sa.fan.size() + sb.fan.size() || fan_set.count(f1) || fan_set.count(f2))
     return refuse(Operation_status::degenerate, "merge_quad_edge: the one-rings of the two ends overlap");
-  Local_rebuild<PolygonMesh, Point> plan;
+  std::vector<face_descriptor> region;
   for(vertex_descriptor v : six)
     for(halfedge_descriptor k : CGAL::halfedges_around_target(v, pm))
     {
       if(is_border(k, pm)) continue;
       const face_descriptor f = face(k, pm);
       if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the region is not a quad");
-      if(region_set.insert(f).second) plan.region.push_back(f);
+      if(region_set.insert(f).second) region.push_back(f);
     }
 
   // Features.
@@ -286,76 +291,108 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
   if(!place(sa, pa) || !place(sb, pb))
     return refuse(Operation_status::feature_violation, "merge_quad_edge: a merged vertex group contains two feature vertices");
 
-  const int A = plan.id(a, prm.vpm), B = plan.id(b, prm.vpm);
-  for(vertex_descriptor v : { d, e }) plan.removed[std::size_t(plan.id(v, prm.vpm))] = true;
-  for(vertex_descriptor v : { c, g }) plan.removed[std::size_t(plan.id(v, prm.vpm))] = true;
-  plan.move(A, pa);
-  plan.move(B, pb);
-  auto rl = [&](vertex_descriptor v) -> int {
-    if(v == a || v == d || v == e) return A;
-    if(v == b || v == c || v == g) return B;
-    return plan.id(v, prm.vpm);
-  };
-  auto in_six = [&](vertex_descriptor v) { return v == a || v == b || v == c || v == d || v == e || v == g; };
+  // The remeshing of each one-ring: for an end of valence 4 there is one way;
+  // for higher valences the triangle can wander in three ways (see below).
+  // The first one is tried first; the others only when it inverts a quad.
+  const int na = (sa.on_border || sa.fan.size() < 3) ? 1 : 3, nb = (sb.on_border || sb.fan.size() < 3) ? 1 : 3;
+  Operation_result first_refusal;
+  for(int variant_pair = 0; variant_pair < na * nb; ++variant_pair)
+  {
+    const int va = variant_pair % na, vb = variant_pair / na;
+    Local_rebuild<PolygonMesh, Point> plan;
+    plan.region = region;
+    const int A = plan.id(a, prm.vpm), B = plan.id(b, prm.vpm);
+    for(vertex_descriptor v : { d, e }) plan.removed[std::size_t(plan.id(v, prm.vpm))] = true;
+    for(vertex_descriptor v : { c, g }) plan.removed[std::size_t(plan.id(v, prm.vpm))] = true;
+    plan.move(A, pa);
+    plan.move(B, pb);
+    auto rl = [&](vertex_descriptor v) -> int {
+      if(v == a || v == d || v == e) return A;
+      if(v == b || v == c || v == g) return B;
+      return plan.id(v, prm.vpm);
+    };
+    auto in_six = [&](vertex_descriptor v) { return v == a || v == b || v == c || v == d || v == e || v == g; };
 
-  // Relabeled faces.
-  for(face_descriptor f : plan.region)
-  {
-    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    // Relabeled faces.
+    for(face_descriptor f : plan.region)
     {
-      const int u = rl(source(k, pm)), v = rl(target(k, pm));
-      if(u != v) plan.set_flag(u, v, get(ecm, edge(k, pm)));
-    }
-    if(f == f1 || f == f2 || fan_set.count(f)) continue;
-    std::vector<int> cyc;
-    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm)) cyc.push_back(rl(source(k, pm)));
-    std::vector<int> comp;
-    for(std::size_t i = 0; i < cyc.size(); ++i)
-      if(cyc[i] != cyc[(i + cyc.size() - 1) % cyc.size()]) comp.push_back(cyc[i]);
-    if(comp.size() != 4)
-      return refuse(Operation_status::degenerate, "merge_quad_edge: a quad of the region would lose a corner");
-    plan.add_quad(comp[0], comp[1], comp[2], comp[3], { f });
-  }
-  // Re-quadrangulated one-rings.
-  for(const QE_side<PolygonMesh>* s : { &sa, &sb })
-  {
-    if(s->on_border) continue;
-    for(vertex_descriptor v : s->seq)
-      if(in_six(v)) return refuse(Operation_status::degenerate, "merge_quad_edge: the one-ring of an end touches the merged quads twice");
-    const int X = (s == &sa) ? A : B;
-    for(std::size_t j = 0; j + 1 < s->fan.size(); ++j)
-      plan.add_quad(X, rl(s->seq[2 * j]), rl(s->seq[2 * j + 1]), rl(s->seq[2 * j + 2]), { s->fan[j], s->fan[j + 1] });
-  }
-
-  // Relaxation of the one-ring vertices q_j that lose their edge to the merged
-  // end: each goes to the centroid of its remaining neighbours (positions after
-  // the merge), unless it is a border or feature vertex.
-  for(const QE_side<PolygonMesh>* s : { &sa, &sb })
-  {
-    if(s->on_border) continue;
-    for(std::size_t j = 1; j < s->seq.size(); j += 2)
-    {
-      const vertex_descriptor q = s->seq[j];
-      if(is_border_vertex(q, pm) || is_feature_vertex(q, pm, ecm)) continue;
-      double sum[3] = { 0., 0., 0. };
-      std::size_t n = 0;
-      for(halfedge_descriptor k : CGAL::halfedges_around_target(q, pm))
+      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm))
       {
-        const vertex_descriptor w = source(k, pm);
-        if(w == s->x) continue;
-        const Point pw = plan.pos[std::size_t(rl(w))];
-        for(int i = 0; i < 3; ++i) sum[i] += CGAL::to_double(pw[i]);
-        ++n;
+        const int u = rl(source(k, pm)), v = rl(target(k, pm));
+        if(u != v) plan.set_flag(u, v, get(ecm, edge(k, pm)));
       }
-      if(n == 0) continue;
-      plan.move(rl(q), Point(sum[0] / double(n), sum[1] / double(n), sum[2] / double(n)));
+      if(f == f1 || f == f2 || fan_set.count(f)) continue;
+      std::vector<int> cyc;
+      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm)) cyc.push_back(rl(source(k, pm)));
+      std::vector<int> comp;
+      for(std::size_t i = 0; i < cyc.size(); ++i)
+        if(cyc[i] != cyc[(i + cyc.size() - 1) % cyc.size()]) comp.push_back(cyc[i]);
+      if(comp.size() != 4)
+        return refuse(Operation_status::degenerate, "merge_quad_edge: a quad of the region would lose a corner");
+      plan.add_quad(comp[0], comp[1], comp[2], comp[3], { f });
     }
-  }
+    // Re-quadrangulated one-rings.
+    for(const QE_side<PolygonMesh>* s : { &sa, &sb })
+    {
+      if(s->on_border) continue;
+      for(vertex_descriptor v : s->seq)
+        if(in_six(v)) return refuse(Operation_status::degenerate, "merge_quad_edge: the one-ring of an end touches the merged quads twice");
+      const int X = (s == &sa) ? A : B;
+      const std::vector<vertex_descriptor>& q = s->seq; // p, q1, s1, ..., q_{k-1}, r
+      const std::size_t kk = s->fan.size(), last = q.size() - 1;
+      const int variant = (s == &sa) ? va : vb;
+      if(variant == 0) // the edges (x, q_j) rotate to (x, s_j): a fan around x
+        for(std::size_t j = 0; j + 1 < kk; ++j)
+          plan.add_quad(X, rl(q[2 * j]), rl(q[2 * j + 1]), rl(q[2 * j + 2]), { s->fan[j], s->fan[j + 1] });
+      else if(variant == 1) // the triangle wanders from (x, d) to (x, e) pivoting at p
+      {
+        for(std::size_t j = 1; j + 1 < kk; ++j)
+          plan.add_quad(rl(q[0]), rl(q[2 * j - 1]), rl(q[2 * j]), rl(q[2 * j + 1]), { s->fan[j] });
+        plan.add_quad(X, rl(q[0]), rl(q[last - 1]), rl(q[last]), { s->fan[0], s->fan[kk - 1] });
+      }
+      else // the triangle wanders from (x, e) to (x, d) pivoting at r
+      {
+        for(std::size_t j = 1; j + 1 < kk; ++j)
+          plan.add_quad(rl(q[2 * j - 1]), rl(q[2 * j]), rl(q[2 * j + 1]), rl(q[last]), { s->fan[j] });
+        plan.add_quad(X, rl(q[0]), rl(q[1]), rl(q[last]), { s->fan[0], s->fan[kk - 1] });
+      }
+    }
 
-  r = plan.validate(pm, prm.vpm, prm.gt, "merge_quad_edge");
-  if(!r) return r;
-  plan.commit(pmesh, prm.vpm, prm.ecm);
-  return r;
+    // Relaxation of the one-ring vertices q_j that lose their edge to the merged
+    // end: each goes to the centroid of its remaining neighbours (positions after
+    // the merge), unless it is a border or feature vertex.
+    for(const QE_side<PolygonMesh>* s : { &sa, &sb })
+    {
+      if(s->on_border) continue;
+      for(std::size_t j = 1; j < s->seq.size(); j += 2)
+      {
+        const vertex_descriptor q = s->seq[j];
+        if(is_border_vertex(q, pm) || is_feature_vertex(q, pm, ecm)) continue;
+        double sum[3] = { 0., 0., 0. };
+        std::size_t n = 0;
+        for(halfedge_descriptor k : CGAL::halfedges_around_target(q, pm))
+        {
+          const vertex_descriptor w = source(k, pm);
+          if(w == s->x) continue;
+          const Point pw = plan.pos[std::size_t(rl(w))];
+          for(int i = 0; i < 3; ++i) sum[i] += CGAL::to_double(pw[i]);
+          ++n;
+        }
+        if(n == 0) continue;
+        plan.move(rl(q), Point(sum[0] / double(n), sum[1] / double(n), sum[2] / double(n)));
+      }
+    }
+
+    r = plan.validate(pm, prm.vpm, prm.gt, "merge_quad_edge");
+    if(r)
+    {
+      plan.commit(pmesh, prm.vpm, prm.ecm);
+      return r;
+    }
+    if(variant_pair == 0) first_refusal = r;
+    if(r.status() != Operation_status::inversion) break;
+  }
+  return first_refusal;
 }
 
 } // namespace Quad_mesh_processing
