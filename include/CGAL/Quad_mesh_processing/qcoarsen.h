@@ -5,6 +5,7 @@
 #ifndef CGAL_QUAD_MESH_PROCESSING_QCOARSEN_H
 #define CGAL_QUAD_MESH_PROCESSING_QCOARSEN_H
 
+#include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/internal/qCoarsen/Coarsener.h>
 
@@ -20,8 +21,6 @@ namespace Quad_mesh_processing {
 
 namespace internal_np {
 using namespace CGAL::internal_np;
-enum target_face_count_t { target_face_count };
-enum max_relative_error_t { max_relative_error };
 enum face_importance_map_t { face_importance_map };
 enum face_alignment_map_t { face_alignment_map };
 enum cost_offset_t { cost_offset };
@@ -39,14 +38,8 @@ using namespace CGAL::parameters;
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>(value, np);             \
   }
 
-/// \ingroup PkgQuadMeshProcessingRef
-/// stop condition of `qcoarsen()`: the number of faces to reach (`std::size_t`). Default: 0 (no face-count limit).
-CGAL_QMP_QC_PARAM(target_face_count)
-/// \ingroup PkgQuadMeshProcessingRef
-/// error bound of `qcoarsen()` (`double`), relative to the bounding-box diagonal of the input: an
-/// operation whose new vertex positions are farther than this from the input surface is refused.
-/// Default: infinite (no bound).
-CGAL_QMP_QC_PARAM(max_relative_error)
+// target_face_count() and max_relative_error() are shared with simplify_quad_mesh():
+// see simplification_parameters.h.
 /// \ingroup PkgQuadMeshProcessingRef
 /// a readable property map from faces to `double`: the importance scalar of each face (seed 4.3.2);
 /// it is rescaled linearly to `[1, 3]`. Default: `compute_curvature_attributes()`.

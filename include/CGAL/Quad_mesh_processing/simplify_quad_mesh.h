@@ -13,6 +13,7 @@
 #include <CGAL/Quad_mesh_processing/collapse_polychord.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/polychords.h>
+#include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -38,8 +39,6 @@ namespace Quad_mesh_processing {
 
 namespace internal_np {
 using namespace CGAL::internal_np;
-enum target_face_count_t { target_face_count };
-enum max_relative_error_t { max_relative_error };
 enum alpha_q_t { alpha_q };
 enum alpha_d_t { alpha_d };
 enum alpha_v_t { alpha_v };
@@ -55,13 +54,6 @@ using namespace CGAL::parameters;
   {                                                                                          \
     return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>(value, np);      \
   }
-/// \ingroup PkgQuadMeshProcessingRef
-/// stop when the mesh has at most this many faces. Default: 0 (simplify as far as possible).
-CGAL_QMP_QMS_PARAM(target_face_count, std::size_t)
-/// \ingroup PkgQuadMeshProcessingRef
-/// refuse a deletion that would place a vertex farther than this fraction of
-/// the input's bounding-box diagonal from the input surface. Default: infinite.
-CGAL_QMP_QMS_PARAM(max_relative_error, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// weight `alpha_q` of the geometric (QEM) term of the QMS priority. Default 0.05.
 CGAL_QMP_QMS_PARAM(alpha_q, double)

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_SIMPLIFICATION_PARAMETERS_H
+#define CGAL_QUAD_MESH_PROCESSING_SIMPLIFICATION_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+// Named parameters shared by the simplification algorithms (`simplify_quad_mesh()`,
+// `qcoarsen()`) and the remeshing built on them. CGAL's list of names is closed, so
+// each option gets a tag in `Quad_mesh_processing::internal_np` and a free function in
+// `Quad_mesh_processing::parameters` that wraps an existing pack:
+//
+//   QMP::parameters::target_face_count(std::size_t(1000), CGAL::parameters::edge_is_constrained_map(ecm))
+//
+// The result is an ordinary CGAL pack: CGAL's options chain on it with member functions.
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+
+namespace internal_np {
+using namespace CGAL::internal_np;
+enum target_face_count_t { target_face_count };
+enum max_relative_error_t { max_relative_error };
+} // namespace internal_np
+
+namespace parameters {
+using namespace CGAL::parameters;
+
+#define CGAL_QMP_SIMPLIFICATION_PARAM(NAME)                                                      \
+  template <typename T, typename NP = CGAL::parameters::Default_named_parameters>                \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>                                  \
+  NAME(const T& value, const NP& np = CGAL::parameters::default_values())                        \
+  {                                                                                              \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>(value, np);             \
+  }
+
+/// \ingroup PkgQuadMeshProcessingRef
+/// stop condition of the simplification algorithms: the number of faces to reach
+/// (`std::size_t`). Default: 0 (no face-count limit).
+CGAL_QMP_SIMPLIFICATION_PARAM(target_face_count)
+/// \ingroup PkgQuadMeshProcessingRef
+/// error bound of the simplification algorithms (`double`), relative to the
+/// bounding-box diagonal of the input: a deletion whose new vertex positions are
+/// farther than this from the input surface is refused. Default: infinite.
+CGAL_QMP_SIMPLIFICATION_PARAM(max_relative_error)
+
+#undef CGAL_QMP_SIMPLIFICATION_PARAM
+} // namespace parameters
+
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_SIMPLIFICATION_PARAMETERS_H
