@@ -255,6 +255,30 @@ void test_determinism_and_cancel()
   QMP_EXPECT(r.error_bound_refusals > 0, what << ": the bound refused candidates");
 }
 
+// Attribute awareness: with importance 3 on the left half of a grid and 1 on the right
+// half, the right half is coarsened first (D is importance-weighted), so more faces stay on the left.
+template <class Mesh>
+void test_importance()
+{
+  const std::string what = std::string("grid 16x16 with importance, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_grid(16, 16, m, 16., 16.);
+  auto vpm = get(CGAL::vertex_point, m);
+  auto imp = get(CGAL::dynamic_face_property_t<double>(), m);
+  auto cx = [&](typename boost::graph_traits<Mesh>::face_descriptor f) {
+    double x = 0.;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) x += 0.25 * get(vpm, target(h, m)).x();
+    return x;
+  };
+  for(auto f : faces(m)) put(imp, f, cx(f) < 8. ? 3. : 1.);
+  run_checked(m, what, 128, QMP::parameters::target_face_count(std::size_t(128), QMP::parameters::face_importance_map(imp)));
+  std::size_t left = 0, right = 0;
+  for(auto f : faces(m)) (cx(f) < 8. ? left : right) += 1;
+  std::cout << what << ": " << left << " faces on the important half, " << right << " on the other" << std::endl;
+  // measured 83 vs 45 (without the importance map the halves are about even)
+  QMP_EXPECT(2 * left > 3 * right, what << ": the important half keeps more faces: " << left << " vs " << right);
+}
+
 template <class Mesh>
 void run_all()
 {
@@ -262,6 +286,7 @@ void run_all()
   test_torus_regular_steps<Mesh>();
   test_cube<Mesh>();
   test_grid<Mesh>();
+  test_importance<Mesh>();
   test_feature_cube<Mesh>();
   test_determinism_and_cancel<Mesh>();
 }
