@@ -171,6 +171,37 @@ int main()
     QMP_EXPECT_NEAR(h.num("hausdorff.symmetric"), 0.05, 1e-9, "translated cube: " << o);
     QMP_EXPECT_NEAR(h.num("hausdorff.relative"), 0.05 / std::sqrt(12.), 1e-9, "cube of side 2 has d_B = sqrt(12)");
   }
+  {
+    // simplify: the twice split cube (96 quads) to about 24 quads with both methods; usage and input errors
+    std::string out, err;
+    const std::string cube24 = tmp("cube24.off"), cube96 = tmp("cube96.off");
+    QMP_EXPECT_EQ(qmp("split " + g_data + "/meshes/cube_quad.off " + cube24, out, err), 0, err);
+    QMP_EXPECT_EQ(qmp("split " + cube24 + " " + cube96, out, err), 0, err);
+    for(const char* method : { "qms", "qcoarsen" })
+    {
+      const std::string res = tmp(std::string("cube-") + method + ".off");
+      QMP_EXPECT_EQ(qmp("simplify " + cube96 + " " + res + " --faces 24 --features none --json --method " + method, out, err), 0, err);
+      const Flat_json j(out);
+      QMP_EXPECT(j.ok(), "simplify JSON parses");
+      QMP_EXPECT_EQ(j.str("input.faces"), std::string("96"), method);
+      QMP_EXPECT(j.num("output.faces") >= 20. && j.num("output.faces") <= 28., method << ": " << j.str("output.faces") << " faces for 24");
+      QMP_EXPECT_EQ(j.str("output.quad_only"), std::string("true"), method);
+      QMP_EXPECT_EQ(j.str("output.euler_characteristic"), std::string("2"), method);
+      QMP_EXPECT(j.num("output.scaled_jacobian.inverted_fraction") == 0., method);
+      QMP_EXPECT(j.has("hausdorff.relative") && j.has("time_seconds.simplify"), method);
+      check_stats_json(res, std::string("simplify --method ") + method);
+      std::remove(res.c_str());
+    }
+    QMP_EXPECT_EQ(qmp("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --method qms", out, err), 0, "--features auto by default: " + err);
+    expect_usage_error("simplify " + cube24 + " " + tmp("x.off"));
+    expect_usage_error("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --method foo");
+    expect_usage_error("simplify " + cube24 + " " + tmp("x.off") + " --faces 0");
+    expect_usage_error("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --features auto:200");
+    expect_bad_input("simplify " + g_data + "/meshes/fandisk.off " + tmp("x.off") + " --faces 100", "not a valid quad mesh");
+    write_file(tmp("feat.txt"), "0 999999\n");
+    expect_bad_input("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --features " + tmp("feat.txt"), "not an edge");
+    std::remove(cube24.c_str()); std::remove(cube96.c_str()); std::remove(tmp("x.off").c_str()); std::remove(tmp("feat.txt").c_str());
+  }
   for(const char* f : { "garbage.off", "empty.off", "nan.off", "inf.off", "nm_edge.off", "nm_vertex.off", "degenerate.off",
                         "outofrange.off", "moved.off", "out.off" })
     std::remove(tmp(f).c_str());
