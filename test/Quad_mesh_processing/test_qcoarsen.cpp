@@ -291,8 +291,24 @@ void run_all()
   test_determinism_and_cancel<Mesh>();
 }
 
+// The alignment term of seed 4.3.3, (2 <x, c>^2 - 1)^2: 1 for aligned (0 or 90 degrees), 0 at 45 degrees,
+// 1/2 at 22.5 degrees, 1 for a null attribute vector.
+void test_alignment_term()
+{
+  using QMP::internal::qCoarsen::align_term;
+  const double pi = 3.14159265358979323846;
+  const QMP::internal::qCoarsen::Vec x{ { 1., 0., 0. } };
+  auto dir = [&](double deg) { return QMP::internal::qCoarsen::Vec{ { std::cos(deg * pi / 180.), std::sin(deg * pi / 180.), 0. } }; };
+  QMP_EXPECT_NEAR(align_term(x, true, dir(0.)), 1., 1e-12, "aligned");
+  QMP_EXPECT_NEAR(align_term(x, true, dir(90.)), 1., 1e-12, "orthogonal is aligned modulo 90 degrees");
+  QMP_EXPECT_NEAR(align_term(x, true, dir(45.)), 0., 1e-12, "45 degrees is misaligned");
+  QMP_EXPECT_NEAR(align_term(x, true, dir(22.5)), 0.5, 1e-12, "22.5 degrees");
+  QMP_EXPECT_NEAR(align_term(x, false, dir(45.)), 1., 1e-12, "null attribute vector");
+}
+
 int main()
 {
+  test_alignment_term();
   run_all<SM>();
   run_all<Polyhedron>();
   return report("test_qcoarsen");
