@@ -5,7 +5,7 @@
 // Tests of merge_quad_edge() (qeMerge, seed 4.3.1.1):
 // - exact combinatorial results on constructed cases: the 4-, 2- and
 //   0-triangle cases (interior edge, one end on the boundary, both ends on the
-//   boundary), a high-valence end, features, Surface_mesh and Polyhedron_3;
+//   boundary), valence-5 ends (torus after a first merge, planar pillowed quad), a user placement, features, Surface_mesh and Polyhedron_3;
 // - every refusal reason triggered at least once, with the mesh unchanged;
 // - a randomized property test (fixed seeds) on 14 generated meshes of genus
 //   0, 1, 2 and with boundary, plus the linear quad splits of CGAL's
@@ -21,6 +21,7 @@
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/pillow_edge_loop.h>
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
@@ -432,6 +433,28 @@ void test_exact()
       else std::cout << M << " valence-5 end, edge " << j << ": " << r << std::endl;
     }
     QMP_EXPECT(applied >= 1, M << " valence-5 end: at least one of the five edges merges (" << applied << ")");
+  }
+  { // planar valence-5 ends: pillow a quad of a 6x6 grid (its corners get valence 5), then merge each loop edge
+    auto build = [](Mesh& m) {
+      QMP::make_quad_grid(6, 6, m, 6., 6.);
+      auto f = face(he(m, 2, 2, 3, 2), m);
+      std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> loop;
+      for(auto g : CGAL::halfedges_around_face(halfedge(f, m), m)) loop.push_back(g);
+      QMP_EXPECT(QMP::pillow_edge_loop(loop, m), "setup pillow");
+    };
+    const double ends[4][4] = { { 2, 2, 3, 2 }, { 3, 2, 3, 3 }, { 3, 3, 2, 3 }, { 2, 3, 2, 2 } };
+    for(const auto& en : ends)
+    {
+      Mesh m;
+      build(m);
+      QMP_EXPECT_EQ(QOP::valence(vertex_at(m, en[0], en[1]), m), 5u, M << " pillowed quad: corner of valence 5");
+      const std::size_t f0 = count_faces(m), v0 = count_vertices(m);
+      const QMP::Operation_result r = QMP::merge_quad_edge(he(m, en[0], en[1], en[2], en[3]), m);
+      QMP_EXPECT(r, M << " valence-5 planar ends refused: " << r);
+      QMP_EXPECT_EQ(count_faces(m), f0 - 4, M << " valence-5 planar ends: 4 faces fewer");
+      QMP_EXPECT_EQ(count_vertices(m), v0 - 4, M << " valence-5 planar ends: 4 vertices fewer");
+      QMP_EXPECT(valid_quad(m), M << " valence-5 planar ends: valid");
+    }
   }
   { // user placement: each merged vertex goes to the first vertex of its group (d, resp. g)
     Mesh m;
