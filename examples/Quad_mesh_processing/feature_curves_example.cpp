@@ -34,10 +34,10 @@ int main()
   }
 
   // all parameters have defaults derived from the point spacing; here the
-  // polyline step s_max is set explicitly, and the per-point stages run in
-  // parallel when TBB is available
+  // knot insertion tolerance of the B-splines is set explicitly, and the
+  // per-point stages run in parallel when TBB is available
   QMP::Feature_curves_3<K> result = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
-    points, QMP::parameters::max_segment_length(0.08).random_seed(42));
+    points, QMP::parameters::spline_tolerance(0.005).random_seed(42));
 
   std::cout << result.curves.size() << " curves, " << result.corners.size() << " corners (tau = " << result.tau
             << ", " << result.candidates << " candidates, " << result.edge_points << " edge points)\n";

@@ -235,7 +235,7 @@ inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>
 
 struct Completion_stats
 {
-  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0;
+  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0;
 };
 
 /// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the
@@ -422,6 +422,44 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
         }
       }
     }
+  // two corners created for one junction are joined by a tiny polyline:
+  // merge them (at their midpoint) and drop the polyline
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
+    {
+      const Feature_polyline& f = polys[i];
+      const int a = f.node[0], b = f.node[1];
+      if(f.closed || a < 0 || b < 0 || a == b || !(f.length() < 0.5 * smax)) continue;
+      const Vec3 m = 0.5 * (corners[std::size_t(a)] + corners[std::size_t(b)]);
+      corners[std::size_t(a)] = m;
+      polys.erase(polys.begin() + std::ptrdiff_t(i));
+      for(Feature_polyline& g : polys)
+        for(int e = 0; e < 2; ++e)
+          if(g.node[e] == a || g.node[e] == b)
+          {
+            g.node[e] = a;
+            (e == 0 ? g.pts.front() : g.pts.back()) = m;
+          }
+      ++stats.merged_corners;
+      changed = true;
+    }
+  }
+  // drop the corners no polyline uses any more, renumbering the others
+  {
+    std::vector<int> used(corners.size(), 0), index(corners.size(), -1);
+    for(const Feature_polyline& f : polys)
+      for(int e = 0; e < 2; ++e)
+        if(f.node[e] >= 0) used[std::size_t(f.node[e])] = 1;
+    std::vector<Vec3> kept;
+    for(std::size_t c = 0; c < corners.size(); ++c)
+      if(used[c]) { index[c] = int(kept.size()); kept.push_back(corners[c]); }
+    for(Feature_polyline& f : polys)
+      for(int e = 0; e < 2; ++e)
+        if(f.node[e] >= 0) f.node[e] = index[std::size_t(f.node[e])];
+    corners.swap(kept);
+  }
   for(const Feature_polyline& f : polys)   // free ends left: dissipating features (darts)
     if(!f.closed)
       for(int e = 0; e < 2; ++e)
