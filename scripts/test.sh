@@ -12,7 +12,8 @@ asan="${QMP_ASAN_BUILD_DIR:-$root/build-asan}"
 start=$(date +%s)
 
 echo "== build (Release, assertions on in tests)"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON "${QMP_CMAKE_LAUNCHER[@]}"
+# Benchmarks are not built here (time budget of CI); build them with -DQMP_BUILD_BENCHMARKS=ON.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DQMP_BUILD_BENCHMARKS=OFF "${QMP_CMAKE_LAUNCHER[@]}"
 cmake --build "$build" -j "$QMP_JOBS"
 echo "== tests"
 ctest --test-dir "$build" --output-on-failure -j "$QMP_JOBS" -LE long

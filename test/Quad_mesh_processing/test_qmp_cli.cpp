@@ -88,9 +88,12 @@ int main()
   if(!bin || !data) { std::cerr << "QMP_BIN_DIR and QMP_CGAL_DATA_DIR must be set" << std::endl; return EXIT_FAILURE; }
   g_qmp = std::string(bin) + "/qmp";
   g_data = data;
-  char dir[] = "/tmp/qmp_cli_XXXXXX";
-  if(!mkdtemp(dir)) { std::cerr << "mkdtemp failed" << std::endl; return EXIT_FAILURE; }
-  g_tmp = dir;
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string templ = std::string(tmpdir && *tmpdir ? tmpdir : P_tmpdir) + "/qmp_cli_XXXXXX";
+  std::vector<char> dir(templ.begin(), templ.end());
+  dir.push_back('\0');
+  if(!mkdtemp(dir.data())) { std::cerr << "mkdtemp failed" << std::endl; return EXIT_FAILURE; }
+  g_tmp = dir.data();
 
   // usage errors
   expect_usage_error("");
