@@ -30,13 +30,7 @@ enum valence_penalty_t { valence_penalty };
 namespace parameters {
 using namespace CGAL::parameters;
 
-#define CGAL_QMP_QC_PARAM(NAME)                                                                  \
-  template <typename T, typename NP = CGAL::parameters::Default_named_parameters>                \
-  CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>                                  \
-  NAME(const T& value, const NP& np = CGAL::parameters::default_values())                        \
-  {                                                                                              \
-    return CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>(value, np);             \
-  }
+#define CGAL_QMP_QC_PARAM(NAME) CGAL_QMP_NAMED_PARAMETER(NAME)
 
 // target_face_count() and max_relative_error() are shared with simplify_quad_mesh():
 // see simplification_parameters.h.

@@ -28,7 +28,9 @@ enum max_relative_error_t { max_relative_error };
 namespace parameters {
 using namespace CGAL::parameters;
 
-#define CGAL_QMP_SIMPLIFICATION_PARAM(NAME)                                                      \
+// CGAL_QMP_NAMED_PARAMETER(NAME): defines `parameters::NAME(value, np)` for the tag
+// `internal_np::NAME_t`; used by every header of the package that adds an option.
+#define CGAL_QMP_NAMED_PARAMETER(NAME)                                                      \
   template <typename T, typename NP = CGAL::parameters::Default_named_parameters>                \
   CGAL::Named_function_parameters<T, internal_np::NAME##_t, NP>                                  \
   NAME(const T& value, const NP& np = CGAL::parameters::default_values())                        \
@@ -39,14 +41,13 @@ using namespace CGAL::parameters;
 /// \ingroup PkgQuadMeshProcessingRef
 /// stop condition of the simplification algorithms: the number of faces to reach
 /// (`std::size_t`). Default: 0 (no face-count limit).
-CGAL_QMP_SIMPLIFICATION_PARAM(target_face_count)
+CGAL_QMP_NAMED_PARAMETER(target_face_count)
 /// \ingroup PkgQuadMeshProcessingRef
 /// error bound of the simplification algorithms (`double`), relative to the
 /// bounding-box diagonal of the input: a deletion whose new vertex positions are
 /// farther than this from the input surface is refused. Default: infinite.
-CGAL_QMP_SIMPLIFICATION_PARAM(max_relative_error)
+CGAL_QMP_NAMED_PARAMETER(max_relative_error)
 
-#undef CGAL_QMP_SIMPLIFICATION_PARAM
 } // namespace parameters
 
 } // namespace Quad_mesh_processing

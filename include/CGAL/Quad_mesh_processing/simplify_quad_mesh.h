@@ -47,13 +47,8 @@ enum quad_batch_fraction_t { quad_batch_fraction };
 
 namespace parameters {
 using namespace CGAL::parameters;
-#define CGAL_QMP_QMS_PARAM(NAME, TYPE)                                                       \
-  template <typename NP = CGAL::parameters::Default_named_parameters>                        \
-  CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>                           \
-  NAME(const TYPE& value, const NP& np = CGAL::parameters::default_values())                 \
-  {                                                                                          \
-    return CGAL::Named_function_parameters<TYPE, internal_np::NAME##_t, NP>(value, np);      \
-  }
+#define CGAL_QMP_QMS_PARAM(NAME, TYPE) CGAL_QMP_NAMED_PARAMETER(NAME)
+
 /// \ingroup PkgQuadMeshProcessingRef
 /// weight `alpha_q` of the geometric (QEM) term of the QMS priority. Default 0.05.
 CGAL_QMP_QMS_PARAM(alpha_q, double)
