@@ -9,6 +9,7 @@ endfunction()
 qmp_add_example(quad_mesh_statistics_example)
 qmp_add_example(linear_quad_split_example)
 qmp_add_example(feature_curves_example)
+qmp_add_example(quad_operators_example)
 
 # qmp: every qmp/cmd_*.cpp registers one subcommand.
 file(GLOB QMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/qmp/cmd_*.cpp)
