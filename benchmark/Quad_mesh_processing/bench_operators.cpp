@@ -18,7 +18,8 @@
 // of its faces. Operators always validate (Link condition, exact inversion
 // test, features, boundary; there is no switch to turn it off). Only the
 // operator calls are timed (the CGAL row: the link-condition test, the
-// collapse and the midpoint placement); drawing the element is not. Each row
+// collapse and the midpoint placement); drawing the element is not (the clock
+// readings add about 30 ns to each timed call, 2-4 % of a CGAL collapse). Each row
 // runs `runs` times (default 3) and reports the best time; the counts must
 // be identical in every run (determinism). After each copy the final mesh is
 // checked: is_valid_quad_mesh(), unchanged Euler characteristic, boundary
@@ -449,11 +450,11 @@ int main(int argc, char** argv)
   run_halfedge_operator(quads, "merge_quad_edge", N(5000), 2, no_min, no_max, seed, runs, qem, rows);
   run_halfedge_operator(quads, "collapse_polychord", N(1000), 2, F / 2, no_max, seed, runs, poly, rows);
   run_halfedge_operator(quads, "split_polychord", N(1000), 2, no_min, 2 * F, seed, runs, split, rows);
-  run_doublets(quads, N(20000), 2, seed, runs, rows);
-  run_cgal_collapse(tris, N(10000), 10, seed, runs, rows);
-  run_halfedge_operator(quads_poly, "collapse_diagonal", N(20000), 1, no_min, no_max, seed, runs, diag, rows);
+  run_doublets(quads, N(20000), 3, seed, runs, rows);
+  run_cgal_collapse(tris, N(10000), 20, seed, runs, rows);
+  run_halfedge_operator(quads_poly, "collapse_diagonal", N(20000), 2, no_min, no_max, seed, runs, diag, rows);
   run_halfedge_operator(quads_poly, "merge_quad_edge", N(5000), 1, no_min, no_max, seed, runs, qem, rows);
-  run_cgal_collapse(tris_poly, N(10000), 3, seed, runs, rows);
+  run_cgal_collapse(tris_poly, N(10000), 20, seed, runs, rows);
 
   const Row* cgal[2] = { nullptr, nullptr };
   for(const Row& r : rows)
