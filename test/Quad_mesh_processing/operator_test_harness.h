@@ -21,6 +21,9 @@
 #include <iomanip>
 #include <map>
 #include <random>
+#include <set>
+#include <sstream>
+#include <unordered_set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -118,6 +121,91 @@ std::string feature_signature(const Mesh& m, const ECM& ecm)
   for(const auto& x : hist) os << x.first << ":" << x.second << ",";
   os << "}";
   return os.str();
+}
+
+// Topology of the feature graph up to homeomorphism, with its corners
+// identified by position (the operators never move a corner, seed 4.2.4.6):
+// the corners (feature valence != 2) with their valence, the curves as the
+// sorted pairs of their end corners, and the number of feature loops (closed
+// curves without corner). Invariant under the contraction of feature edges
+// between regular feature vertices, which the deleting operators may do;
+// changed by a vanished or merged curve, a merged or moved corner, a new
+// junction or a split loop.
+template <class Mesh, class ECM>
+std::string feature_curves_signature(const Mesh& m, const ECM& ecm)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+  auto pos = [&](vertex_descriptor v) {
+    std::ostringstream os;
+    os << std::setprecision(17) << get(CGAL::vertex_point, m, v);
+    return os.str();
+  };
+  std::unordered_map<vertex_descriptor, std::size_t> deg;
+  for(auto e : edges(m))
+    if(get(ecm, e)) { ++deg[source(e, m)]; ++deg[target(e, m)]; }
+  std::multiset<std::string> corner_set, curves;
+  std::unordered_set<halfedge_descriptor> used; // halfedges walked (both directions marked)
+  for(const auto& d : deg)
+  {
+    if(d.second == 2) continue;
+    corner_set.insert(pos(d.first) + "#" + std::to_string(d.second));
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(d.first, m))
+    {
+      if(!get(ecm, edge(h, m)) || used.count(h)) continue;
+      halfedge_descriptor c = h;
+      for(;;)
+      {
+        used.insert(c);
+        used.insert(opposite(c, m));
+        const vertex_descriptor t = target(c, m);
+        if(deg[t] != 2) break;
+        halfedge_descriptor nx = c;
+        for(halfedge_descriptor g : CGAL::halfedges_around_source(t, m))
+          if(get(ecm, edge(g, m)) && g != opposite(c, m)) { nx = g; break; }
+        c = nx;
+      }
+      std::string a = pos(d.first), b = pos(target(c, m));
+      if(b < a) std::swap(a, b);
+      curves.insert(a + "|" + b);
+    }
+  }
+  std::size_t loops = 0;
+  for(const auto& d : deg)
+  {
+    if(d.second != 2) continue;
+    for(halfedge_descriptor h : CGAL::halfedges_around_source(d.first, m))
+    {
+      if(!get(ecm, edge(h, m)) || used.count(h)) continue;
+      ++loops;
+      halfedge_descriptor c = h;
+      for(std::size_t guard = 0; guard < 10000000 && !used.count(c); ++guard)
+      {
+        used.insert(c);
+        used.insert(opposite(c, m));
+        halfedge_descriptor nx = c;
+        for(halfedge_descriptor g : CGAL::halfedges_around_source(target(c, m), m))
+          if(get(ecm, edge(g, m)) && g != opposite(c, m)) { nx = g; break; }
+        c = nx;
+      }
+    }
+  }
+  std::ostringstream os;
+  os << "corners{";
+  for(const auto& c : corner_set) os << c << ";";
+  os << "} curves{";
+  for(const auto& c : curves) os << c << ";";
+  os << "} loops " << loops;
+  return os.str();
+}
+
+// Number of feature edges crossed by the polychord of edge(h) (contracted if it is collapsed).
+template <class Mesh, class ECM>
+std::size_t crossed_feature_edges(const QMP::Polychord<Mesh>& pc, const Mesh& m, const ECM& ecm)
+{
+  std::size_t n = 0;
+  for(auto c : pc.halfedges) n += get(ecm, edge(c, m)) ? 1 : 0;
+  return n;
 }
 
 template <class Mesh>

@@ -10,10 +10,18 @@
 // (check_mesh_validity), Euler characteristic, boundary loops and components
 // are unchanged, no quad has a corner triangle that is not positively oriented
 // against its reference normal before the operation (the exact test of the
-// operators), and the feature graph has the same topology (same number of
-// feature edges, same degree histogram of its non-degree-2 vertices, same
-// components and cycle rank). After each refusal the mesh (vertices,
-// positions, faces, feature flags) is identical to before.
+// operators), and the feature graph has the same topology (same degree
+// histogram of its non-degree-2 vertices, same components and cycle rank, and
+// the same curves between the same corners, corners identified by position,
+// and the same number of loops: feature_curves_signature). A collapsed
+// polychord may contract crossed feature edges (seed 4.2.4.6): those
+// crossings are counted. After each refusal the mesh (vertices, positions,
+// faces, feature flags) is identical to before.
+//
+// The meshes: 14 generated ones, plus the linear quad splits of CGAL's
+// fandisk.off (sharp edges, 30 degrees, as features) and elephant.off when
+// QMP_CGAL_DATA_DIR points to CGAL's data set (attempts / 100 each: every
+// check is O(mesh) on these 40k-quad meshes).
 //
 // argv[1]: total number of attempts (default 20000).
 
@@ -25,9 +33,13 @@
 #include <CGAL/Quad_mesh_processing/collapse_polychord.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <iomanip>
@@ -42,23 +54,28 @@ namespace QMP = CGAL::Quad_mesh_processing;
 
 // Checks the invariants after an applied operation; refreshes the references.
 template <class Mesh>
-void check_applied(World<Mesh>& w, const std::string& sig_before, const std::string& what)
+// `rebuilt`: the operation replaced its region by new faces (the local rebuild of
+// a self-intersecting polychord collapse), whose descriptors may recycle those of
+// deleted faces: only the test against their own normal applies to them.
+void check_applied(World<Mesh>& w, const std::string& sig_before, const std::string& what, bool rebuilt = false)
 {
   const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
   QMP_CHECK(mv.is_valid_quad_mesh(), what << ": invalid mesh after the operation: " << mv.first_problem());
   QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
   QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
   QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
-  const std::string sig = feature_signature(w.m, w.ft);
-  QMP_CHECK(sig == sig_before, what << ": feature graph " << sig << " vs " << sig_before);
+  // a contraction removes one feature edge and one degree-2 vertex: compare without the edge count
+  auto topo = [](const std::string& x) { return x.substr(x.find(' ') + 1); };
+  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
+  QMP_CHECK(topo(sig) == topo(sig_before), what << ": feature graph " << sig << " vs " << sig_before);
   for(auto f : faces(w.m))
   {
     auto it = w.ref.find(f);
-    QMP_CHECK(it != w.ref.end(), what << ": a face appeared that was not there before");
-    if(it == w.ref.end()) continue;
+    QMP_CHECK(rebuilt || it != w.ref.end(), what << ": a face appeared that was not there before");
     std::array<double, 3> own_n{ 0, 0, 0 };
     const bool own_ok = QOP::quad_reference_normal(corners(f, w.m), own_n) && QOP::quad_corners_positive(corners(f, w.m), own_n, Kernel());
     QMP_CHECK(own_ok, what << ": a quad has a non-positive scaled Jacobian (exact corner test against its own normal)");
+    if(rebuilt || it == w.ref.end()) continue;
     if(!QOP::quad_corners_positive(corners(f, w.m), it->second, Kernel()))
     {
       std::ostringstream os;
@@ -89,7 +106,7 @@ void attempt_collapse_diagonal(World<Mesh>& w, std::mt19937& rng)
   auto h = halfedge(f, w.m);
   for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
   const auto before = full_state(w.m, w.ft);
-  const std::string sig = feature_signature(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
   const QMP::Operation_result r = QMP::collapse_diagonal(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
   record<Mesh>("collapse_diagonal", r);
   const std::string what = w.name + " collapse_diagonal";
@@ -98,6 +115,10 @@ void attempt_collapse_diagonal(World<Mesh>& w, std::mt19937& rng)
 }
 
 std::size_t& self_adjacent_collapsed() { static std::size_t n = 0; return n; }
+std::size_t& self_intersecting_collapsed() { static std::size_t n = 0; return n; }
+std::size_t& feature_crossing_attempts() { static std::size_t n = 0; return n; }
+std::size_t& feature_crossings_applied() { static std::size_t n = 0; return n; }
+std::size_t& feature_edges_contracted() { static std::size_t n = 0; return n; }
 std::size_t& closed_collapsed() { static std::size_t n = 0; return n; }
 std::size_t& open_collapsed() { static std::size_t n = 0; return n; }
 std::size_t& doublets_removed_by_polychord()
@@ -114,13 +135,16 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
   auto h = halfedge(f, w.m);
   for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
   const auto before = full_state(w.m, w.ft);
-  const std::string sig = feature_signature(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
   const std::size_t faces_before = count_faces(w.m);
   const QMP::Polychord<Mesh> pc = QMP::polychord(h, w.m);
-  const std::size_t length = pc.faces.size();
+  // distinct quads (a quad where the polychord crosses itself appears twice)
+  const std::size_t length = std::set<typename boost::graph_traits<Mesh>::face_descriptor>(pc.faces.begin(), pc.faces.end()).size();
+  const std::size_t crossed_ft = crossed_feature_edges(pc, w.m, w.ft);
   const QMP::Operation_result r = QMP::collapse_polychord(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
   record<Mesh>("collapse_polychord", r);
   const std::string what = w.name + " collapse_polychord";
+  if(crossed_ft > 0) ++feature_crossing_attempts();
   if(r)
   {
     // the polychord's quads, plus one quad per doublet removed (at most one per crossed edge)
@@ -128,8 +152,10 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
     QMP_CHECK(removed >= length && removed <= 2 * length + 1, what << ": " << removed << " faces removed, polychord length " << length);
     if(removed > length) ++doublets_removed_by_polychord();
     if(pc.is_self_adjacent) ++self_adjacent_collapsed();
+    if(pc.is_self_intersecting) ++self_intersecting_collapsed();
     if(pc.is_closed) ++closed_collapsed(); else ++open_collapsed();
-    check_applied(w, sig, what);
+    if(crossed_ft > 0) { ++feature_crossings_applied(); feature_edges_contracted() += crossed_ft; }
+    check_applied(w, sig, what, pc.is_self_intersecting);
   }
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
 }
@@ -172,7 +198,7 @@ void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doub
   const std::string what = w.name + (feature_doublet ? " remove_doublet(feature)" : " remove_doublet");
 
   const auto state0 = full_state(w.m, w.ft);
-  const std::string sig0 = feature_signature(w.m, w.ft);
+  const std::string sig0 = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
   // insert
   auto hd = CGAL::Euler::split_face(prev(h, w.m), next(h, w.m), w.m);
   put(w.ft, edge(hd, w.m), false);
@@ -181,7 +207,7 @@ void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doub
   put(vpm, v, p);
   for(auto g : CGAL::halfedges_around_target(v, w.m)) put(w.ft, edge(g, w.m), feature_doublet);
   // the two new faces get the reference normals of their own (positively oriented or not) geometry
-  const std::string sig1 = feature_signature(w.m, w.ft);
+  const std::string sig1 = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
   const auto state1 = full_state(w.m, w.ft);
   // references of the doublet faces: their own normals
   refresh_reference(w);
@@ -205,7 +231,7 @@ void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doub
     QMP_EXPECT(e.second, what << ": undo failed");
     CGAL::Euler::join_face(e.first, w.m);
     QMP_CHECK(QMP::is_valid_quad_mesh(w.m), what << ": undo left an invalid mesh");
-    QMP_CHECK(feature_signature(w.m, w.ft) == sig0, what << ": undo changed the features");
+    QMP_CHECK(feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft) == sig0, what << ": undo changed the features");
     refresh_reference(w);
   }
 }
@@ -216,14 +242,24 @@ struct Mesh_case
   std::string name;
   std::function<void(Mesh&)> make;
   bool features;
+  bool large = false; // a real mesh of tens of thousands of quads: fewer attempts (each check is O(mesh))
 };
+
+inline std::string data_file(const char* name)
+{
+  const char* d = std::getenv("QMP_CGAL_DATA_DIR");
+  if(!d || !*d) return std::string();
+  const std::string f = std::string(d) + "/meshes/" + name;
+  std::ifstream in(f);
+  return in ? f : std::string();
+}
 
 template <class Mesh>
 std::vector<Mesh_case<Mesh>> cases()
 {
   auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
   auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
-  return {
+  std::vector<Mesh_case<Mesh>> r = {
     { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
     { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
     { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
@@ -239,12 +275,31 @@ std::vector<Mesh_case<Mesh>> cases()
     { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
     { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
   };
+  // Linear quad splits of CGAL's fandisk (sharp edges as features) and elephant, when the data set is there.
+  for(const char* f : { "fandisk.off", "elephant.off" })
+  {
+    const std::string file = data_file(f);
+    if(file.empty()) { std::cout << "CGAL data set not found, skipping " << f << std::endl; continue; }
+    const bool fandisk = std::string(f) == "fandisk.off";
+    Mesh_case<Mesh> mc{ std::string(f) + " split" + (fandisk ? "+features" : ""), [file](Mesh& m) {
+                          QMP_EXPECT(CGAL::IO::read_polygon_mesh(file, m), "cannot read " << file);
+                          QMP::linear_quad_split(m);
+                        }, fandisk };
+    mc.large = true;
+    r.push_back(mc);
+  }
+  return r;
 }
 
 template <class Mesh>
 void run(std::size_t attempts, unsigned seed)
 {
   const auto cs = cases<Mesh>();
+  // large (real) meshes get attempts / 100 each, the generated ones share the rest
+  std::size_t nl = 0;
+  for(const auto& c : cs) nl += c.large ? 1 : 0;
+  const std::size_t large_share = attempts / 100, rest = attempts - nl * large_share, ns = cs.size() - nl;
+  std::size_t si = 0;
 
   for(std::size_t ci = 0; ci < cs.size(); ++ci)
   {
@@ -253,7 +308,9 @@ void run(std::size_t attempts, unsigned seed)
     std::unique_ptr<World<Mesh>> wp(new World<Mesh>());
     const std::string name = std::string(mesh_name<Mesh>()) + " " + cs[ci].name;
     init_world(*wp, cs[ci].make, cs[ci].features, name);
-    const std::size_t per_case = attempts / cs.size() + (ci < attempts % cs.size() ? 1 : 0);
+    const std::size_t per_case = cs[ci].large ? large_share : rest / ns + (si < rest % ns ? 1 : 0);
+    if(!cs[ci].large) ++si;
+    const std::size_t crossings0 = feature_crossings_applied();
     for(std::size_t k = 0; k < per_case; ++k)
     {
       if(count_faces(wp->m) * 3 < wp->initial_faces || count_faces(wp->m) < 8)
@@ -267,6 +324,9 @@ void run(std::size_t attempts, unsigned seed)
       else if(op < 15) attempt_collapse_polychord(w, rng);
       else attempt_remove_doublet(w, rng, cs[ci].features && op >= 18);
     }
+    if(cs[ci].large)
+      std::cout << name << ": " << per_case << " attempts, polychord collapses crossing features applied: "
+                << feature_crossings_applied() - crossings0 << std::endl;
   }
 }
 
@@ -288,8 +348,10 @@ int main(int argc, char** argv)
     std::cout << std::endl;
   }
   std::cout << "polychord collapses applied: closed " << closed_collapsed() << ", open " << open_collapsed()
-            << ", self-adjacent " << self_adjacent_collapsed() << ", with doublet removal " << doublets_removed_by_polychord()
-            << std::endl;
+            << ", self-adjacent " << self_adjacent_collapsed() << ", self-intersecting " << self_intersecting_collapsed()
+            << ", with doublet removal " << doublets_removed_by_polychord() << std::endl;
+  std::cout << "polychord collapses crossing feature edges: attempted " << feature_crossing_attempts() << ", applied "
+            << feature_crossings_applied() << ", feature edges contracted " << feature_edges_contracted() << std::endl;
   std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
   QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
   QMP_EXPECT_EQ(violations(), 0u, "property violations");

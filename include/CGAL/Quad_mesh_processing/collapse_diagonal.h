@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
+#include <CGAL/Quad_mesh_processing/vertex_placement.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 
@@ -18,30 +19,6 @@
 
 namespace CGAL {
 namespace Quad_mesh_processing {
-
-/*!
- * \ingroup PkgQuadMeshProcessingRef
- *
- * The default vertex placement of `collapse_diagonal()`: the midpoint of the
- * two merged vertices. A placement is a functor called as
- * `placement(h, pmesh, vpm)`, where `h` is the halfedge given to the operator
- * (`source(h)` and `target(next(h))` are merged) and `vpm` the vertex point
- * map; it returns the new point (by value).
- */
-struct Midpoint_placement
-{
-  /// returns the midpoint of `source(h)` and `target(next(h))`.
-  template <typename PolygonMesh, typename VertexPointMap>
-  typename boost::property_traits<VertexPointMap>::value_type
-  operator()(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, const PolygonMesh& pmesh,
-             const VertexPointMap& vpm) const
-  {
-    // copies, never references into the map (a Surface_mesh may reallocate)
-    const auto p = get(vpm, source(h, pmesh));
-    const auto q = get(vpm, target(next(h, pmesh), pmesh));
-    return CGAL::midpoint(p, q);
-  }
-};
 
 namespace internal {
 namespace Operators {
@@ -205,7 +182,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   Point p;
   if(fta || ba) p = get(vpm, a);
   else if(ftc || bc) p = get(vpm, c);
-  else p = placement(h, pm, vpm);
+  else p = diagonal_placement(placement, h, pm, vpm);
   if(!is_finite_point(p)) return refuse(Operation_status::invalid_input, "collapse_diagonal: the placement is not finite");
 
   // Geometry: every quad of the new one-ring keeps positive corner triangles
@@ -300,7 +277,7 @@ struct Operator_parameters
   typedef typename GetGeomTraits<PolygonMesh, NP>::type GT;
   typedef Static_boolean_property_map<typename GTr::edge_descriptor, false> Default_ECM;
   typedef typename internal_np::Lookup_named_param_def<internal_np::edge_is_constrained_t, NP, Default_ECM>::type ECM;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::get_placement_policy_t, NP, Midpoint_placement>::type Placement;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::get_placement_policy_t, NP, Centroid_placement>::type Placement;
   typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, NP, Default_operator_visitor>::type Visitor;
 
   VPM vpm;
@@ -314,7 +291,7 @@ struct Operator_parameters
                                        get_property_map(CGAL::vertex_point, pm))),
       gt(parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits))),
       ecm(parameters::choose_parameter<Default_ECM>(parameters::get_parameter(np, internal_np::edge_is_constrained))),
-      placement(parameters::choose_parameter<Midpoint_placement>(parameters::get_parameter(np, internal_np::get_placement_policy))),
+      placement(parameters::choose_parameter<Centroid_placement>(parameters::get_parameter(np, internal_np::get_placement_policy))),
       visitor(parameters::choose_parameter<Default_operator_visitor>(parameters::get_parameter(np, internal_np::visitor)))
   {}
 };
@@ -394,9 +371,13 @@ struct Operator_parameters
  *     \cgalParamDefault{no edge is constrained}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{get_placement}
- *     \cgalParamDescription{the placement of the merged vertex when neither vertex is constrained,
- *                           a functor with the signature of `Midpoint_placement`}
- *     \cgalParamDefault{`Midpoint_placement()`}
+ *     \cgalParamDescription{the placement of the merged vertex when neither vertex is constrained:
+ *                           a model of the `VertexPlacement` concept (see `Centroid_placement`), called with the
+ *                           group `{source(h), target(next(h))}`, e.g. `QEM_placement` (which also sums the
+ *                           quadrics of the two vertices into the merged one) or a user functor; the legacy
+ *                           shape `placement(h, pmesh, vpm)` is accepted too}
+ *     \cgalParamType{a model of `VertexPlacement`}
+ *     \cgalParamDefault{`Centroid_placement()` (the midpoint; `Midpoint_placement` is an alias)}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{visitor}
  *     \cgalParamDescription{a visitor with the interface of `Default_operator_visitor`, told the vertices of the changed region after a committed operation}
@@ -415,7 +396,10 @@ Operation_result collapse_diagonal(typename boost::graph_traits<PolygonMesh>::ha
   internal::Operators::Diagonal_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
   Operation_result r = internal::Operators::check_collapse_diagonal(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
   if(!r) return r;
+  internal::Operators::Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pmesh);
+  hooks.before(0, { plan.a, plan.c });
   const auto v = internal::Operators::apply_collapse_diagonal(plan, pmesh, prm.vpm, prm.ecm);
+  hooks.after(0, v);
   internal::Operators::notify_changed(std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>{ v }, pmesh, prm.visitor);
   return r;
 }

@@ -10,6 +10,8 @@
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/polychords.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/refinement_helpers.h>
+#include <CGAL/Quad_mesh_processing/vertex_placement.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 
@@ -42,7 +44,41 @@ struct Polychord_collapse_plan
   std::vector<std::size_t> rep;                      // local id -> representative (class) id
   std::map<std::size_t, Point> position;             // class representative -> new point
   std::map<std::pair<std::size_t, std::size_t>, bool> feature; // result edge (rep, rep) sorted -> flag
+  std::size_t n_members = 0;                         // local ids [0, n_members) are the merged vertices
+  bool self_intersecting = false;                    // committed by a local rebuild (Local_rebuild)
+  std::vector<typename GTr::face_descriptor> strip_faces;  // distinct quads of the polychord
+  std::vector<typename GTr::face_descriptor> region;       // the other faces around the merged vertices
+  std::vector<std::array<std::size_t, 4>> final_faces;      // the faces replacing region (rep ids)
+  std::vector<std::vector<std::size_t>> sources;            // final face -> indices in region it replaces
+  std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>> groups; // class rep -> merged vertices
+  std::size_t crossed_features = 0;                  // number of crossed feature edges (contracted)
 };
+
+// Position of the vertex replacing `group`: the placement's group shape, or the
+// centroid when the placement has only a legacy shape of another operator.
+template <typename Placement, typename PolygonMesh, typename VPM>
+auto polychord_group_placement(const Placement& p, const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& g,
+                               const PolygonMesh& pm, const VPM& vpm, int) -> decltype(p(g, pm, vpm))
+{
+  return p(g, pm, vpm);
+}
+template <typename Placement, typename PolygonMesh, typename VPM>
+typename boost::property_traits<VPM>::value_type
+polychord_group_placement(const Placement&, const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& g,
+                          const PolygonMesh& pm, const VPM& vpm, long)
+{
+  return Centroid_placement()(g, pm, vpm);
+}
+
+// Number of feature edges incident to v (its valence in the feature graph).
+template <typename PolygonMesh, typename ECM>
+std::size_t feature_valence(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm, const ECM& ecm)
+{
+  std::size_t n = 0;
+  for(auto h : CGAL::halfedges_around_target(v, pm))
+    if(get(ecm, edge(h, pm))) ++n;
+  return n;
+}
 
 struct Small_union_find
 {
@@ -52,9 +88,10 @@ struct Small_union_find
   void unite(std::size_t a, std::size_t b) { a = find(a); b = find(b); if(a != b) p[(std::max)(a, b)] = (std::min)(a, b); }
 };
 
-template <typename PolygonMesh, typename VPM, typename ECM, typename GT>
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Placement>
 Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
                                           const PolygonMesh& pm, const VPM& vpm, const ECM& ecm, const GT& gt,
+                                          const Placement& placement,
                                           Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan)
 {
   typedef boost::graph_traits<PolygonMesh> GTr;
@@ -73,13 +110,15 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   Polychord<PolygonMesh> pc;
   try { pc = polychord(h, pm); }
   catch(const Bad_input_error&) { return refuse(Operation_status::not_quad, "collapse_polychord: the polychord reaches a face that is not a quad"); }
-  if(pc.is_self_intersecting)
-    return refuse(Operation_status::topology_change, "collapse_polychord: the polychord is self-intersecting (not supported)");
+  plan.self_intersecting = pc.is_self_intersecting;
 
-  const std::size_t n = pc.faces.size();
   plan.crossed = pc.halfedges;
-  plan.strip.assign(pc.halfedges.begin(), pc.halfedges.begin() + n);
-  std::unordered_set<face_descriptor> strip_faces(pc.faces.begin(), pc.faces.end());
+  plan.strip.assign(pc.halfedges.begin(), pc.halfedges.begin() + pc.faces.size());
+  std::unordered_set<face_descriptor> strip_faces;
+  for(face_descriptor f : pc.faces)
+    if(strip_faces.insert(f).second) plan.strip_faces.push_back(f);
+  // a quad where the polychord crosses itself is removed once (its four corners merge)
+  const std::size_t n = plan.strip_faces.size();
   std::unordered_set<edge_descriptor> crossed_edges;
   for(halfedge_descriptor c : pc.halfedges) crossed_edges.insert(edge(c, pm));
 
@@ -93,16 +132,22 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
     return i;
   };
 
-  // Classes of merged vertices; feature / boundary rules on each crossed edge.
+  // Classes of merged vertices. A crossed feature edge is contracted: its
+  // curve loses that edge (seed 4.2.4.6, checked per class below).
+  std::vector<std::pair<std::size_t, std::size_t>> crossed_feature; // local ids of crossed feature edges
   for(halfedge_descriptor c : pc.halfedges)
   {
-    if(get(ecm, edge(c, pm)))
-      return refuse(Operation_status::feature_violation, "collapse_polychord: a crossed edge is a feature edge");
-    uf.unite(lid(source(c, pm)), lid(target(c, pm)));
+    const std::size_t s = lid(source(c, pm)), t = lid(target(c, pm));
+    if(get(ecm, edge(c, pm))) crossed_feature.emplace_back(s, t);
+    uf.unite(s, t);
   }
+  plan.crossed_features = crossed_feature.size();
   const std::size_t n_members = plan.local.size();
+  plan.n_members = n_members;
   std::map<std::size_t, std::vector<std::size_t>> classes;
   for(std::size_t i = 0; i < n_members; ++i) classes[uf.find(i)].push_back(i);
+  std::map<std::size_t, std::vector<std::pair<std::size_t, std::size_t>>> class_crossed_features;
+  for(const auto& e : crossed_feature) class_crossed_features[uf.find(e.first)].push_back(e);
   std::unordered_set<edge_descriptor> border_crossed;
   for(halfedge_descriptor c : pc.halfedges)
     if(is_border_edge(c, pm)) border_crossed.insert(edge(c, pm));
@@ -110,13 +155,55 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   for(const auto& cl : classes)
   {
     std::vector<std::size_t> fpin, bpin;
+    bool corner = false;
     for(std::size_t i : cl.second)
     {
-      if(is_feature_vertex(plan.local[i], pm, ecm)) fpin.push_back(i);
+      const std::size_t fval = feature_valence(plan.local[i], pm, ecm);
+      if(fval > 0) fpin.push_back(i);
+      if(fval > 0 && fval != 2) corner = true;
       if(is_border_vertex(plan.local[i], pm)) bpin.push_back(i);
     }
+    // Feature rules (seed 4.2.4.6): the feature vertices of a class must be one
+    // path of regular feature vertices (feature valence 2) joined by crossed
+    // feature edges; the path is contracted to one vertex, so its curve loses
+    // edges but keeps its end corners. A corner is never merged with another
+    // feature vertex; a path that closes a cycle would make a feature loop vanish.
+    std::vector<std::size_t> chain; // the path, in order, when fpin.size() > 1
     if(fpin.size() > 1)
-      return refuse(Operation_status::feature_violation, "collapse_polychord: two feature vertices would be merged");
+    {
+      if(corner)
+        return refuse(Operation_status::feature_violation,
+                      "collapse_polychord: a feature corner would be merged with another feature vertex");
+      const auto& ce = class_crossed_features[cl.first];
+      if(ce.size() >= fpin.size())
+        return refuse(Operation_status::feature_violation, "collapse_polychord: a feature loop would collapse to a point");
+      if(ce.size() + 1 != fpin.size())
+        return refuse(Operation_status::feature_violation,
+                      "collapse_polychord: two feature vertices not joined by a crossed feature edge would be merged");
+      std::map<std::size_t, std::vector<std::size_t>> adj;
+      for(const auto& e : ce) { adj[e.first].push_back(e.second); adj[e.second].push_back(e.first); }
+      std::size_t start = fpin[0];
+      for(std::size_t i : fpin)
+        if(adj[i].size() == 1) { start = i; break; }
+      std::size_t prev_v = start, cur = start;
+      chain.push_back(start);
+      while(chain.size() < fpin.size())
+      {
+        std::size_t nxt = cur;
+        for(std::size_t w : adj[cur])
+          if(w != prev_v || chain.size() == 1) { nxt = w; break; }
+        if(nxt == cur || std::find(chain.begin(), chain.end(), nxt) != chain.end()) break;
+        chain.push_back(nxt);
+        prev_v = cur;
+        cur = nxt;
+      }
+      if(chain.size() != fpin.size())
+        return refuse(Operation_status::feature_violation,
+                      "collapse_polychord: two feature vertices not joined by a crossed feature edge would be merged");
+      if(!bpin.empty())
+        return refuse(Operation_status::feature_violation,
+                      "collapse_polychord: a contracted feature path would be merged with a boundary vertex");
+    }
     if(bpin.size() > 1)
     {
       bool ok = false;
@@ -128,23 +215,28 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
       if(!ok)
         return refuse(Operation_status::boundary, "collapse_polychord: two boundary vertices not joined by a border edge of the polychord would be merged");
     }
+    // Placement: on the contracted feature path (its middle vertex, or the
+    // midpoint of its middle edge), else at the feature vertex, else at the
+    // boundary vertex, else from the placement policy.
+    std::vector<vertex_descriptor> group;
+    for(std::size_t i : cl.second) group.push_back(plan.local[i]);
     Point p;
-    if(!fpin.empty()) p = get(vpm, plan.local[fpin[0]]);
-    else if(bpin.size() == 1) p = get(vpm, plan.local[bpin[0]]);
-    else if(cl.second.size() == 2) p = CGAL::midpoint(get(vpm, plan.local[cl.second[0]]), get(vpm, plan.local[cl.second[1]]));
-    else
+    if(chain.size() > 1)
     {
-      double c[3] = { 0., 0., 0. };
-      for(std::size_t i : cl.second)
+      const std::size_t k = chain.size();
+      if(k % 2 == 1) p = get(vpm, plan.local[chain[k / 2]]);
+      else
       {
-        const Point q = get(vpm, plan.local[i]);
-        for(int k = 0; k < 3; ++k) c[k] += CGAL::to_double(q[k]);
+        const Point p0 = get(vpm, plan.local[chain[k / 2 - 1]]), p1 = get(vpm, plan.local[chain[k / 2]]);
+        p = CGAL::midpoint(p0, p1);
       }
-      const double w = double(cl.second.size());
-      p = Point(c[0] / w, c[1] / w, c[2] / w);
     }
+    else if(!fpin.empty()) p = get(vpm, plan.local[fpin[0]]);
+    else if(bpin.size() == 1) p = get(vpm, plan.local[bpin[0]]);
+    else p = polychord_group_placement(placement, group, pm, vpm, 0);
     if(!is_finite_point(p)) return refuse(Operation_status::invalid_input, "collapse_polychord: non-finite placement");
     plan.position[cl.first] = p;
+    plan.groups.emplace_back(cl.first, std::move(group));
   }
 
   // Faces around merged vertices (the region R), their images, and the edges.
@@ -367,7 +459,71 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
         return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord would not be positively oriented");
     }
   }
+  plan.region = region;
+  plan.final_faces = final_faces;
+  plan.sources = sources;
   return Operation_result();
+}
+
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT>
+Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                          const PolygonMesh& pm, const VPM& vpm, const ECM& ecm, const GT& gt,
+                                          Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan)
+{
+  return check_collapse_polychord(h, pm, vpm, ecm, gt, Centroid_placement(), plan);
+}
+
+// The commit of a self-intersecting polychord (and a second, independent
+// validation): the strip and the faces around the merged vertices are replaced
+// by the planned faces with the generic local rebuild. The representative of
+// each class survives (moved to its placement), the other members and the
+// vertices removed as doublets are deleted. Returns the refusal of the local
+// rebuild's own validation, if any (then the mesh is unchanged).
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Point>
+Operation_result rebuild_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, PolygonMesh& pm, VPM vpm, ECM ecm,
+                                            const GT& gt,
+                                            std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& cores,
+                                            bool commit)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  Local_rebuild<PolygonMesh, Point> lr;
+  lr.region = plan.strip_faces;
+  lr.region.insert(lr.region.end(), plan.region.begin(), plan.region.end());
+  std::vector<int> lrid(plan.local.size(), -1);
+  for(std::size_t i = 0; i < plan.local.size(); ++i) lrid[i] = lr.id(plan.local[i], vpm);
+  std::unordered_set<std::size_t> doublet_set(plan.doublets.begin(), plan.doublets.end());
+  for(std::size_t i = 0; i < plan.n_members; ++i)
+    if(plan.rep[i] != i || doublet_set.count(i)) lr.removed[std::size_t(lrid[i])] = true;
+  for(const auto& pp : plan.position)
+    if(!doublet_set.count(pp.first)) lr.move(lrid[pp.first], pp.second);
+  for(std::size_t k = 0; k < plan.final_faces.size(); ++k)
+  {
+    const auto& F = plan.final_faces[k];
+    std::vector<typename GTr::face_descriptor> ref;
+    for(std::size_t src : plan.sources[k]) ref.push_back(plan.region[src]);
+    lr.add_quad(lrid[F[0]], lrid[F[1]], lrid[F[2]], lrid[F[3]], ref);
+    for(int i = 0; i < 4; ++i)
+    {
+      const std::size_t a = F[i], b = F[(i + 1) % 4];
+      const std::pair<std::size_t, std::size_t> key = a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+      auto f = plan.feature.find(key);
+      bool flag = false;
+      if(f != plan.feature.end()) flag = f->second;
+      else
+      {
+        const std::pair<halfedge_descriptor, bool> e = halfedge(plan.local[a], plan.local[b], pm);
+        flag = e.second && get(ecm, edge(e.first, pm));
+      }
+      lr.set_flag(lrid[a], lrid[b], flag);
+    }
+  }
+  Operation_result r = lr.validate(pm, vpm, gt, "collapse_polychord");
+  if(!r || !commit) return r;
+  lr.commit(pm, vpm, ecm);
+  for(const auto& pp : plan.position)
+    if(!doublet_set.count(pp.first)) cores.push_back(plan.local[pp.first]);
+  return r;
 }
 
 // Returns the surviving vertices whose incident faces changed (for the visitor).
@@ -524,11 +680,32 @@ Operation_result collapse_polychord(typename boost::graph_traits<PolygonMesh>::h
                                     PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
   typedef internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
+  typedef boost::graph_traits<PolygonMesh> GTr;
   P prm(pmesh, np);
   internal::Operators::Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
-  Operation_result r = internal::Operators::check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, plan);
+  Operation_result r = internal::Operators::check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
   if(!r) return r;
-  const auto cores = internal::Operators::apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
+  std::vector<typename GTr::vertex_descriptor> cores;
+  if(plan.self_intersecting)
+  {
+    // validate the local rebuild first (the mesh is untouched on refusal)
+    r = internal::Operators::rebuild_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm, prm.gt, cores, false);
+    if(!r) return r;
+  }
+  internal::Operators::Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pmesh);
+  for(std::size_t i = 0; i < plan.groups.size(); ++i) hooks.before(i, plan.groups[i].second);
+  if(plan.self_intersecting)
+    internal::Operators::rebuild_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm, prm.gt, cores, true);
+  else
+    cores = internal::Operators::apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
+  if(internal::Operators::Merge_hooks<typename P::Placement, PolygonMesh>::active)
+  {
+    // match the surviving vertices with their groups (a class keeps one of its members)
+    std::unordered_set<typename GTr::vertex_descriptor> alive(cores.begin(), cores.end());
+    for(std::size_t i = 0; i < plan.groups.size(); ++i)
+      for(auto v : plan.groups[i].second)
+        if(alive.count(v)) { hooks.after(i, v); break; }
+  }
   internal::Operators::notify_changed(cores, pmesh, prm.visitor);
   return r;
 }

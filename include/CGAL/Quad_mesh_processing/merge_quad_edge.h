@@ -9,6 +9,7 @@
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/refinement_helpers.h>
+#include <CGAL/Quad_mesh_processing/vertex_placement.h>
 
 #include <array>
 #include <unordered_set>
@@ -16,32 +17,6 @@
 
 namespace CGAL {
 namespace Quad_mesh_processing {
-
-/*!
- * \ingroup PkgQuadMeshProcessingRef
- *
- * The default vertex placement of `merge_quad_edge()`: the centroid of a
- * merged vertex group. A group placement is a functor called as
- * `placement(group, pmesh, vpm)`, where `group` is a
- * `std::array<vertex_descriptor, 3>` holding `{d, a, e}` (resp. `{g, b, c}`):
- * the end of the merged edge in the middle, the two vertices merged into it
- * around; it returns the new point of the merged vertex (by value).
- */
-struct Group_centroid_placement
-{
-  /// returns the centroid of the three points of `group`.
-  template <typename PolygonMesh, typename VertexPointMap>
-  typename boost::property_traits<VertexPointMap>::value_type
-  operator()(const std::array<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, 3>& group,
-             const PolygonMesh&, const VertexPointMap& vpm) const
-  {
-    // copies, never references into the map
-    const auto p0 = get(vpm, group[0]);
-    const auto p1 = get(vpm, group[1]);
-    const auto p2 = get(vpm, group[2]);
-    return CGAL::centroid(p0, p1, p2);
-  }
-};
 
 namespace internal {
 namespace Operators {
@@ -217,10 +192,8 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
   typedef typename boost::property_traits<typename P::VPM>::value_type Point;
   P prm(pmesh, np);
   const PolygonMesh& pm = pmesh;
-  typedef typename internal_np::Lookup_named_param_def<internal_np::get_placement_policy_t, CGAL_NP_CLASS,
-                                                       Group_centroid_placement>::type Group_placement;
-  const Group_placement group_placement = parameters::choose_parameter<Group_centroid_placement>(
-      parameters::get_parameter(np, internal_np::get_placement_policy));
+  typedef typename P::Placement Group_placement;
+  const Group_placement& group_placement = prm.placement;
 
   if(h == GTr::null_halfedge() || is_border(h, pm) || is_border(opposite(h, pm), pm))
     return refuse(Operation_status::invalid_input, "merge_quad_edge: the halfedge is null or on the border");
@@ -262,11 +235,69 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
       if(region_set.insert(f).second) region.push_back(f);
     }
 
-  // Features.
+  // Features (seed 4.2.4.6). A collapsed feature edge ((a, d), (a, e), (b, c) or
+  // (b, g)) is contracted: its curve loses it. The feature vertices of a group
+  // must then be one path of regular feature vertices (feature valence 2)
+  // joined by collapsed feature edges; a corner is never merged with another
+  // feature vertex; the feature edges leaving a group stay distinct.
   const auto& ecm = prm.ecm;
-  for(halfedge_descriptor k : { prev(h, pm), next(h, pm), next(h2, pm), prev(h2, pm) })
-    if(get(ecm, edge(k, pm)))
-      return refuse(Operation_status::feature_violation, "merge_quad_edge: a collapsed edge is constrained");
+  struct Group_features
+  {
+    std::array<vertex_descriptor, 3> g;   // {dd, x, ee}
+    std::array<bool, 3> feature{ { false, false, false } };
+    bool corner = false, border = false;
+    int n_features = 0, n_collapsed = 0;  // feature vertices, collapsed feature edges
+  };
+  auto group_features = [&](const QE_side<PolygonMesh>& s, halfedge_descriptor e_dx, halfedge_descriptor e_xe,
+                            Group_features& gf) -> Operation_result {
+    gf.g = { s.dd, s.x, s.ee };
+    for(int i = 0; i < 3; ++i)
+    {
+      std::size_t fval = 0;
+      for(halfedge_descriptor k : CGAL::halfedges_around_target(gf.g[i], pm))
+        if(get(ecm, edge(k, pm))) ++fval;
+      gf.feature[i] = fval > 0;
+      if(fval > 0) ++gf.n_features;
+      if(fval > 0 && fval != 2) gf.corner = true;
+      if(is_border_vertex(gf.g[i], pm)) gf.border = true;
+    }
+    const bool c_dx = get(ecm, edge(e_dx, pm)), c_xe = get(ecm, edge(e_xe, pm));
+    gf.n_collapsed = int(c_dx) + int(c_xe);
+    if(gf.n_features > 1)
+    {
+      if(gf.corner)
+        return refuse(Operation_status::feature_violation, "merge_quad_edge: a feature corner would be merged with another feature vertex");
+      if(gf.n_collapsed + 1 != gf.n_features)
+        return refuse(Operation_status::feature_violation,
+                      "merge_quad_edge: two feature vertices not joined by a collapsed feature edge would be merged");
+      if(gf.border)
+        return refuse(Operation_status::feature_violation, "merge_quad_edge: a contracted feature path would reach the boundary");
+    }
+    // feature edges leaving the group: distinct images, none inside the group
+    std::unordered_set<vertex_descriptor> images;
+    for(int i = 0; i < 3; ++i)
+      for(halfedge_descriptor k : CGAL::halfedges_around_target(gf.g[i], pm))
+      {
+        if(!get(ecm, edge(k, pm))) continue;
+        const vertex_descriptor w = source(k, pm);
+        if(w == gf.g[0] || w == gf.g[1] || w == gf.g[2])
+        {
+          if(edge(k, pm) == edge(e_dx, pm) || edge(k, pm) == edge(e_xe, pm)) continue;
+          return refuse(Operation_status::feature_violation, "merge_quad_edge: a feature edge inside a merged group would vanish");
+        }
+        vertex_descriptor img = w;
+        if(w == a || w == d || w == e) img = a;
+        else if(w == b || w == c || w == g) img = b;
+        if(!images.insert(img).second)
+          return refuse(Operation_status::feature_violation, "merge_quad_edge: two feature edges would become one");
+      }
+    return Operation_result();
+  };
+  Group_features gfa, gfb;
+  r = group_features(sa, prev(h, pm), next(h2, pm), gfa);
+  if(!r) return r;
+  r = group_features(sb, prev(h2, pm), next(h, pm), gfb);
+  if(!r) return r;
   {
     int n = 0;
     for(halfedge_descriptor k : { h, next(next(h, pm), pm), next(next(h2, pm), pm) })
@@ -277,19 +308,29 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
     for(auto ed : s->fan_edges)
       if(get(ecm, ed)) return refuse(Operation_status::feature_violation, "merge_quad_edge: a removed one-ring edge is constrained");
 
-  // Groups and placement.
-  auto place = [&](const QE_side<PolygonMesh>& s, Point& p) -> bool {
-    const std::array<vertex_descriptor, 3> grp = { s.dd, s.x, s.ee };
-    int nf = 0;
-    for(vertex_descriptor v : grp)
-      if(is_feature_vertex(v, pm, ecm)) { ++nf; p = get(prm.vpm, v); }
-    if(nf > 1) return false;
-    if(nf == 0) p = group_placement(grp, pm, prm.vpm);
-    return true;
+  // Groups and placement: a group with one feature vertex stays at it; a
+  // contracted feature path of three vertices goes to its middle vertex `x`,
+  // one of two vertices to the midpoint of its collapsed feature edge; the
+  // other groups ask the placement policy.
+  auto place = [&](const Group_features& gf, Point& p) {
+    if(gf.n_features == 3) p = get(prm.vpm, gf.g[1]);
+    else if(gf.n_features == 2)
+    {
+      const int i = gf.feature[0] ? 0 : 2; // the path is {g[i], x}
+      const Point p0 = get(prm.vpm, gf.g[std::size_t(i)]), p1 = get(prm.vpm, gf.g[1]);
+      p = CGAL::midpoint(p0, p1);
+    }
+    else if(gf.n_features == 1)
+    {
+      for(int i = 0; i < 3; ++i)
+        if(gf.feature[std::size_t(i)]) p = get(prm.vpm, gf.g[std::size_t(i)]);
+    }
+    else
+      p = triple_placement(group_placement, std::vector<vertex_descriptor>(gf.g.begin(), gf.g.end()), pm, prm.vpm);
   };
   Point pa, pb;
-  if(!place(sa, pa) || !place(sb, pb))
-    return refuse(Operation_status::feature_violation, "merge_quad_edge: a merged vertex group contains two feature vertices");
+  place(gfa, pa);
+  place(gfb, pb);
 
   // The remeshing of each one-ring: for an end of valence 4 there is one way;
   // for higher valences the triangle can wander in three ways (see below).
@@ -386,7 +427,12 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
     r = plan.validate(pm, prm.vpm, prm.gt, "merge_quad_edge");
     if(r)
     {
+      Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pm);
+      hooks.before(0, std::vector<vertex_descriptor>(gfa.g.begin(), gfa.g.end()));
+      hooks.before(1, std::vector<vertex_descriptor>(gfb.g.begin(), gfb.g.end()));
       plan.commit(pmesh, prm.vpm, prm.ecm);
+      hooks.after(0, a);
+      hooks.after(1, b);
       return r;
     }
     if(variant_pair == 0) first_refusal = r;

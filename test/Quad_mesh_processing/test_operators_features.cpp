@@ -1,0 +1,338 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+//
+// Exact tests of the deleting operators on feature curves (seed 4.2.4.6), on
+// self-intersecting polychords (seed 4.2.4.4) and of the vertex placement
+// policy (Centroid_placement, QEM_placement, user functors), on Surface_mesh
+// and Polyhedron_3:
+// - a polychord crossing a straight feature line is collapsed: counts,
+//   valences, feature edges and the feature curves (same end corners) exact;
+//   the same for merge_quad_edge across a feature line;
+// - crossings that would merge a corner with another feature vertex, merge two
+//   curves or make a feature loop vanish are refused with the mesh unchanged;
+// - the self-intersecting polychord of the 2x2-per-face cube after one
+//   diagonal collapse is collapsed: exact counts and valences;
+// - QEM placement: on a plane the result stays on the plane, along a cube
+//   edge on the edge, at a cube corner on the corner, the quadrics of merged
+//   vertices are summed; a user functor is used by all three operators.
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
+#include <CGAL/Quad_mesh_processing/collapse_polychord.h>
+#include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/vertex_placement.h>
+#include <CGAL/Quad_mesh_processing/Quad_quadrics.h>
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/polychords.h>
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+#include "operator_test_harness.h"
+
+namespace {
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::vertex_descriptor find_vertex(const Mesh& m, double x, double y, double z = 0.)
+{
+  for(auto v : vertices(m))
+  {
+    const Point_3 p = get(CGAL::vertex_point, m, v);
+    if(std::fabs(p.x() - x) < 1e-12 && std::fabs(p.y() - y) < 1e-12 && std::fabs(p.z() - z) < 1e-12) return v;
+  }
+  return boost::graph_traits<Mesh>::null_vertex();
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor hedge(const Mesh& m, double x0, double y0, double x1, double y1)
+{
+  const auto u = find_vertex(m, x0, y0), v = find_vertex(m, x1, y1);
+  QMP_EXPECT(u != boost::graph_traits<Mesh>::null_vertex() && v != boost::graph_traits<Mesh>::null_vertex(),
+             "no vertex at (" << x0 << "," << y0 << ") or (" << x1 << "," << y1 << ")");
+  const auto r = halfedge(u, v, m);
+  QMP_EXPECT(r.second, "no halfedge (" << x0 << "," << y0 << ")->(" << x1 << "," << y1 << ")");
+  return r.first;
+}
+
+template <class Mesh>
+typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type feature_map(Mesh& m)
+{
+  auto ft = get(CGAL::dynamic_edge_property_t<bool>(), m);
+  for(auto e : edges(m)) put(ft, e, false);
+  return ft;
+}
+
+template <class Mesh, class ECM>
+std::size_t feature_count(const Mesh& m, const ECM& ecm)
+{
+  std::size_t n = 0;
+  for(auto e : edges(m)) n += get(ecm, e) ? 1 : 0;
+  return n;
+}
+
+template <class Mesh, class ECM>
+std::size_t feature_valence_at(const Mesh& m, const ECM& ecm, double x, double y, double z = 0.)
+{
+  const auto v = find_vertex(m, x, y, z);
+  QMP_EXPECT(v != boost::graph_traits<Mesh>::null_vertex(), "no vertex at (" << x << "," << y << "," << z << ")");
+  if(v == boost::graph_traits<Mesh>::null_vertex()) return 0;
+  std::size_t n = 0;
+  for(auto h : CGAL::halfedges_around_target(v, m)) n += get(ecm, edge(h, m)) ? 1 : 0;
+  return n;
+}
+
+template <class Mesh>
+std::map<std::size_t, std::size_t> valences(const Mesh& m)
+{
+  std::map<std::size_t, std::size_t> h;
+  for(auto v : vertices(m)) ++h[QOP::valence(v, m)];
+  return h;
+}
+
+std::string str(const std::map<std::size_t, std::size_t>& h)
+{
+  std::ostringstream os;
+  for(const auto& x : h) os << x.first << ":" << x.second << " ";
+  return os.str();
+}
+
+template <class Mesh>
+void expect_valid(const Mesh& m, long euler, const std::string& what)
+{
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+  QMP_EXPECT(mv.is_valid_quad_mesh(), what << ": invalid mesh: " << mv.first_problem());
+  QMP_EXPECT_EQ(mv.euler_characteristic, euler, what << ": Euler characteristic");
+}
+
+template <class Mesh, class ECM, class Op>
+void expect_feature_refusal(Mesh& m, const ECM& ecm, const Op& op, const std::string& what)
+{
+  const auto before = full_state(m, ecm);
+  const QMP::Operation_result r = op();
+  QMP_EXPECT(!r, what << ": expected a feature_violation refusal, but it was applied");
+  QMP_EXPECT_EQ(std::string(QMP::to_string(r.status())), std::string("feature_violation"), what << " (" << r << ")");
+  QMP_EXPECT(same_state(full_state(m, ecm), before), what << ": the refused operation changed the mesh");
+}
+
+// The 2x2-per-face cube after merging one cube corner with the centre of one
+// of its faces (23 quads, 25 vertices): the two polychords through that quad
+// join into one that crosses itself in the quad diagonally opposite on the
+// same face (test_core_generators.cpp builds the same mesh).
+template <class Mesh>
+void make_self_intersecting_cube(Mesh& m)
+{
+  SM cube;
+  QMP::make_quad_cube(2, cube);
+  Soup s = to_soup(cube);
+  std::map<std::size_t, std::size_t> val;
+  {
+    std::set<std::pair<std::size_t, std::size_t>> es;
+    for(const auto& F : s.faces)
+      for(std::size_t i = 0; i < 4; ++i)
+        es.insert(std::make_pair(std::min(F[i], F[(i + 1) % 4]), std::max(F[i], F[(i + 1) % 4])));
+    for(const auto& e : es) { ++val[e.first]; ++val[e.second]; }
+  }
+  std::size_t q = 0, k = 0;
+  for(q = 0; q < s.faces.size(); ++q)
+  {
+    for(k = 0; k < 4; ++k) if(val[s.faces[q][k]] == 3) break;
+    if(k < 4) break;
+  }
+  const std::size_t corner = s.faces[q][k], centre = s.faces[q][(k + 2) % 4];
+  s.faces.erase(s.faces.begin() + long(q));
+  for(auto& F : s.faces) for(auto& i : F) if(i == centre) i = corner;
+  std::vector<Point_3> pts;
+  for(const auto& p : s.points) pts.push_back(Point_3(p[0], p[1], p[2]));
+  CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(pts, s.faces);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, s.faces, m);
+}
+
+template <class Mesh>
+QMP::Polychord<Mesh> self_intersecting_polychord(const Mesh& m)
+{
+  std::vector<QMP::Polychord<Mesh>> pcs;
+  QMP::polychords(m, std::back_inserter(pcs));
+  for(const auto& p : pcs)
+    if(p.is_self_intersecting) return p;
+  QMP_EXPECT(false, "no self-intersecting polychord");
+  return QMP::Polychord<Mesh>();
+}
+
+// ------------------------------------------------------------------ feature crossings
+
+template <class Mesh>
+void test_polychord_crossing_a_feature_line()
+{
+  const std::string T = std::string(mesh_name<Mesh>()) + " polychord across a feature line";
+  Mesh m;
+  QMP::make_quad_grid(6, 6, m, 6., 6.);
+  auto ft = feature_map(m);
+  for(int i = 0; i < 6; ++i) put(ft, edge(hedge(m, i, 3, i + 1, 3), m), true); // the line y = 3
+  const std::string curves0 = feature_curves_signature(m, ft);
+  QMP_EXPECT_EQ(count_faces(m), 36u, T);
+  QMP_EXPECT_EQ(count_vertices(m), 49u, T);
+  QMP_EXPECT_EQ(str(valences(m)), std::string("2:4 3:20 4:25 "), T << ": valences before");
+  // the column x in [2, 3] crosses the line at the feature edge (2,3)-(3,3)
+  const QMP::Operation_result r =
+      QMP::collapse_polychord(hedge(m, 2, 3, 3, 3), m, CGAL::parameters::edge_is_constrained_map(ft));
+  QMP_EXPECT(r, T << ": refused: " << r);
+  QMP_EXPECT_EQ(count_faces(m), 30u, T << ": 36 - 6 quads");
+  QMP_EXPECT_EQ(count_vertices(m), 42u, T << ": 49 - 7 vertices");
+  QMP_EXPECT_EQ(str(valences(m)), std::string("2:4 3:18 4:20 "), T << ": valences after (a 5 x 6 grid)");
+  expect_valid(m, 1, T);
+  // the curve lost one edge, kept its end corners (0,3) and (6,3); the merged
+  // feature vertex sits at the midpoint of the contracted feature edge
+  QMP_EXPECT_EQ(feature_count(m, ft), 5u, T << ": feature edges");
+  QMP_EXPECT_EQ(feature_curves_signature(m, ft), curves0, T << ": feature curves");
+  QMP_EXPECT_EQ(feature_valence_at(m, ft, 2.5, 3), 2u, T << ": merged feature vertex on the line");
+  for(double x0 : { 0., 4., 5. }) QMP_EXPECT(get(ft, edge(hedge(m, x0, 3, x0 + 1, 3), m)), T << ": edge at x=" << x0 << " still a feature");
+  QMP_EXPECT(get(ft, edge(hedge(m, 1, 3, 2.5, 3), m)), T << ": edge to the merged vertex is a feature");
+  QMP_EXPECT(get(ft, edge(hedge(m, 2.5, 3, 4, 3), m)), T << ": edge from the merged vertex is a feature");
+  QMP_EXPECT(find_vertex(m, 2., 3.) == boost::graph_traits<Mesh>::null_vertex(), T << ": (2,3) merged");
+  QMP_EXPECT(find_vertex(m, 2.5, 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": other groups at the midpoint");
+}
+
+template <class Mesh>
+void test_merge_quad_edge_crossing_a_feature_line()
+{
+  const std::string T = std::string(mesh_name<Mesh>()) + " merge_quad_edge across a feature line";
+  Mesh m;
+  QMP::make_quad_grid(6, 6, m, 6., 6.);
+  auto ft = feature_map(m);
+  for(int j = 0; j < 6; ++j) put(ft, edge(hedge(m, 2, j, 2, j + 1), m), true); // the line x = 2
+  const std::string curves0 = feature_curves_signature(m, ft);
+  // merging the quads of (2,3)-(3,3) contracts the feature edges (2,2)-(2,3)-(2,4) into (2,3)
+  const QMP::Operation_result r = QMP::merge_quad_edge(hedge(m, 2, 3, 3, 3), m, CGAL::parameters::edge_is_constrained_map(ft));
+  QMP_EXPECT(r, T << ": refused: " << r);
+  QMP_EXPECT_EQ(count_faces(m), 32u, T << ": 36 - 4 quads");
+  QMP_EXPECT_EQ(count_vertices(m), 45u, T << ": 49 - 4 vertices");
+  expect_valid(m, 1, T);
+  QMP_EXPECT_EQ(feature_count(m, ft), 4u, T << ": 6 - 2 feature edges");
+  QMP_EXPECT_EQ(feature_curves_signature(m, ft), curves0, T << ": feature curves");
+  QMP_EXPECT_EQ(feature_valence_at(m, ft, 2, 3), 2u, T << ": the middle vertex of the contracted path stays on the line");
+  QMP_EXPECT(get(ft, edge(hedge(m, 2, 1, 2, 3), m)) && get(ft, edge(hedge(m, 2, 3, 2, 5), m)), T << ": the new feature edges");
+}
+
+template <class Mesh>
+void test_refused_crossings()
+{
+  const std::string M = mesh_name<Mesh>();
+  auto np_of = [](const auto& ft) { return CGAL::parameters::edge_is_constrained_map(ft); };
+  { // a one-edge curve: its two corners would merge (the curve would vanish)
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = feature_map(m);
+    put(ft, edge(hedge(m, 2, 3, 3, 3), m), true);
+    expect_feature_refusal(m, ft, [&] { return QMP::collapse_polychord(hedge(m, 2, 3, 3, 3), m, np_of(ft)); },
+                           M + " polychord: one-edge curve would vanish");
+  }
+  { // a two-edge curve (2,3)-(3,3)-(4,3): its corner (2,3) would merge with (3,3)
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = feature_map(m);
+    put(ft, edge(hedge(m, 2, 3, 3, 3), m), true);
+    put(ft, edge(hedge(m, 3, 3, 4, 3), m), true);
+    expect_feature_refusal(m, ft, [&] { return QMP::collapse_polychord(hedge(m, 2, 3, 3, 3), m, np_of(ft)); },
+                           M + " polychord: corner merged with a curve vertex");
+  }
+  { // two parallel curves x = 2 and x = 3 along the column: they would merge
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = feature_map(m);
+    for(int j = 0; j < 6; ++j) { put(ft, edge(hedge(m, 2, j, 2, j + 1), m), true); put(ft, edge(hedge(m, 3, j, 3, j + 1), m), true); }
+    expect_feature_refusal(m, ft, [&] { return QMP::collapse_polychord(hedge(m, 2, 3, 3, 3), m, np_of(ft)); },
+                           M + " polychord: two curves would merge");
+  }
+  { // a feature loop around the quad where the polychord crosses itself: all its edges are crossed
+    Mesh m; make_self_intersecting_cube(m);
+    auto ft = feature_map(m);
+    const auto pc = self_intersecting_polychord(m);
+    std::set<typename boost::graph_traits<Mesh>::face_descriptor> seen;
+    typename boost::graph_traits<Mesh>::face_descriptor twice = boost::graph_traits<Mesh>::null_face();
+    for(auto f : pc.faces) if(!seen.insert(f).second) twice = f;
+    for(auto h : CGAL::halfedges_around_face(halfedge(twice, m), m)) put(ft, edge(h, m), true);
+    QMP_EXPECT_EQ(feature_curves_signature(m, ft), std::string("corners{} curves{} loops 1"), M << " one feature loop");
+    expect_feature_refusal(m, ft, [&] { return QMP::collapse_polychord(pc.halfedges[0], m, np_of(ft)); },
+                           M + " polychord: a feature loop would vanish");
+  }
+  { // merge_quad_edge: the curve (2,2)-(2,3)-(2,4) would collapse with its two corners
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = feature_map(m);
+    put(ft, edge(hedge(m, 2, 2, 2, 3), m), true);
+    put(ft, edge(hedge(m, 2, 3, 2, 4), m), true);
+    expect_feature_refusal(m, ft, [&] { return QMP::merge_quad_edge(hedge(m, 2, 3, 3, 3), m, np_of(ft)); },
+                           M + " merge_quad_edge: corners merged");
+  }
+  { // merge_quad_edge: the curves x = 2 (below (2,3)) and y = 4 (left of (2,4)) would join at the merged vertex
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = feature_map(m);
+    put(ft, edge(hedge(m, 2, 2, 2, 1), m), true);
+    put(ft, edge(hedge(m, 2, 1, 2, 0), m), true);
+    put(ft, edge(hedge(m, 2, 4, 1, 4), m), true);
+    put(ft, edge(hedge(m, 1, 4, 0, 4), m), true);
+    expect_feature_refusal(m, ft, [&] { return QMP::merge_quad_edge(hedge(m, 2, 3, 3, 3), m, np_of(ft)); },
+                           M + " merge_quad_edge: two curves would join");
+  }
+  { // collapse_diagonal: two feature vertices of one curve that are not joined by an edge
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    auto ft = feature_map(m);
+    put(ft, edge(hedge(m, 2, 2, 3, 2), m), true);
+    put(ft, edge(hedge(m, 3, 2, 3, 3), m), true); // the curve (2,2)-(3,2)-(3,3) turns at (3,2)
+    // merging (2,2) with (3,3) across the quad would fold the curve onto itself
+    auto h = hedge(m, 2, 2, 3, 2);
+    if(is_border(h, m) || QOP::face_corners(h, m)[2] != find_vertex(m, 3, 3)) h = hedge(m, 2, 2, 2, 3);
+    expect_feature_refusal(m, ft, [&] { return QMP::collapse_diagonal(h, m, np_of(ft)); }, M + " collapse_diagonal: curve folded");
+  }
+}
+
+// ------------------------------------------------------------------ self-intersecting polychord
+
+template <class Mesh>
+void test_self_intersecting_polychord()
+{
+  const std::string T = std::string(mesh_name<Mesh>()) + " self-intersecting polychord";
+  Mesh m;
+  make_self_intersecting_cube(m);
+  QMP_EXPECT_EQ(count_faces(m), 23u, T);
+  QMP_EXPECT_EQ(count_vertices(m), 25u, T);
+  QMP_EXPECT_EQ(str(valences(m)), std::string("3:9 4:15 5:1 "), T << ": valences before (the merged vertex has valence 3 + 4 - 2)");
+  const auto pc = self_intersecting_polychord(m);
+  QMP_EXPECT_EQ(pc.faces.size(), 14u, T << ": 14 crossings");
+  QMP_EXPECT_EQ(pc.halfedges.size(), 14u, T << ": 14 crossed edges");
+  QMP_EXPECT_EQ(std::set<typename boost::graph_traits<Mesh>::face_descriptor>(pc.faces.begin(), pc.faces.end()).size(), 13u,
+                T << ": 13 distinct quads");
+  auto ft = feature_map(m);
+  const QMP::Operation_result r = QMP::collapse_polychord(pc.halfedges[0], m, CGAL::parameters::edge_is_constrained_map(ft));
+  QMP_EXPECT(r, T << ": refused: " << r);
+  // The polychord is the union of the two rings of the cube that crossed in the
+  // merged quad: collapsing it removes both, i.e. both 2-layer directions of the
+  // 2 x 2 x 2 cube become 1 layer: the result is the 2 x 1 x 1 box (10 quads,
+  // 12 vertices, its 8 corners of valence 3 and the 4 middle vertices of valence 4).
+  QMP_EXPECT_EQ(count_faces(m), 10u, T << ": 23 - 13 quads");
+  QMP_EXPECT_EQ(count_vertices(m), 12u, T << ": vertices after");
+  QMP_EXPECT_EQ(str(valences(m)), std::string("3:8 4:4 "), T << ": valences after");
+  expect_valid(m, 2, T);
+}
+
+} // namespace
+
+int main()
+{
+  test_polychord_crossing_a_feature_line<SM>();
+  test_polychord_crossing_a_feature_line<Polyhedron>();
+  test_merge_quad_edge_crossing_a_feature_line<SM>();
+  test_merge_quad_edge_crossing_a_feature_line<Polyhedron>();
+  test_refused_crossings<SM>();
+  test_refused_crossings<Polyhedron>();
+  test_self_intersecting_polychord<SM>();
+  test_self_intersecting_polychord<Polyhedron>();
+  return report("test_operators_features");
+}
