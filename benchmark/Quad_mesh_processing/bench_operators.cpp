@@ -9,6 +9,9 @@
 //                   fandisk_large.off, 31,682 triangles -> 95,046 quads);
 //  - triangle mesh: one step of CGAL's Subdivision_method_3::Sqrt3 of the
 //                   same input (every triangle becomes 3: 95,046 triangles).
+//  - the last rows repeat three operators on the quad mesh with the sharp
+//    edges of the input (PMP::detect_sharp_edges, 30 degrees, kept through the
+//    split) as edge_is_constrained_map.
 //
 // Each row works on fresh copies of its mesh (copy k seeded with seed + k,
 // std::mt19937) and makes a fixed number of attempts per copy on elements
@@ -23,7 +26,7 @@
 // runs `runs` times (default 3) and reports the best time; the counts must
 // be identical in every run (determinism). After each copy the final mesh is
 // checked: is_valid_quad_mesh(), unchanged Euler characteristic, boundary
-// loops and components, and every quad passes the operators' exact corner
+// loops, components and feature-graph topology, and every quad passes the operators' exact corner
 // test against its own reference normal (no inverted quad); for CGAL,
 // is_valid_polygon_mesh() and is_triangle_mesh(). The program returns 1 if a
 // check fails.
@@ -40,6 +43,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
@@ -172,9 +176,63 @@ random_halfedge(const Mesh& m, Face_sampler<Mesh>& fs, std::mt19937& rng)
   return h;
 }
 
+// Copies a mesh; a Surface_mesh with its property maps (the feature edges).
+static void copy_mesh(const SM& a, SM& b) { b = a; }
+static void copy_mesh(const Poly& a, Poly& b) { CGAL::copy_face_graph(a, b); }
+
+// Topology of the feature graph (edges of the Surface_mesh property "e:is_feature"):
+// components, cycle rank and the number of feature vertices of each degree other
+// than 2. Operators may shorten a feature curve, never change this.
+static std::string feature_signature(const SM& m)
+{
+  const auto pm = m.property_map<SM::Edge_index, bool>("e:is_feature");
+  if(!pm.second) return "";
+  std::map<SM::Vertex_index, std::size_t> degree_of;
+  std::size_t ne = 0;
+  for(SM::Edge_index e : edges(m))
+    if(pm.first[e]) { ++ne; ++degree_of[source(e, m)]; ++degree_of[target(e, m)]; }
+  std::map<SM::Vertex_index, SM::Vertex_index> parent; // union-find over feature vertices
+  std::function<SM::Vertex_index(SM::Vertex_index)> find = [&](SM::Vertex_index v) {
+    while(parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for(const auto& d : degree_of) parent[d.first] = d.first;
+  for(SM::Edge_index e : edges(m))
+    if(pm.first[e]) parent[find(source(e, m))] = find(target(e, m));
+  std::size_t components = 0;
+  std::map<std::size_t, std::size_t> hist;
+  for(const auto& d : degree_of)
+  {
+    if(find(d.first) == d.first) ++components;
+    if(d.second != 2) ++hist[d.second];
+  }
+  std::ostringstream os;
+  os << components << " components, cycle rank " << long(ne) - long(degree_of.size()) + long(components) << ", degrees {";
+  for(const auto& x : hist) os << " " << x.first << ":" << x.second;
+  os << " }";
+  return os.str();
+}
+static std::string feature_signature(const Poly&) { return ""; }
+
+// An operator with the feature edges of the mesh (Surface_mesh property
+// "e:is_feature") as edge_is_constrained_map; the map is looked up once per mesh copy.
+template <class F>
+struct With_features
+{
+  F f;
+  bool found = false;
+  SM::Property_map<SM::Edge_index, bool> ecm;
+  QMP::Operation_result operator()(SM::Halfedge_index h, SM& m)
+  {
+    if(!found) { ecm = m.property_map<SM::Edge_index, bool>("e:is_feature").first; found = true; }
+    return f(h, m, CGAL::parameters::edge_is_constrained_map(ecm));
+  }
+};
+template <class F> With_features<F> with_features(F f) { return With_features<F>{ f }; }
+
 // Checks of the final quad mesh against the initial one; empty string when valid.
 template <class Mesh>
-std::string check_quad_mesh(const Mesh& m, const QMP::Mesh_validity& before)
+std::string check_quad_mesh(const Mesh& m, const QMP::Mesh_validity& before, const std::string& features_before)
 {
   const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
   std::ostringstream os;
@@ -182,6 +240,7 @@ std::string check_quad_mesh(const Mesh& m, const QMP::Mesh_validity& before)
   if(mv.euler_characteristic != before.euler_characteristic) os << "Euler characteristic " << before.euler_characteristic << " -> " << mv.euler_characteristic << "; ";
   if(mv.boundary_loops != before.boundary_loops) os << "boundary loops changed; ";
   if(mv.connected_components != before.connected_components) os << "components changed; ";
+  if(feature_signature(m) != features_before) os << "feature graph " << features_before << " -> " << feature_signature(m) << "; ";
   if(mv.is_valid_quad_mesh())
   {
     std::size_t inverted = 0;
@@ -248,11 +307,14 @@ void run_halfedge_operator(const Mesh& input, const std::string& name, std::size
   row.name = name;
   row.mesh = mesh_name<Mesh>();
   const QMP::Mesh_validity before = QMP::check_mesh_validity(input);
+  const std::string features_before = feature_signature(input);
+  if(!features_before.empty()) row.mesh += " + features";
   repeat(row, runs, [&](Row& x, double& t) {
     for(std::size_t k = 0; k < copies; ++k)
     {
       Mesh m;
-      CGAL::copy_face_graph(input, m);
+      copy_mesh(input, m);
+      Op op_k = op; // fresh per copy (With_features caches the map of its copy)
       std::mt19937 rng(seed + unsigned(k));
       Face_sampler<Mesh> fs;
       x.faces_before = live_faces(m);
@@ -262,14 +324,14 @@ void run_halfedge_operator(const Mesh& input, const std::string& name, std::size
         const auto h = random_halfedge(m, fs, rng);
         fs.before(h, m);
         const auto t0 = Clock::now();
-        const QMP::Operation_result r = op(h, m);
+        const QMP::Operation_result r = op_k(h, m);
         t += seconds(t0, Clock::now());
         ++x.attempts;
         if(r) { ++x.applied; fs.applied(); nf = live_faces(m); }
         else ++x.refusals[QMP::to_string(r.status())];
       }
       x.faces_after = live_faces(m);
-      const std::string problem = check_quad_mesh(m, before);
+      const std::string problem = check_quad_mesh(m, before, features_before);
       if(!problem.empty() && x.problem.empty()) x.problem = problem;
     }
   });
@@ -289,7 +351,7 @@ void run_cgal_collapse(const Mesh& input, std::size_t n, std::size_t copies, uns
     for(std::size_t k = 0; k < copies; ++k)
     {
       Mesh m;
-      CGAL::copy_face_graph(input, m);
+      copy_mesh(input, m);
       std::mt19937 rng(seed + unsigned(k));
       Face_sampler<Mesh> fs;
       auto vpm = get(CGAL::vertex_point, m);
@@ -330,8 +392,9 @@ void run_doublets(const Mesh& input, std::size_t n, std::size_t copies, unsigned
 {
   typedef boost::graph_traits<Mesh> GTr;
   const QMP::Mesh_validity before = QMP::check_mesh_validity(input);
+  const std::string features_before = feature_signature(input);
   auto prepare = [&](Mesh& m, std::vector<typename GTr::vertex_descriptor>& dv, unsigned sd) {
-    CGAL::copy_face_graph(input, m);
+    copy_mesh(input, m);
     std::vector<typename GTr::face_descriptor> fl(faces(m).begin(), faces(m).end());
     std::mt19937 rng(sd);
     for(std::size_t i = fl.size(); i > 1; --i) std::swap(fl[i - 1], fl[draw(rng, i)]); // Fisher-Yates
@@ -369,7 +432,7 @@ void run_doublets(const Mesh& input, std::size_t n, std::size_t copies, unsigned
         else ++x.refusals[QMP::to_string(r.status())];
       }
       x.faces_after = live_faces(m);
-      const std::string problem = check_quad_mesh(m, before);
+      const std::string problem = check_quad_mesh(m, before, features_before);
       if(!problem.empty() && x.problem.empty()) x.problem = problem;
     }
   });
@@ -387,7 +450,7 @@ void run_doublets(const Mesh& input, std::size_t n, std::size_t copies, unsigned
       x.attempts += dv.size();
       if(removed < dv.size()) x.refusals["left"] += dv.size() - removed;
       x.faces_after = live_faces(m);
-      const std::string problem = check_quad_mesh(m, before);
+      const std::string problem = check_quad_mesh(m, before, features_before);
       if(!problem.empty() && x.problem.empty()) x.problem = problem;
     }
   });
@@ -428,6 +491,14 @@ int main(int argc, char** argv)
   tris.collect_garbage();
   Poly quads_poly, tris_poly;
   CGAL::copy_face_graph(quads, quads_poly);
+  // the same split with the sharp edges of the input (30 degrees, PMP::detect_sharp_edges) as features
+  SM quads_f = input;
+  auto is_feature = quads_f.add_property_map<SM::Edge_index, bool>("e:is_feature", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(quads_f, 30., is_feature);
+  QMP::linear_quad_split(quads_f, CGAL::parameters::edge_is_constrained_map(is_feature));
+  quads_f.collect_garbage();
+  std::size_t n_features = 0;
+  for(SM::Edge_index e : edges(quads_f)) n_features += is_feature[e] ? 1 : 0;
   CGAL::copy_face_graph(tris, tris_poly);
   const QMP::Mesh_validity mv = QMP::check_mesh_validity(quads);
   if(!mv.is_valid_quad_mesh()) { std::cerr << "the split is not a valid quad mesh: " << mv.first_problem() << "\n"; return 1; }
@@ -435,6 +506,8 @@ int main(int argc, char** argv)
   std::printf("input %s: %zu triangles; quad mesh: linear_quad_split, %zu quads; triangle mesh: Sqrt3, %zu triangles\n",
               file.c_str(), std::size_t(input.number_of_faces()), std::size_t(quads.number_of_faces()),
               std::size_t(tris.number_of_faces()));
+  std::printf("features (last rows): %zu sharp edges of the split (30 degrees), feature graph: %s\n", n_features,
+              feature_signature(quads_f).c_str());
   std::printf("seed %u, best of %d runs, scale %.3g, one thread; only the operator calls are timed\n", seed, runs, scale);
 
   const std::size_t F = quads.number_of_faces();
@@ -455,25 +528,31 @@ int main(int argc, char** argv)
   run_halfedge_operator(quads_poly, "collapse_diagonal", N(20000), 2, no_min, no_max, seed, runs, diag, rows);
   run_halfedge_operator(quads_poly, "merge_quad_edge", N(5000), 1, no_min, no_max, seed, runs, qem, rows);
   run_cgal_collapse(tris_poly, N(10000), 20, seed, runs, rows);
+  auto diag_f = with_features([](auto h, auto& m, const auto& np) { return QMP::collapse_diagonal(h, m, np); });
+  auto qem_f = with_features([](auto h, auto& m, const auto& np) { return QMP::merge_quad_edge(h, m, np); });
+  auto poly_f = with_features([](auto h, auto& m, const auto& np) { return QMP::collapse_polychord(h, m, np); });
+  run_halfedge_operator(quads_f, "collapse_diagonal", N(20000), 2, no_min, no_max, seed, runs, diag_f, rows);
+  run_halfedge_operator(quads_f, "merge_quad_edge", N(5000), 2, no_min, no_max, seed, runs, qem_f, rows);
+  run_halfedge_operator(quads_f, "collapse_polychord", N(1000), 2, F / 2, no_max, seed, runs, poly_f, rows);
 
   const Row* cgal[2] = { nullptr, nullptr };
   for(const Row& r : rows)
-    if(r.name.compare(0, 4, "CGAL") == 0) cgal[r.mesh == "Surface_mesh" ? 0 : 1] = &r;
+    if(r.name.compare(0, 4, "CGAL") == 0) cgal[r.mesh.compare(0, 12, "Surface_mesh") == 0 ? 0 : 1] = &r;
 
   bool ok = true;
-  std::printf("\n%-44s %-12s %8s %8s %8s %8s %9s %11s %11s %7s %7s %8s  %s\n", "operator", "mesh", "attempts", "applied",
+  std::printf("\n%-44s %-23s %8s %8s %8s %8s %9s %11s %11s %7s %7s %8s  %s\n", "operator", "mesh", "attempts", "applied",
               "faces0", "faces1*", "time (s)", "attempted/s", "applied/s", "ratio A", "ratio a", "RSS (MB)",
               "refusals (top 3)");
   for(const Row& r : rows)
   {
-    const Row* c = cgal[r.mesh == "Surface_mesh" ? 0 : 1];
+    const Row* c = cgal[r.mesh.compare(0, 12, "Surface_mesh") == 0 ? 0 : 1];
     char ra[16] = "-", rp[16] = "-";
     if(c && c != &r)
     {
       std::snprintf(ra, sizeof ra, "%.3f", r.attempted_rate() / c->attempted_rate());
       std::snprintf(rp, sizeof rp, "%.3f", r.applied_rate() / c->applied_rate());
     }
-    std::printf("%-44s %-12s %8zu %8zu %8zu %8zu %9.4f %11.0f %11.0f %7s %7s %8.0f  %s%s%s\n", r.name.c_str(), r.mesh.c_str(),
+    std::printf("%-44s %-23s %8zu %8zu %8zu %8zu %9.4f %11.0f %11.0f %7s %7s %8.0f  %s%s%s\n", r.name.c_str(), r.mesh.c_str(),
                 r.attempts, r.applied, r.faces_before, r.faces_after, r.best, r.attempted_rate(), r.applied_rate(), ra, rp,
                 r.rss, refusal_summary(r).c_str(), r.problem.empty() ? "" : "  FAILED: ", r.problem.c_str());
     if(!r.problem.empty() || !r.deterministic) ok = false;
@@ -481,7 +560,7 @@ int main(int argc, char** argv)
   }
   std::printf("ratio A = attempted/s ours / CGAL, ratio a = applied/s ours / CGAL (same mesh type); RSS = peak resident "
               "set size of the process so far; faces0 -> faces1*: face count of a fresh copy -> of the last copy.\n");
-  std::printf("final meshes: %s\n", ok ? "all valid (quad-only, manifold, same topology, no quad failing the exact corner test), "
+  std::printf("final meshes: %s\n", ok ? "all valid (quad-only, manifold, same topology and feature graph, no quad failing the exact corner test), "
                                           "counts identical in every run" : "SOME CHECK FAILED");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
