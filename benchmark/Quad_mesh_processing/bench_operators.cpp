@@ -11,7 +11,9 @@
 //                   same input (every triangle becomes 3: 95,046 triangles).
 //  - the last rows repeat three operators on the quad mesh with the sharp
 //    edges of the input (PMP::detect_sharp_edges, 30 degrees, kept through the
-//    split) as edge_is_constrained_map.
+//    split) as edge_is_constrained_map, and with QEM_placement (quadrics of
+//    the 4-triangle centroid split, Quad_quadrics, built once per copy, untimed,
+//    and kept up to date by the operators) instead of the midpoint / centroid.
 //
 // Each row works on fresh copies of its mesh (copy k seeded with seed + k,
 // std::mt19937) and makes a fixed number of attempts per copy on elements
@@ -53,6 +55,7 @@
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/remove_doublets.h>
 #include <CGAL/Quad_mesh_processing/split_polychord.h>
+#include <CGAL/Quad_mesh_processing/vertex_placement.h>
 
 #include <sys/resource.h>
 
@@ -65,6 +68,7 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -214,21 +218,43 @@ static std::string feature_signature(const SM& m)
 }
 static std::string feature_signature(const Poly&) { return ""; }
 
-// An operator with the feature edges of the mesh (Surface_mesh property
-// "e:is_feature") as edge_is_constrained_map; the map is looked up once per mesh copy.
+// The operators as the runner calls them: prepare(m) once per mesh copy
+// (untimed), then op(h, m) per attempt (timed). `f(h, m, np)` calls the operator.
+
+// default named parameters
+template <class F>
+struct Plain
+{
+  F f;
+  template <class Mesh> void prepare(Mesh&) {}
+  template <class H, class Mesh> QMP::Operation_result operator()(H h, Mesh& m) { return f(h, m, CGAL::parameters::default_values()); }
+};
+// the feature edges of the mesh (Surface_mesh property "e:is_feature") as edge_is_constrained_map
 template <class F>
 struct With_features
 {
   F f;
-  bool found = false;
   SM::Property_map<SM::Edge_index, bool> ecm;
-  QMP::Operation_result operator()(SM::Halfedge_index h, SM& m)
-  {
-    if(!found) { ecm = m.property_map<SM::Edge_index, bool>("e:is_feature").first; found = true; }
-    return f(h, m, CGAL::parameters::edge_is_constrained_map(ecm));
-  }
+  void prepare(SM& m) { ecm = m.property_map<SM::Edge_index, bool>("e:is_feature").first; }
+  QMP::Operation_result operator()(SM::Halfedge_index h, SM& m) { return f(h, m, CGAL::parameters::edge_is_constrained_map(ecm)); }
 };
-template <class F> With_features<F> with_features(F f) { return With_features<F>{ f }; }
+// QEM placement: quadrics of the copy built in prepare(), kept up to date by the operators
+template <class F>
+struct With_QEM
+{
+  F f;
+  std::shared_ptr<QMP::Quad_quadrics<SM>> quadrics;
+  std::shared_ptr<QMP::QEM_placement<SM>> placement;
+  void prepare(SM& m)
+  {
+    quadrics = std::make_shared<QMP::Quad_quadrics<SM>>(m);
+    placement = std::make_shared<QMP::QEM_placement<SM>>(*quadrics);
+  }
+  QMP::Operation_result operator()(SM::Halfedge_index h, SM& m) { return f(h, m, CGAL::parameters::get_placement(*placement)); }
+};
+template <class F> Plain<F> plain(F f) { return Plain<F>{ f }; }
+template <class F> With_features<F> with_features(F f) { return With_features<F>{ f, {} }; }
+template <class F> With_QEM<F> with_qem(F f) { return With_QEM<F>{ f, nullptr, nullptr }; }
 
 // Checks of the final quad mesh against the initial one; empty string when valid.
 template <class Mesh>
@@ -314,7 +340,8 @@ void run_halfedge_operator(const Mesh& input, const std::string& name, std::size
     {
       Mesh m;
       copy_mesh(input, m);
-      Op op_k = op; // fresh per copy (With_features caches the map of its copy)
+      Op op_k = op; // fresh per copy
+      op_k.prepare(m);
       std::mt19937 rng(seed + unsigned(k));
       Face_sampler<Mesh> fs;
       x.faces_before = live_faces(m);
@@ -512,10 +539,14 @@ int main(int argc, char** argv)
 
   const std::size_t F = quads.number_of_faces();
   std::vector<Row> rows;
-  auto diag = [](auto h, auto& m) { return QMP::collapse_diagonal(h, m); };
-  auto qem = [](auto h, auto& m) { return QMP::merge_quad_edge(h, m); };
-  auto poly = [](auto h, auto& m) { return QMP::collapse_polychord(h, m); };
-  auto split = [](auto h, auto& m) { return QMP::split_polychord(h, m); };
+  auto f_diag = [](auto h, auto& m, const auto& np) { return QMP::collapse_diagonal(h, m, np); };
+  auto f_qem = [](auto h, auto& m, const auto& np) { return QMP::merge_quad_edge(h, m, np); };
+  auto f_poly = [](auto h, auto& m, const auto& np) { return QMP::collapse_polychord(h, m, np); };
+  auto f_split = [](auto h, auto& m, const auto& np) { return QMP::split_polychord(h, m, np); };
+  auto diag = plain(f_diag);
+  auto qem = plain(f_qem);
+  auto poly = plain(f_poly);
+  auto split = plain(f_split);
   const std::size_t no_min = 0, no_max = std::size_t(-1);
 
   // attempts per copy x copies: each copy loses or gains at most about a quarter of its faces
@@ -528,12 +559,12 @@ int main(int argc, char** argv)
   run_halfedge_operator(quads_poly, "collapse_diagonal", N(20000), 2, no_min, no_max, seed, runs, diag, rows);
   run_halfedge_operator(quads_poly, "merge_quad_edge", N(5000), 1, no_min, no_max, seed, runs, qem, rows);
   run_cgal_collapse(tris_poly, N(10000), 20, seed, runs, rows);
-  auto diag_f = with_features([](auto h, auto& m, const auto& np) { return QMP::collapse_diagonal(h, m, np); });
-  auto qem_f = with_features([](auto h, auto& m, const auto& np) { return QMP::merge_quad_edge(h, m, np); });
-  auto poly_f = with_features([](auto h, auto& m, const auto& np) { return QMP::collapse_polychord(h, m, np); });
-  run_halfedge_operator(quads_f, "collapse_diagonal", N(20000), 2, no_min, no_max, seed, runs, diag_f, rows);
-  run_halfedge_operator(quads_f, "merge_quad_edge", N(5000), 2, no_min, no_max, seed, runs, qem_f, rows);
-  run_halfedge_operator(quads_f, "collapse_polychord", N(1000), 2, F / 2, no_max, seed, runs, poly_f, rows);
+  run_halfedge_operator(quads_f, "collapse_diagonal", N(20000), 2, no_min, no_max, seed, runs, with_features(f_diag), rows);
+  run_halfedge_operator(quads_f, "merge_quad_edge", N(5000), 2, no_min, no_max, seed, runs, with_features(f_qem), rows);
+  run_halfedge_operator(quads_f, "collapse_polychord", N(1000), 2, F / 2, no_max, seed, runs, with_features(f_poly), rows);
+  run_halfedge_operator(quads, "collapse_diagonal, QEM placement", N(20000), 2, no_min, no_max, seed, runs, with_qem(f_diag), rows);
+  run_halfedge_operator(quads, "merge_quad_edge, QEM placement", N(5000), 2, no_min, no_max, seed, runs, with_qem(f_qem), rows);
+  run_halfedge_operator(quads, "collapse_polychord, QEM placement", N(1000), 2, F / 2, no_max, seed, runs, with_qem(f_poly), rows);
 
   const Row* cgal[2] = { nullptr, nullptr };
   for(const Row& r : rows)
