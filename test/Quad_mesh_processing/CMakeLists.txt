@@ -5,15 +5,45 @@
 # qmp_add_test(); they are all included below.
 
 # qmp_add_test(<name> [SOURCES f.cpp ...] [ARGS ...] [LABELS ...] [DATA])
-#   Builds <name>.cpp (or SOURCES) into bin/<program> and registers a ctest
-#   running it from this source directory. DATA: the test needs CGAL's data
-#   set; it is passed as the environment variable QMP_CGAL_DATA_DIR and the
-#   test is skipped at configure time when the data set is missing.
+#   Registers a ctest <name> that runs the test program built from <name>.cpp
+#   (or SOURCES) with ARGS, from this source directory. DATA: the test needs
+#   CGAL's data set; it is passed as the environment variable QMP_CGAL_DATA_DIR
+#   and the test is skipped at configure time when the data set is missing.
+#   A second registration of the same source (e.g. a `long` variant with other
+#   arguments) reuses its program instead of compiling it again.
+#
+# Compile time dominates the CI run (a CGAL-heavy translation unit costs
+# 35-50 s of CPU, mostly template instantiation that every test of a topic
+# repeats). With QMP_UNITY_TESTS (the default), the single-source tests of a
+# suite are compiled as ONE translation unit: a generated driver includes the
+# headers of all of them, then each source inside its own namespace with its
+# `main` renamed, and dispatches on its first argument
+# (`bin/test_suite_<suite> <test source stem> [args]`). A suite is a topic
+# file, or the suite named by QMP_TEST_SUITE_OF_<topic> below. Test sources
+# must therefore put all their #include lines at the top, at column 0, and
+# declare nothing that must live at global scope.
+# With -DQMP_UNITY_TESTS=OFF every source is its own program bin/<stem>
+# (faster incremental builds while working on one test).
 # `qmp_tests` builds every test program and qmp (used by the sanitizer build).
+option(QMP_UNITY_TESTS "Compile the tests of one suite as one translation unit" ON)
+set(QMP_TEST_SUITE_OF_refinement operators)
+set(QMP_TEST_SUITE_OF_qms simplification)
+set(QMP_TEST_SUITE_OF_qcoarsen simplification)
+set(QMP_TEST_SUITE_OF_remesh simplification)
+
 add_custom_target(qmp_tests)
 if(TARGET qmp)
   add_dependencies(qmp_tests qmp)
 endif()
+
+function(qmp_configure_test_target target)
+  target_link_libraries(${target} PRIVATE CGAL::Quad_mesh_processing)
+  target_compile_options(${target} PRIVATE -UNDEBUG)
+  add_dependencies(qmp_tests ${target})
+  if(NOT QMP_SANITIZE)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
+  endif()
+endfunction()
 
 function(qmp_add_test name)
   cmake_parse_arguments(T "DATA" "" "SOURCES;ARGS;LABELS" ${ARGN})
@@ -24,24 +54,38 @@ function(qmp_add_test name)
   if(NOT T_SOURCES)
     set(T_SOURCES ${name}.cpp)
   endif()
-  # One program per source file: a second registration of the same file (e.g. a
-  # `long` variant with other arguments) reuses the program instead of compiling it again.
   list(LENGTH T_SOURCES n_sources)
-  if(n_sources EQUAL 1)
-    get_filename_component(target ${T_SOURCES} NAME_WE)
-  else()
-    set(target ${name})
-  endif()
-  if(NOT TARGET ${target})
-    add_executable(${target} ${T_SOURCES})
-    target_link_libraries(${target} PRIVATE CGAL::Quad_mesh_processing)
-    target_compile_options(${target} PRIVATE -UNDEBUG)
-    add_dependencies(qmp_tests ${target})
-    if(NOT QMP_SANITIZE)
-      target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
+  if(QMP_UNITY_TESTS AND n_sources EQUAL 1)
+    get_filename_component(unit ${T_SOURCES} NAME_WE)
+    set(suite ${QMP_TEST_TOPIC})
+    if(DEFINED QMP_TEST_SUITE_OF_${QMP_TEST_TOPIC})
+      set(suite ${QMP_TEST_SUITE_OF_${QMP_TEST_TOPIC}})
     endif()
+    set(target test_suite_${suite})
+    get_property(units GLOBAL PROPERTY QMP_UNITS_${suite})
+    if(NOT unit IN_LIST units)
+      set_property(GLOBAL APPEND PROPERTY QMP_UNITS_${suite} ${unit})
+      set_property(GLOBAL APPEND PROPERTY QMP_UNIT_SOURCES_${suite}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${T_SOURCES})
+    endif()
+    get_property(suites GLOBAL PROPERTY QMP_TEST_SUITES)
+    if(NOT suite IN_LIST suites)
+      set_property(GLOBAL APPEND PROPERTY QMP_TEST_SUITES ${suite})
+    endif()
+    set(command ${target} ${unit} ${T_ARGS})
+  else()
+    if(n_sources EQUAL 1)
+      get_filename_component(target ${T_SOURCES} NAME_WE)
+    else()
+      set(target ${name})
+    endif()
+    if(NOT TARGET ${target})
+      add_executable(${target} ${T_SOURCES})
+      qmp_configure_test_target(${target})
+    endif()
+    set(command ${target} ${T_ARGS})
   endif()
-  add_test(NAME ${name} COMMAND ${target} ${T_ARGS}
+  add_test(NAME ${name} COMMAND ${command}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set(labels ${T_LABELS})
   if(NOT labels)
@@ -52,9 +96,57 @@ function(qmp_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
 endfunction()
 
+# Writes the driver of one suite and builds it (see QMP_UNITY_TESTS above).
+function(qmp_add_test_suite suite)
+  get_property(units GLOBAL PROPERTY QMP_UNITS_${suite})
+  get_property(sources GLOBAL PROPERTY QMP_UNIT_SOURCES_${suite})
+  set(includes "")
+  foreach(src ${sources})
+    file(STRINGS ${src} lines REGEX "^#include[ \t]*[<\"]")
+    list(APPEND includes ${lines})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
+  endforeach()
+  list(REMOVE_DUPLICATES includes)
+  set(text "// Generated by test/Quad_mesh_processing/CMakeLists.txt: the tests of suite\n")
+  string(APPEND text "// `${suite}` as one translation unit. Do not edit.\n")
+  foreach(line ${includes})
+    string(APPEND text "${line}\n")
+  endforeach()
+  string(APPEND text "#include <cstdio>\n#include <cstring>\n\n#define main qmp_unit_main\n")
+  foreach(unit src IN ZIP_LISTS units sources)
+    string(APPEND text "namespace qmp_unit_${unit} {\n#include \"${src}\"\n} // namespace qmp_unit_${unit}\n")
+  endforeach()
+  string(APPEND text "#undef main\n\n"
+    "namespace {\n"
+    "int qmp_call(int (*f)(), int, char**) { return f(); }\n"
+    "int qmp_call(int (*f)(int, char**), int argc, char** argv) { return f(argc, argv); }\n"
+    "}\n\n"
+    "int main(int argc, char** argv)\n{\n"
+    "  if(argc >= 2) {\n")
+  foreach(unit ${units})
+    string(APPEND text "    if(std::strcmp(argv[1], \"${unit}\") == 0)\n"
+      "      return qmp_call(&qmp_unit_${unit}::qmp_unit_main, argc - 1, argv + 1);\n")
+  endforeach()
+  string(APPEND text "  }\n  std::fprintf(stderr, \"usage: %s TEST [args]; TEST is one of:")
+  foreach(unit ${units})
+    string(APPEND text " ${unit}")
+  endforeach()
+  string(APPEND text "\\n\", argv[0]);\n  return 2;\n}\n")
+  set(driver ${CMAKE_CURRENT_BINARY_DIR}/unity/test_suite_${suite}.cpp)
+  file(CONFIGURE OUTPUT ${driver} CONTENT "${text}" @ONLY)
+  add_executable(test_suite_${suite} ${driver})
+  target_include_directories(test_suite_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  qmp_configure_test_target(test_suite_${suite})
+endfunction()
+
 file(GLOB QMP_TEST_TOPICS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 list(SORT QMP_TEST_TOPICS)
 foreach(topic ${QMP_TEST_TOPICS})
+  get_filename_component(QMP_TEST_TOPIC ${topic} NAME_WE)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${topic})
+endforeach()
+get_property(suites GLOBAL PROPERTY QMP_TEST_SUITES)
+foreach(suite ${suites})
+  qmp_add_test_suite(${suite})
 endforeach()

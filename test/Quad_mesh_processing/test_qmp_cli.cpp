@@ -205,6 +205,44 @@ int main()
     expect_bad_input("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --features " + tmp("feat.txt"), "not an edge");
     std::remove(cube24.c_str()); std::remove(cube96.c_str()); std::remove(tmp("x.off").c_str()); std::remove(tmp("feat.txt").c_str());
   }
+  {
+    // remesh (seed 4.5): the triangulated cube (12 triangles, 12 sharp edges at 90 degrees)
+    // to about 96 quads with its features; usage and input errors
+    std::string out, err;
+    const std::string res = tmp("cube-remesh.off");
+    for(const char* simplifier : { "qms", "qcoarsen" })
+    {
+      const std::string what = std::string("remesh --simplifier ") + simplifier;
+      QMP_EXPECT_EQ(qmp("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --method subdivide --json --simplifier " +
+                        simplifier, out, err), 0, what << ": " << err);
+      const Flat_json j(out);
+      QMP_EXPECT(j.ok(), what << ": JSON parses");
+      QMP_EXPECT_EQ(j.str("input.faces"), std::string("12"), what);
+      QMP_EXPECT_EQ(j.str("input.quad_only"), std::string("false"), what);
+      QMP_EXPECT_EQ(j.str("output.quad_only"), std::string("true"), what);
+      QMP_EXPECT_EQ(j.str("output.euler_characteristic"), std::string("2"), what);
+      QMP_EXPECT_EQ(j.str("feature_edges.input"), std::string("12"), what << ": the 12 edges of the cube");
+      // every feature edge of the cube is split twice (first split, last split)
+      QMP_EXPECT(j.num("feature_edges.output") >= 48., what << ": feature edges kept: " << j.str("feature_edges.output"));
+      QMP_EXPECT_EQ(j.str("faces.split"), std::string("36"), what << ": 3 quads per triangle");
+      QMP_EXPECT_EQ(j.num("faces.final"), 4. * j.num("faces.simplified"), what << ": the last split makes 4 quads of each");
+      QMP_EXPECT_EQ(j.str("output.faces"), j.str("faces.final"), what);
+      QMP_EXPECT(j.num("output.scaled_jacobian.inverted_fraction") == 0., what);
+      // the vertices are projected onto the cube and feature vertices onto its edges: flat faces, exact result
+      QMP_EXPECT(j.num("hausdorff.relative") < 1e-6, what << ": Hausdorff " << j.str("hausdorff.relative"));
+      QMP_EXPECT(j.has("time_seconds.simplify") && j.has("time_seconds.smooth") && j.has("operations.diagonal_collapses"), what);
+      check_stats_json(res, what);
+    }
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res);
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --method qmap");
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --method foo");
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 2");
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off --faces 96");
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --simplifier foo");
+    expect_bad_input("remesh " + tmp("nm_edge.off") + " " + res + " --faces 96", "non-manifold");
+    expect_bad_input("remesh " + tmp("empty.off") + " " + res + " --faces 96", "empty");
+    std::remove(res.c_str());
+  }
   for(const char* f : { "garbage.off", "empty.off", "nan.off", "inf.off", "nm_edge.off", "nm_vertex.off", "degenerate.off",
                         "outofrange.off", "moved.off", "out.off" })
     std::remove(tmp(f).c_str());

@@ -13,6 +13,7 @@
 #include <CGAL/Quad_mesh_processing/internal/json.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
+#include <CGAL/Quad_mesh_processing/remove_doublets.h>
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
@@ -26,15 +27,8 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
-
-const char* const synopsis =
-  "simplify  IN OUT --faces N [--method qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--max-error E] [--smoothing K] [--json]";
-
-typedef qmp::Mesh::Property_map<qmp::Mesh::Edge_index, bool> Feature_map;
-
-// Marks the feature edges of `mesh` as the option says; returns how many.
-std::size_t mark_features(qmp::Mesh& mesh, const std::string& spec, Feature_map ecm)
+// The --features option, shared with `qmp remesh` (declared in qmp_common.h).
+std::size_t qmp::mark_features(Mesh& mesh, const std::string& spec, Feature_map ecm)
 {
   for(auto e : edges(mesh)) put(ecm, e, false);
   if(spec == "none") return 0;
@@ -43,18 +37,18 @@ std::size_t mark_features(qmp::Mesh& mesh, const std::string& spec, Feature_map 
     double angle = 30.;
     if(spec.size() > 4)
     {
-      if(spec[4] != ':') throw qmp::Usage_error("--features auto[:DEG]");
+      if(spec[4] != ':') throw Usage_error("--features auto[:DEG]");
       char* end = nullptr;
       angle = std::strtod(spec.c_str() + 5, &end);
-      if(*end != '\0' || !(angle > 0. && angle < 180.)) throw qmp::Usage_error("--features auto:DEG needs 0 < DEG < 180");
+      if(*end != '\0' || !(angle > 0. && angle < 180.)) throw Usage_error("--features auto:DEG needs 0 < DEG < 180");
     }
     CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, angle, ecm);
   }
   else
   {
     std::ifstream in(spec);
-    if(!in) throw qmp::Bad_input(spec + ": cannot open the feature file");
-    std::map<std::pair<std::size_t, std::size_t>, qmp::Mesh::Edge_index> index;
+    if(!in) throw Bad_input(spec + ": cannot open the feature file");
+    std::map<std::pair<std::size_t, std::size_t>, Mesh::Edge_index> index;
     for(auto e : edges(mesh))
     {
       std::size_t a = std::size_t(source(e, mesh)), b = std::size_t(target(e, mesh));
@@ -67,9 +61,9 @@ std::size_t mark_features(qmp::Mesh& mesh, const std::string& spec, Feature_map 
       if(line.empty() || line[0] == '#') continue;
       std::istringstream ls(line);
       long a, b;
-      if(!(ls >> a >> b) || a < 0 || b < 0) throw qmp::Bad_input(spec + ": line '" + line + "' is not a pair of vertex indices");
+      if(!(ls >> a >> b) || a < 0 || b < 0) throw Bad_input(spec + ": line '" + line + "' is not a pair of vertex indices");
       auto it = index.find(std::make_pair(std::size_t(std::min(a, b)), std::size_t(std::max(a, b))));
-      if(it == index.end()) throw qmp::Bad_input(spec + ": (" + std::to_string(a) + ", " + std::to_string(b) + ") is not an edge of the mesh");
+      if(it == index.end()) throw Bad_input(spec + ": (" + std::to_string(a) + ", " + std::to_string(b) + ") is not an edge of the mesh");
       put(ecm, it->second, true);
       ++n;
     }
@@ -78,6 +72,13 @@ std::size_t mark_features(qmp::Mesh& mesh, const std::string& spec, Feature_map 
   for(auto e : edges(mesh)) n += get(ecm, e) ? 1 : 0;
   return n;
 }
+
+namespace {
+
+const char* const synopsis =
+  "simplify  IN OUT --faces N [--method qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--max-error E] [--smoothing K] [--json]";
+
+typedef qmp::Feature_map Feature_map;
 
 struct Qms_progress : QMP::Quad_simplification_visitor_base
 {
@@ -115,12 +116,23 @@ int run(int argc, char** argv)
 
   qmp::Mesh mesh;
   qmp::read_mesh(in, mesh);
-  const QMP::Mesh_validity v = QMP::check_mesh_validity(mesh);
+  const qmp::Mesh input = mesh; // the Hausdorff error is measured against the file as read
+  QMP::Mesh_validity v = QMP::check_mesh_validity(mesh);
+  // Doublets (two quads sharing two edges at a valence-2 vertex) are the only defect a
+  // simplification repairs itself: they have the highest priority in QMS (seed 4.2.2).
+  std::size_t input_doublets = 0;
+  if(!v.is_valid_quad_mesh() && v.is_quad_only() && v.is_manifold() && v.is_finite() && v.combinatorially_valid &&
+     v.faces_with_repeated_vertices == 0 && v.quads_without_four_unique_chords > 0)
+  {
+    input_doublets = QMP::remove_doublets(mesh);
+    v = QMP::check_mesh_validity(mesh);
+    if(input_doublets > 0) std::cerr << in << ": removed " << input_doublets << " doublets first\n";
+  }
   if(!v.is_valid_quad_mesh())
     throw qmp::Bad_input(in + ": not a valid quad mesh (" + v.first_problem() + "); `qmp split` makes any polygon mesh quad-only");
-  const qmp::Mesh input = mesh;
+  mesh.collect_garbage();
   Feature_map ecm = mesh.add_property_map<qmp::Mesh::Edge_index, bool>("e:qmp_feature", false).first;
-  const std::size_t nfeatures = mark_features(mesh, args.get("--features", "auto"), ecm);
+  const std::size_t nfeatures = qmp::mark_features(mesh, args.get("--features", "auto"), ecm);
   const QMP::Quad_mesh_statistics before = QMP::compute_statistics(mesh);
 
   qmp::Progress bar("simplify");
@@ -161,7 +173,8 @@ int run(int argc, char** argv)
     using QMP::internal::json_number;
     std::cout << "{\n  \"command\": \"simplify\",\n  \"method\": " << qmp::json_string(method)
               << ",\n  \"input_file\": " << qmp::json_string(in) << ",\n  \"output_file\": " << qmp::json_string(out)
-              << ",\n  \"target_faces\": " << faces << ",\n  \"feature_edges\": " << nfeatures
+              << ",\n  \"target_faces\": " << faces << ",\n  \"input_doublets_removed\": " << input_doublets
+              << ",\n  \"feature_edges\": " << nfeatures
               << ",\n  \"operations\": { " << counts << " }"
               << ",\n  \"time_seconds\": { \"simplify\": " << json_number(t_simplify) << ", \"hausdorff\": " << json_number(t_h) << " }"
               << ",\n  \"hausdorff\": { \"relative\": " << json_number(h.relative) << ", \"symmetric\": " << json_number(h.symmetric)

@@ -77,6 +77,15 @@ void read_mesh(const std::string& path, Mesh& mesh);
 /// Writes the mesh (format by extension: .off, .obj, .ply, ...); throws Bad_input on failure.
 void write_mesh(const std::string& path, const Mesh& mesh);
 
+/// Feature-edge marks of a mesh.
+typedef Mesh::Property_map<Mesh::Edge_index, bool> Feature_map;
+
+/// Marks the feature edges of `mesh` in `ecm` as the `--features` option says:
+/// `none`, `auto[:DEG]` (`PMP::detect_sharp_edges`, default 30 degrees) or a
+/// file of 0-based vertex-index pairs; returns how many edges are marked.
+/// Throws Usage_error / Bad_input.
+std::size_t mark_features(Mesh& mesh, const std::string& spec, Feature_map ecm);
+
 /// Quotes a string for JSON.
 std::string json_string(const std::string& s);
 

@@ -55,6 +55,9 @@ struct Remeshing_report
   std::size_t split_faces = 0;       ///< quads after the first linear split
   std::size_t simplified_faces = 0;  ///< quads after the simplification (target / 4)
   std::size_t final_faces = 0;       ///< quads of the result
+  std::size_t polychord_collapses = 0; ///< applied by QMS
+  std::size_t diagonal_collapses = 0;  ///< applied by QMS or qCoarsen
+  std::size_t quad_edge_merges = 0;    ///< applied by qCoarsen
   double time_split = 0., time_simplify = 0., time_subdivide = 0., time_smooth = 0.; ///< seconds
 };
 
@@ -130,9 +133,19 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
 
   const std::size_t quarter = (std::max)(std::size_t(1), (target_faces + 2) / 4);
   if(method == Simplification_method::QMS)
-    simplify_quad_mesh(output, parameters::target_face_count(quarter).edge_is_constrained_map(output_features).number_of_iterations(5u));
+  {
+    const Quad_simplification_report r = simplify_quad_mesh(
+        output, parameters::target_face_count(quarter).edge_is_constrained_map(output_features).number_of_iterations(5u));
+    report.polychord_collapses = r.polychord_collapses;
+    report.diagonal_collapses = r.diagonal_collapses;
+  }
   else
-    qcoarsen(output, parameters::target_face_count(quarter).edge_is_constrained_map(output_features).number_of_iterations(5u));
+  {
+    const Simplification_report r = qcoarsen(
+        output, parameters::target_face_count(quarter).edge_is_constrained_map(output_features).number_of_iterations(5u));
+    report.quad_edge_merges = r.qe_merges;
+    report.diagonal_collapses = r.qu_merges;
+  }
   report.simplified_faces = static_cast<std::size_t>(std::distance(faces(output).begin(), faces(output).end()));
   auto t3 = now();
   report.time_simplify = secs(t2, t3);

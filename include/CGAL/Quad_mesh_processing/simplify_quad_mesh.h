@@ -31,6 +31,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <unordered_set>
 #include <vector>
 
@@ -363,7 +364,8 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
 
     // --------------------------------------------------------------------- quad state
     ++report.quad_rounds;
-    std::vector<std::pair<double, std::pair<face_descriptor, halfedge_descriptor>>> qc;
+    // (-score, valence term, face, halfedge)
+    std::vector<std::tuple<double, double, face_descriptor, halfedge_descriptor>> qc;
     for(face_descriptor f : faces(pmesh))
     {
       const halfedge_descriptor h0 = halfedge(f, pmesh);
@@ -385,21 +387,26 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
         const auto m = mid(pa, pc);
         if(too_far(m)) continue;
         const double eq = qem(a, c, m) / L2, ed = dist(pa, pc) / mean_edge;
-        qc.emplace_back(-(av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed)), std::make_pair(f, h));
+        qc.emplace_back(-(av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed)), ev.value(), f, h);
       }
     }
     std::stable_sort(qc.begin(), qc.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+                     [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+    // Merges that improve the valences (valence term > 0) are applied in a batch; a merge
+    // that does not is applied alone, and the polychords are inspected right after it
+    // (figure 4.8, transitions c and d): a batch of them would spread extraordinary
+    // vertices over regular regions before any polychord could absorb them.
     const std::size_t batch = (std::max)(std::size_t(1), static_cast<std::size_t>(batch_fraction * double(face_count(pmesh))));
     std::unordered_set<face_descriptor> touched_q;
     std::size_t merged = 0;
     for(const auto& c : qc)
     {
+      if(merged > 0 && !(std::get<1>(c) > 0.)) break;
       // The candidate is valid as long as its face was not deleted or modified by an
       // applied merge: test the face descriptor first, never dereference a dead halfedge.
-      const face_descriptor f = c.second.first;
+      const face_descriptor f = std::get<2>(c);
       if(touched_q.count(f)) continue;
-      const halfedge_descriptor h = c.second.second;
+      const halfedge_descriptor h = std::get<3>(c);
       std::unordered_set<face_descriptor> region;
       faces_around(std::array<face_descriptor, 1>{ { f } }, pmesh, region);
       const Operation_result r = collapse_diagonal(h, pmesh, op_np);
@@ -409,7 +416,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       ++report.diagonal_collapses;
       if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; break; }
       if(reached()) { stop = true; break; }
-      if(merged >= batch) break;
+      if(merged >= batch || !(std::get<1>(c) > 0.)) break;
     }
     if(merged == 0) break; // nothing applicable is left
   }
