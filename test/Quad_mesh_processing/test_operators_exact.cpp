@@ -603,7 +603,8 @@ void test_polychord()
                    T + " single quad");
   }
   {
-    Mesh m; // cube with its sharp edges as features: every polychord crosses a feature edge
+    Mesh m; // cube with its sharp edges as features: every polychord crosses cube-edge segments that join a
+            // cube corner (a feature corner) to an edge midpoint, which must not merge (seed 4.2.4.6)
     QMP::make_quad_cube(2, m);
     Features<Mesh> ft(m);
     for(auto e : edges(m))
@@ -685,8 +686,11 @@ void test_polychord()
     }
     QMP_EXPECT(collapsed, T << ": no self-adjacent polychord was collapsed");
   }
-  // Self-intersecting polychords are refused (not supported). A quad vertex
-  // merge on a cube swaps two polychords and makes one of them self-intersecting.
+  // Self-intersecting polychords (seed 4.2.4.4): a quad vertex merge on a cube
+  // swaps two polychords and makes one of them self-intersecting; its collapse
+  // removes each of its distinct quads once (the quad where it crosses itself
+  // collapses both ways: its four corners merge). Exact counts on the 2 x 2 cube:
+  // test_operators_features.cpp.
   {
     Mesh m;
     QMP::make_quad_cube(3, m);
@@ -701,13 +705,24 @@ void test_polychord()
         if(p.is_self_intersecting)
         {
           Features<Mesh> ft(m);
-          expect_refusal(m, ft.map, Status::topology_change, [&] { return QMP::collapse_polychord(p.halfedges[0], m); },
-                         T + " self-intersecting polychord");
+          const Full_state before = full_state(m, ft.map);
+          const std::size_t F = count_faces(m);
+          const std::size_t distinct = std::set<typename boost::graph_traits<Mesh>::face_descriptor>(p.faces.begin(), p.faces.end()).size();
+          QMP_EXPECT(distinct < p.faces.size(), T << ": a self-intersecting polychord visits a quad twice");
+          const QMP::Operation_result r = QMP::collapse_polychord(p.halfedges[0], m, CGAL::parameters::edge_is_constrained_map(ft.map));
+          if(!r)
+          {
+            QMP_EXPECT(full_state(m, ft.map) == before, T << ": refused self-intersecting collapse changed the mesh");
+            continue;
+          }
+          QMP_EXPECT(F - count_faces(m) >= distinct, T << ": self-intersecting collapse removed " << F - count_faces(m)
+                                                       << " faces, " << distinct << " distinct quads");
+          expect_valid(m, 2, 0, T + " self-intersecting polychord");
           found = true;
           break;
         }
     }
-    QMP_EXPECT(found, T << ": no self-intersecting polychord was produced");
+    QMP_EXPECT(found, T << ": no self-intersecting polychord was produced and collapsed");
   }
 }
 

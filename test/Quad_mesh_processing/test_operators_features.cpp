@@ -322,10 +322,189 @@ void test_self_intersecting_polychord()
   expect_valid(m, 2, T);
 }
 
+// ------------------------------------------------------------------ placement
+
+template <class Mesh>
+Point_3 point_of(const Mesh& m, typename boost::graph_traits<Mesh>::vertex_descriptor v) { return get(CGAL::vertex_point, m, v); }
+
+// QEM on a plane: z = x / 2 - y / 4 (exact in binary), grid perturbed inside the plane.
+template <class Mesh>
+void test_qem_on_a_plane()
+{
+  const std::string T = std::string(mesh_name<Mesh>()) + " QEM on a plane";
+  auto on_plane = [](const Point_3& p) { return std::fabs(p.z() - (0.5 * p.x() - 0.25 * p.y())); };
+  for(int variant = 0; variant < 2; ++variant)
+  {
+    Mesh m;
+    QMP::make_quad_grid(6, 6, m, 6., 6.);
+    for(auto v : vertices(m))
+    {
+      Point_3 p = point_of(m, v);
+      if(p.x() == 3. && p.y() == 3.) p = Point_3(3.3, 2.8, 0.);
+      put(CGAL::vertex_point, m, v, Point_3(p.x(), p.y(), 0.5 * p.x() - 0.25 * p.y()));
+    }
+    QMP::Quad_quadrics<Mesh> quadrics(m);
+    const bool project = (variant == 1);
+    const QMP::QEM_placement<Mesh> qem(quadrics, project);
+    // full-rank system at a border corner: the plane and the two border planes meet at the corner
+    const auto c0 = find_vertex(m, 0, 0, 0), c1 = find_vertex(m, 1, 0, 0.5);
+    const Point_3 pc = qem(std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>{ c0, c1 }, m, get(CGAL::vertex_point, m));
+    QMP_EXPECT(std::sqrt(CGAL::squared_distance(pc, Point_3(0, 0, 0))) < 1e-12, T << ": border corner group goes to the corner, got " << pc);
+    // an interior group: rank-1 system (one plane)
+    const auto a = find_vertex(m, 2, 2, 0.5), c = find_vertex(m, 3.3, 2.8, 0.95);
+    QMP_EXPECT(a != boost::graph_traits<Mesh>::null_vertex() && c != boost::graph_traits<Mesh>::null_vertex(), T);
+    const QMP::Quadric sum = quadrics[a] + quadrics[c];
+    auto h = halfedge(a, m);
+    for(auto g : CGAL::halfedges_around_target(a, m))
+      if(!is_border(g, m) && target(next(g, m), m) != c && target(next(next(g, m), m), m) == c) h = next(g, m);
+    QMP_EXPECT(source(h, m) == a && target(next(h, m), m) == c, T << ": the diagonal (2,2)-(3.3,2.8)");
+    const Point_3 mid = CGAL::midpoint(point_of(m, a), point_of(m, c));
+    const QMP::Operation_result r = QMP::collapse_diagonal(h, m, CGAL::parameters::get_placement(qem));
+    QMP_EXPECT(r, T << ": refused: " << r);
+    typename boost::graph_traits<Mesh>::vertex_descriptor v = boost::graph_traits<Mesh>::null_vertex();
+    for(auto w : vertices(m))
+      if(w == a || w == c) v = w;
+    QMP_EXPECT(v != boost::graph_traits<Mesh>::null_vertex(), T << ": merged vertex");
+    const Point_3 p = point_of(m, v);
+    QMP_EXPECT(on_plane(p) < 1e-12, T << ": the placement " << p << " is on the plane (off by " << on_plane(p) << ")");
+    if(!project) QMP_EXPECT(p == mid, T << ": singular system, midpoint fallback: " << p << " vs " << mid);
+    else QMP_EXPECT(std::sqrt(CGAL::squared_distance(p, mid)) < 1e-12, T << ": the midpoint is already on the minimizing plane");
+    // the quadric of the merged vertex is the sum of the two
+    QMP_EXPECT((quadrics[v].A() - sum.A()).norm() == 0. && (quadrics[v].b() - sum.b()).norm() == 0. && quadrics[v].c() == sum.c(),
+               T << ": the quadric of the merged vertex is the sum of the merged quadrics");
+    expect_valid(m, 1, T);
+  }
+}
+
+// QEM on the surface of a cube (no feature map): along a cube edge, with the
+// projection of singular systems, the merged groups of merge_quad_edge stay on
+// the edge; the default (centroid fallback) leaves it. A group at a cube corner
+// has a full-rank quadric whose minimizer is the corner.
+template <class Mesh>
+void test_qem_on_a_cube()
+{
+  const std::string T = std::string(mesh_name<Mesh>()) + " QEM on a cube";
+  auto on_edge_line = [](const Point_3& p) { // distance to the cube edge y = 0, z = 0
+    return std::sqrt(p.y() * p.y() + p.z() * p.z());
+  };
+  for(int variant = 0; variant < 2; ++variant)
+  {
+    Mesh m;
+    QMP::make_quad_cube(8, m);
+    QMP::Quad_quadrics<Mesh> quadrics(m);
+    const QMP::QEM_placement<Mesh> qem(quadrics, variant == 1);
+    if(variant == 0)
+    {
+      const auto corner = find_vertex(m, 0, 0, 0), next_on_edge = find_vertex(m, 0.125, 0, 0);
+      const Point_3 p = qem(std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>{ corner, next_on_edge }, m,
+                            get(CGAL::vertex_point, m));
+      QMP_EXPECT(std::sqrt(CGAL::squared_distance(p, Point_3(0, 0, 0))) < 1e-12, T << ": corner group at the corner, got " << p);
+    }
+    // the edge (0.5,0,0)-(0.75,0,0) of the cube edge y = z = 0; its quads lie on the faces y = 0 and z = 0
+    const auto h = hedge(m, 0.5, 0, 0.625, 0);
+    const QMP::Operation_result r = QMP::merge_quad_edge(h, m, CGAL::parameters::get_placement(qem));
+    QMP_EXPECT(r, T << ": refused: " << r);
+    expect_valid(m, 2, T);
+    QMP_EXPECT_EQ(count_faces(m), 380u, T << ": 384 - 4 quads");
+    const auto A = find_vertex(m, 0.5, 0, 0), B = find_vertex(m, 0.625, 0, 0);
+    if(variant == 1)
+    {
+      // the groups {(0.5,0.125,0), (0.5,0,0), (0.5,0,0.125)} project back onto the edge at x = 0.5
+      QMP_EXPECT(A != boost::graph_traits<Mesh>::null_vertex() && B != boost::graph_traits<Mesh>::null_vertex(),
+                 T << ": merged vertices stay on the cube edge (projected QEM)");
+    }
+    else
+    {
+      // centroid fallback: (0.5, 1/24, 1/24), off the edge
+      QMP_EXPECT(A == boost::graph_traits<Mesh>::null_vertex(), T << ": the centroid fallback leaves the edge");
+      bool found = false;
+      for(auto v : vertices(m))
+      {
+        const Point_3 p = point_of(m, v);
+        if(std::fabs(p.x() - 0.5) < 1e-12 && std::fabs(on_edge_line(p) - std::sqrt(2.) / 24.) < 1e-12) found = true;
+      }
+      QMP_EXPECT(found, T << ": the centroid of the group is used when the system is singular");
+    }
+  }
+}
+
+// A user placement with the group shape (a model of VertexPlacement): a pair
+// goes to the point at a quarter from its first vertex, a larger group to its
+// middle vertex.
+template <class Mesh>
+struct Quarter_or_middle
+{
+  std::size_t* calls;
+  Point_3 operator()(const std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>& g, const Mesh& m,
+                     const typename boost::property_map<Mesh, CGAL::vertex_point_t>::type& vpm) const
+  {
+    ++*calls;
+    (void)m;
+    if(g.size() == 2)
+    {
+      const Point_3 p = get(vpm, g[0]), q = get(vpm, g[1]);
+      return p + 0.25 * (q - p);
+    }
+    return get(vpm, g[g.size() / 2]);
+  }
+};
+
+template <class Mesh>
+void test_user_placement()
+{
+  const std::string T = std::string(mesh_name<Mesh>()) + " user placement";
+  std::size_t calls = 0;
+  const Quarter_or_middle<Mesh> place{ &calls };
+  { // collapse_diagonal: group {source(h), target(next(h))} = {(2,2), (3,3)} -> (2.25, 2.25)
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    const auto h = hedge(m, 2, 2, 3, 2); // face (2,2) (3,2) (3,3) (2,3)
+    const auto f_ok = !is_border(h, m) && target(next(h, m), m) == find_vertex(m, 3, 3);
+    const auto hh = f_ok ? h : hedge(m, 2, 2, 2, 3);
+    const QMP::Operation_result r = QMP::collapse_diagonal(hh, m, CGAL::parameters::get_placement(place));
+    QMP_EXPECT(r, T << ": collapse_diagonal refused: " << r);
+    QMP_EXPECT(find_vertex(m, 2, 2) == boost::graph_traits<Mesh>::null_vertex() && find_vertex(m, 3, 3) == boost::graph_traits<Mesh>::null_vertex() &&
+               find_vertex(m, 2.25, 2.25) != boost::graph_traits<Mesh>::null_vertex(), T << ": collapse_diagonal used the functor");
+  }
+  const std::size_t after_diagonal = calls;
+  QMP_EXPECT_EQ(after_diagonal, 1u, T << ": one group");
+  { // collapse_polychord: the 7 groups {(2,y), (3,y)} of the column go to (2.25,y)
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    const QMP::Operation_result r = QMP::collapse_polychord(hedge(m, 2, 3, 3, 3), m, CGAL::parameters::get_placement(place));
+    QMP_EXPECT(r, T << ": collapse_polychord refused: " << r);
+    std::size_t at2 = 0, at3 = 0, atq = 0;
+    for(auto v : vertices(m)) { const double x = point_of(m, v).x(); at2 += (x == 2.); at3 += (x == 3.); atq += (x == 2.25); }
+    QMP_EXPECT_EQ(at2 + at3, 0u, T << ": no vertex left at x = 2 or 3");
+    QMP_EXPECT_EQ(atq, 7u, T << ": the merged column at x = 2.25");
+  }
+  QMP_EXPECT_EQ(calls - after_diagonal, 7u, T << ": 7 groups of the polychord (the 2 border groups included)");
+  const std::size_t after_polychord = calls;
+  { // merge_quad_edge: groups {d, a, e} -> a even when d is moved (the centroid would move a)
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    put(CGAL::vertex_point, m, find_vertex(m, 2, 4), Point_3(2.2, 4, 0));
+    const QMP::Operation_result r = QMP::merge_quad_edge(hedge(m, 2, 3, 3, 3), m, CGAL::parameters::get_placement(place));
+    QMP_EXPECT(r, T << ": merge_quad_edge refused: " << r);
+    QMP_EXPECT(find_vertex(m, 2, 3) != boost::graph_traits<Mesh>::null_vertex() && find_vertex(m, 3, 3) != boost::graph_traits<Mesh>::null_vertex(),
+               T << ": merge_quad_edge used the functor");
+  }
+  QMP_EXPECT_EQ(calls - after_polychord, 2u, T << ": 2 groups of the edge merge");
+  // the legacy names are the default policy
+  Mesh m; QMP::make_quad_grid(2, 2, m);
+  const auto v0 = *vertices(m).begin();
+  const std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> g{ v0, v0 };
+  QMP_EXPECT(QMP::Midpoint_placement()(g, m, get(CGAL::vertex_point, m)) == QMP::Centroid_placement()(g, m, get(CGAL::vertex_point, m)) &&
+             QMP::Group_centroid_placement()(g, m, get(CGAL::vertex_point, m)) == point_of(m, v0), T << ": aliases");
+}
+
 } // namespace
 
 int main()
 {
+  test_qem_on_a_plane<SM>();
+  test_qem_on_a_plane<Polyhedron>();
+  test_qem_on_a_cube<SM>();
+  test_qem_on_a_cube<Polyhedron>();
+  test_user_placement<SM>();
+  test_user_placement<Polyhedron>();
   test_polychord_crossing_a_feature_line<SM>();
   test_polychord_crossing_a_feature_line<Polyhedron>();
   test_merge_quad_edge_crossing_a_feature_line<SM>();

@@ -315,7 +315,12 @@ struct Operator_parameters
  * - both merged vertices are on the boundary (`boundary`);
  * - both merged vertices are constrained, i.e. each is on the boundary or on a
  *   feature edge (`feature_violation`); a single constrained vertex stays where it is
- *   and the other one moves onto it, so the feature graph keeps its topology;
+ *   and the other one moves onto it, so the feature graph keeps its topology. Unlike
+ *   `collapse_polychord()` and `merge_quad_edge()`, which may contract a crossed feature
+ *   edge, this operator has no feature crossing to allow (seed 4.2.4.6): the merged
+ *   vertices are opposite corners of a quad, never joined by an edge, so two feature
+ *   vertices merged by it would join two curves or fold one (its two edges `(a, b)`,
+ *   `(c, b)` would become one);
  * - the Link condition of the virtual diagonal fails: the merged vertices have a common
  *   neighbour (corner of an incident quad) other than the two remaining corners of
  *   `face(h)` (and than the third neighbour of a doublet corner, see below, reached
@@ -343,6 +348,10 @@ struct Operator_parameters
  * `remove_doublet()` does; the merged quad must pass the orientation test
  * against both quads it replaces. The whole result is validated before the
  * mesh is modified, so the mesh never holds a doublet after a successful call.
+ *
+ * Placement: a constrained (feature or boundary) vertex stays where it is;
+ * otherwise the placement policy `get_placement` (by default the midpoint)
+ * gives the position of the merged vertex.
  *
  * On success the merged vertex is one of the two old vertices, moved to the
  * placement; the two pairs of edges that become one edge each are merged and the

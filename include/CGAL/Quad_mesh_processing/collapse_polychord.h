@@ -604,11 +604,51 @@ apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, Poly
  * polychord collapse (seed sections 4.2.1.1 and 4.2.4.4): removes every quad
  * of the polychord crossing `edge(h)` by collapsing all its crossed edges
  * simultaneously. Each pair of side edges of a removed quad becomes one edge.
- * Closed polychords, open (boundary-to-boundary) polychords and self-adjacent
+ * Closed polychords, open (boundary-to-boundary) polychords, self-adjacent
  * polychords (whose two sides touch, so that more than two vertices, and more than two
- * side edges, merge into one) are handled;
+ * side edges, merge into one) and self-intersecting polychords are handled;
  * at an open end the border edge is collapsed and the boundary loop becomes
  * one edge shorter.
+ *
+ * Self-intersecting polychords (seed 4.2.4.4): a quad that the polychord
+ * crosses twice has its four edges crossed, so it collapses both ways and its
+ * four corners merge into one vertex; it is removed once. As for every
+ * polychord, the Link condition is decided for the simultaneous collapse: the
+ * merged vertex classes are the connected components of the crossed edges,
+ * and the result (every face around a merged vertex, relabelled) is checked to
+ * be a manifold quad mesh around each vertex, with no collapsed uncrossed
+ * edge, no merged edges other than the sides of one removed quad, and an
+ * unchanged Euler characteristic. Example: on the 2 x 2 x 2 cube after one
+ * quad vertex merge at a cube corner, the polychord of 14 crossings (13 quads)
+ * joins two former rings; its collapse gives the 2 x 1 x 1 box (23 -> 10
+ * quads, 25 -> 12 vertices). Such a collapse is committed by replacing the
+ * affected faces with new ones (the faces around the merged vertices get new
+ * descriptors), after a second, independent validation of the local rebuild.
+ *
+ * Feature edges (seed 4.2.4.6, `edge_is_constrained_map`): the polychord may
+ * cross feature edges. A crossed feature edge is contracted: its curve loses
+ * that edge. This is allowed when the feature graph stays homeomorphic, which
+ * is decided on the merged classes only (cost proportional to the affected region):
+ * - in each class, the feature vertices are either at most one vertex, or a
+ *   path of regular feature vertices (feature valence 2) joined by crossed
+ *   feature edges (the path is contracted to one vertex, its curve keeps its
+ *   end corners); refused (`feature_violation`) when a corner (feature valence
+ *   1 or at least 3) would merge with another feature vertex, when two feature
+ *   vertices not joined by crossed feature edges would merge (two curves, or
+ *   two parts of one curve, would be joined), when the crossed feature edges
+ *   of a class close a cycle (a feature loop would vanish), or when a
+ *   contracted path would merge with a boundary vertex;
+ * - two side edges that become one must not both be feature edges (two curves
+ *   would merge, `feature_violation`); a feature edge merged with a non-feature
+ *   edge stays a feature edge;
+ * - a created doublet must not lie on a feature edge (`feature_violation`).
+ *
+ * Then every curve keeps its end corners (a curve may lose edges but neither
+ * vanishes nor merges with another, since its last edge would join two
+ * corners, and no two feature edges become one), corners keep their feature
+ * valence, loops stay loops (of at least 3 edges: a loop of 2 or 1 edges would
+ * need two feature edges to become one or an uncrossed edge to collapse, both
+ * refused), and all surviving feature edges stay marked.
  *
  * Doublets (seed section 4.2.1.3): a merged interior vertex that is left with
  * only two quads (e.g. two merged vertices of valence 3) is removed in the same
@@ -621,7 +661,6 @@ apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, Poly
  * valid; otherwise it leaves the mesh unchanged. It is refused when
  * - `h` is null or its edge has no face (`invalid_input`);
  * - the polychord or a quad next to it is not made of quads (`not_quad`);
- * - the polychord is self-intersecting (`topology_change`; this case is not supported);
  * - the simultaneous collapse violates the Link condition: an uncrossed edge
  *   would collapse, edges that are not chained by "the two sides of one strip quad"
  *   would become one, a vertex would become non-manifold (its faces would not form a
@@ -632,17 +671,22 @@ apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, Poly
  *   it would leave a degenerate quad or another doublet), or a vertex would become a
  *   boundary vertex of valence 1 (`degenerate`);
  * - a created doublet lies on a feature edge (`feature_violation`);
- * - a crossed edge is a feature edge, two merged vertices are both feature vertices,
- *   or two side edges that become one are both feature edges (`feature_violation`);
+ * - the feature rules above fail (`feature_violation`);
  * - two boundary vertices would be merged other than through a crossed border
  *   edge (`boundary`);
  * - a quad next to the polychord would not be positively oriented against its
  *   reference normal before the collapse or against its own (`inversion`, the exact test of
  *   `collapse_diagonal()`).
  *
- * Placement of each merged vertex: the feature vertex if there is one, else the
- * boundary vertex if there is one, else the midpoint of the crossed edge (the
- * centroid when more than two vertices merge, on self-adjacent polychords).
+ * Placement of each merged class (the group of vertices that become one):
+ * - a contracted feature path `v0, ..., v(k-1)` goes to its middle vertex
+ *   `v(k/2)` when `k` is odd, to the midpoint of its middle edge
+ *   `(v(k/2-1), v(k/2))` when `k` is even: the merged vertex stays on its curve;
+ * - else a group with one feature vertex goes to that vertex (a corner never moves);
+ * - else a group with one boundary vertex goes to that vertex;
+ * - else the placement policy `get_placement` decides (by default the midpoint of the
+ *   crossed edge, the centroid when more than two vertices merge).
+ *
  * The cost is proportional to the length of the polychord times the size of
  * the one-rings involved.
  *
@@ -664,8 +708,19 @@ apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, Poly
  *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map}
- *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
+ *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges; crossed
+ *                           feature edges are contracted under the feature rules above, the flags of the
+ *                           merged edges are updated (a merged edge is a feature edge if one of its edges was)}
  *     \cgalParamDefault{no edge is constrained}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{get_placement}
+ *     \cgalParamDescription{the placement of each merged group without feature or boundary vertex: a model of
+ *                           the `VertexPlacement` concept (see `Centroid_placement`) called with the group of
+ *                           merged vertices, e.g. `QEM_placement` (which also sums the quadrics of every merged
+ *                           group, constrained groups included, into the surviving vertex) or a user functor.
+ *                           A functor that only has a legacy shape of another operator is not used (the centroid is)}
+ *     \cgalParamType{a model of `VertexPlacement`}
+ *     \cgalParamDefault{`Centroid_placement()`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{visitor}
  *     \cgalParamDescription{a visitor with the interface of `Default_operator_visitor`, told the vertices of the changed region after a committed operation}

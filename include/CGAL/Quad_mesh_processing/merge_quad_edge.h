@@ -117,11 +117,26 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
  * 3 whose two border edges are `(a, d)` and `(a, e)` (no triangle on that
  * side), `-2` when both ends are such border vertices. Vertex count: `-4`.
  *
- * Placement: each merged vertex goes to the position returned by the
- * placement functor (`get_placement`, by default `Group_centroid_placement`:
- * the centroid of its group), or, when one vertex of the group is a feature
- * vertex (incident to a constrained edge), stays at the position of that
- * vertex. The one-ring vertices `q_j`
+ * Feature edges (seed 4.2.4.6): a collapsed edge `(a, d)`, `(a, e)`, `(b, c)`
+ * or `(b, g)` may be a feature edge; it is contracted and its curve loses it.
+ * This is allowed when the feature graph stays homeomorphic, decided on the two
+ * groups only: the feature vertices of a group are at most one vertex, or a
+ * path of regular feature vertices (feature valence 2) joined by collapsed
+ * feature edges (e.g. a feature line `d, a, e` crossing the merged quads); a
+ * corner (feature valence 1 or at least 3) never merges with another feature
+ * vertex; a contracted path does not reach the boundary; no feature edge
+ * joins two vertices of a group other than a collapsed one; and the feature
+ * edges leaving a group have distinct images (no two curves join, no two
+ * feature edges become one). The removed one-ring edges `(x, q_j)` must not be
+ * feature edges.
+ *
+ * Placement of each merged group `{d, a, e}` (resp. `{g, b, c}`): a contracted
+ * feature path of three vertices goes to its middle vertex `a`, one of two
+ * vertices to the midpoint of its collapsed feature edge (the vertex stays on
+ * its curve); a group with one feature vertex stays at that vertex (a corner
+ * never moves); the other groups go to the position returned by the
+ * placement policy (`get_placement`, by default `Centroid_placement`: the
+ * centroid of the group, in the order `{d, a, e}`). The one-ring vertices `q_j`
  * that lose their edge to the merged end (on a regular grid, the new quad
  * `(x, p, q1, r)` has a flat angle at `q1`) are relaxed to the centroid of
  * their remaining neighbours, as the seed smooths the one-ring after each
@@ -137,9 +152,8 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
  * - `boundary`: a merged vertex is on the boundary and the corresponding end is not
  *   a border vertex of valence 3 with border edges `(a, d)` and `(a, e)` (resp. for `b`),
  *   or `(d, c)` or `(e, g)` is a border edge;
- * - `feature_violation`: a collapsed edge (`(a, d)`, `(a, e)`, `(b, c)`, `(b, g)`) or a
- *   removed one-ring edge `(x, q_j)` is constrained, two of the three merged parallel
- *   edges are constrained, or a group contains two feature vertices;
+ * - `feature_violation`: a removed one-ring edge `(x, q_j)` is constrained, two of the
+ *   three merged parallel edges are constrained, or the feature rules above fail;
  * - `topology_change`: the result would be non-manifold, contain a multiple edge or
  *   change the Euler characteristic (Link condition of the merge);
  * - `inversion`: a new or modified quad would fail the exact corner test of
@@ -167,13 +181,18 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
  *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map}
- *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges}
+ *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges; collapsed
+ *                           feature edges are contracted under the feature rules above}
  *     \cgalParamDefault{no edge is constrained}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{get_placement}
- *     \cgalParamDescription{the placement of a merged vertex group without feature vertex,
- *                           a functor with the signature of `Group_centroid_placement`}
- *     \cgalParamDefault{`Group_centroid_placement()`}
+ *     \cgalParamDescription{the placement of a merged vertex group without feature vertex: a model of the
+ *                           `VertexPlacement` concept (see `Centroid_placement`) called with the group
+ *                           `{d, a, e}` (resp. `{g, b, c}`), e.g. `QEM_placement` (which also sums the quadrics of
+ *                           each group into `a`, resp. `b`) or a user functor; the legacy shape
+ *                           `placement(std::array<vertex_descriptor, 3>, pmesh, vpm)` is accepted too}
+ *     \cgalParamType{a model of `VertexPlacement`}
+ *     \cgalParamDefault{`Centroid_placement()` (`Group_centroid_placement` is an alias)}
  *   \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
