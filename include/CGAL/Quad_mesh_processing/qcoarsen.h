@@ -12,7 +12,10 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <CGAL/Quad_mesh_processing/Bad_input_error.h>
+
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 
@@ -25,6 +28,8 @@ enum face_importance_map_t { face_importance_map };
 enum face_alignment_map_t { face_alignment_map };
 enum cost_offset_t { cost_offset };
 enum valence_penalty_t { valence_penalty };
+enum irregular_vertex_factor_t { irregular_vertex_factor };
+enum local_smoothing_iterations_t { local_smoothing_iterations };
 } // namespace internal_np
 
 namespace parameters {
@@ -48,6 +53,15 @@ CGAL_QMP_QC_PARAM(cost_offset)
 /// \ingroup PkgQuadMeshProcessingRef
 /// the constant `beta` of the worst-valence penalty of the qCoarsen cost (`double`). Default: 100.
 CGAL_QMP_QC_PARAM(valence_penalty)
+/// \ingroup PkgQuadMeshProcessingRef
+/// the factor `c` of the irregular-vertex term of the qCoarsen cost (`double`, at least 1): the cost is
+/// multiplied by `c^(n_after - n_before)`, `n` the number of non-ideal vertices among the vertices the
+/// operation changes. Default: 8; 1 gives the seed's cost exactly.
+CGAL_QMP_QC_PARAM(irregular_vertex_factor)
+/// \ingroup PkgQuadMeshProcessingRef
+/// passes of the importance-weighted centroidal smoothing (seed 4.3.3.1) applied to the vertices of the
+/// one-ring quads of each operation (`unsigned int`). Default: 1; 0 smooths only at the end.
+CGAL_QMP_QC_PARAM(local_smoothing_iterations)
 
 #undef CGAL_QMP_QC_PARAM
 } // namespace parameters
@@ -158,6 +172,10 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
   s.max_error = choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
   s.a = choose_parameter(get_parameter(np, internal_np::cost_offset), 0.01);
   s.beta = choose_parameter(get_parameter(np, internal_np::valence_penalty), 100.);
+  s.irregular_factor = choose_parameter(get_parameter(np, internal_np::irregular_vertex_factor), 8.);
+  if(!(s.irregular_factor >= 1.) || !std::isfinite(s.irregular_factor))
+    throw Bad_input_error(Bad_input_error::OTHER, "qcoarsen: irregular_vertex_factor must be a finite number >= 1");
+  s.local_smoothing_iterations = choose_parameter(get_parameter(np, internal_np::local_smoothing_iterations), 1u);
   s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
   s.seed = choose_parameter(get_parameter(np, internal_np::random_seed), 0u);
 

@@ -45,6 +45,8 @@ struct Settings
   std::size_t target = 0;
   double max_error = std::numeric_limits<double>::infinity();
   double a = 0.01, beta = 100.;
+  double irregular_factor = 8.;
+  unsigned int local_smoothing_iterations = 1;
   unsigned int smoothing_iterations = 5;
   unsigned int seed = 0;
 };
@@ -97,6 +99,7 @@ class Coarsener
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<double>>::type VDouble;
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<Vec>>::type VVec;
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<std::uint64_t>>::type VStamp;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<int>>::type VInt;
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<std::uint64_t>>::type FStamp;
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_edge_property_t<std::uint64_t>>::type EStamp;
 
@@ -115,10 +118,16 @@ class Coarsener
   struct QEM_placement
   {
     const Coarsener* self;
+    int mode = 0; // 0: QEM, 1: midpoint, 2: source(h), 3: target(next(h))
     Point operator()(halfedge_descriptor h, const PolygonMesh& pm, const VPM& vpm) const
     {
-      const Vec p = self->qem_position(source(h, pm), target(next(h, pm), pm));
       (void)vpm;
+      const vertex_descriptor a = source(h, pm), c = target(next(h, pm), pm);
+      Vec p;
+      if(mode == 0) p = self->qem_position(a, c);
+      else if(mode == 1) p = mul(add(self->P(a), self->P(c)), 0.5);
+      else if(mode == 2) p = self->P(a);
+      else p = self->P(c);
       return Point(p[0], p[1], p[2]);
     }
   };
@@ -129,6 +138,7 @@ public:
       imp_(get(CGAL::dynamic_vertex_property_t<double>(), pm)),
       align_(get(CGAL::dynamic_vertex_property_t<Vec>(), pm)),
       vstamp_(get(CGAL::dynamic_vertex_property_t<std::uint64_t>(), pm)),
+      vinfo_(get(CGAL::dynamic_vertex_property_t<int>(), pm)),
       fver_(get(CGAL::dynamic_face_property_t<std::uint64_t>(), pm)),
       fstamp_(get(CGAL::dynamic_face_property_t<std::uint64_t>(), pm)),
       estamp_(get(CGAL::dynamic_edge_property_t<std::uint64_t>(), pm))
@@ -142,6 +152,7 @@ public:
       if(first) { lo = hi = p; first = false; }
       for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
       put(vstamp_, v, 0);
+      refresh_info(v);
     }
     diag_ = norm(sub(hi, lo));
     if(!(diag_ > 0.)) diag_ = 1.;
@@ -161,7 +172,7 @@ public:
     {
       try
       {
-        compute_curvature_attributes(pm_, fimp, falign, 24, parameters::vertex_point_map(vpm_).geom_traits(gt_));
+        Curvature::fast_face_attributes(pm_, fimp, falign, 24, vpm_, gt_);
         computed = true;
       }
       catch(const Bad_input_error&) { computed = false; }
@@ -276,11 +287,24 @@ public:
     return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
   }
 
-  bool is_border_v(vertex_descriptor v) const { return Operators::is_border_vertex(v, pm_); }
-  bool is_constrained_v(vertex_descriptor v) const
+  // cached per vertex: valence * 4 + 2 * (feature vertex) + (border vertex); refreshed for
+  // every vertex of the faces around the kept vertices after each operation, which holds
+  // every vertex whose valence, border or feature status can have changed
+  void refresh_info(vertex_descriptor v)
   {
-    return Operators::is_border_vertex(v, pm_) || Operators::is_feature_vertex(v, pm_, ecm_);
+    int n = 0;
+    bool border = false, feature = false;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+    {
+      ++n;
+      if(!border && (is_border(h, pm_) || is_border(opposite(h, pm_), pm_))) border = true;
+      if(!feature && get(ecm_, edge(h, pm_))) feature = true;
+    }
+    put(vinfo_, v, 4 * n + (feature ? 2 : 0) + (border ? 1 : 0));
   }
+  bool is_border_v(vertex_descriptor v) const { return (get(vinfo_, v) & 1) != 0; }
+  bool is_feature_v(vertex_descriptor v) const { return (get(vinfo_, v) & 2) != 0; }
+  bool is_constrained_v(vertex_descriptor v) const { return (get(vinfo_, v) & 3) != 0; }
 
   // QEM position of the merge of u and w (the operators override it for constrained vertices)
   Vec qem_position(vertex_descriptor u, vertex_descriptor w) const
@@ -386,23 +410,31 @@ public:
     const double a = s_.a;
     const double t1 = Vb / Va_c + a, t2 = D + a, t3 = A_before / Aa_c + a;
     double E = t1 * t1 * t2 * t2 * t3 * t3;
+    if(s_.irregular_factor != 1.)
+    {
+      auto irregular = [&](const Valence_set& vs) {
+        int n = 0;
+        for(const auto& x : vs.v) n += (x.first != ideal(x.second)) ? 1 : 0;
+        return n;
+      };
+      E *= std::pow(s_.irregular_factor, double(irregular(after) - irregular(before)));
+    }
     if(da > db) E += s_.beta * double(dv_a);
     return E;
   }
 
-  std::size_t val(vertex_descriptor v) const { return Operators::valence(v, pm_); }
+  std::size_t val(vertex_descriptor v) const { return std::size_t(get(vinfo_, v) >> 2); }
 
   // ---------------------------------------------------------------- candidate costs
   // quMerge of source(h) and target(next(h)); false if obviously invalid
   bool cost_qu(halfedge_descriptor h, double& E)
   {
     ++report_.evaluations;
-    if(Operators::degree_of_face(face(h, pm_), pm_) != 4) return false;
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_);
     const bool ba = is_border_v(a), bc = is_border_v(c);
     if(ba && bc) return false;
-    const bool ca = ba || Operators::is_feature_vertex(a, pm_, ecm_), cc = bc || Operators::is_feature_vertex(c, pm_, ecm_);
+    const bool ca = ba || is_feature_v(a), cc = bc || is_feature_v(c);
     if(ca && cc) return false;
     const int va = int(val(a)), vb = int(val(b)), vc = int(val(c)), vd = int(val(d));
     const bool bb = is_border_v(b), bd = is_border_v(d);
@@ -471,7 +503,7 @@ public:
     ++report_.evaluations;
     const halfedge_descriptor h2 = opposite(h, pm_);
     if(is_border(h, pm_) || is_border(h2, pm_)) return false;
-    if(Operators::degree_of_face(face(h, pm_), pm_) != 4 || Operators::degree_of_face(face(h2, pm_), pm_) != 4) return false;
+    if(Operators::degree_of_face(face(h2, pm_), pm_) != 4) return false;
     for(halfedge_descriptor k : { prev(h, pm_), next(h, pm_), next(h2, pm_), prev(h2, pm_) })
       if(get(ecm_, edge(k, pm_))) return false;
     Operators::QE_side<PolygonMesh> sa, sb;
@@ -588,11 +620,69 @@ public:
         const vertex_descriptor v = target(k, pm_);
         if(get(vstamp_, v) == vstamp_count_) continue;
         put(vstamp_, v, vstamp_count_);
+        refresh_info(v);
         v1.push_back(v);
       }
+    for(unsigned int it = 0; it < s_.local_smoothing_iterations; ++it) smooth_local(v1);
     std::vector<face_descriptor> f2;
     faces_around(v1, f2);
     push_candidates(f2);
+  }
+
+  // one Gauss-Seidel pass of the importance-weighted centroidal smoothing of seed 4.3.3.1
+  // on the vertices vs, projected to their tangent plane; a move is kept only if every
+  // incident quad passes the exact corner test of the operators (halved twice otherwise)
+  void smooth_local(const std::vector<vertex_descriptor>& vs)
+  {
+    for(vertex_descriptor v : vs)
+    {
+      if(is_constrained_v(v)) continue;
+      ring_.clear();
+      ring_n_.clear();
+      Vec c{ { 0., 0., 0. } }, n{ { 0., 0., 0. } };
+      double w = 0.;
+      bool ok = true;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+      {
+        const face_descriptor f = face(h, pm_);
+        if(Operators::degree_of_face(f, pm_) != 4) { ok = false; break; }
+        const auto q = Operators::quad_points(f, pm_, vpm_);
+        std::array<double, 3> rn;
+        if(!Operators::quad_reference_normal(q, rn)) { ok = false; break; }
+        ring_.push_back(f);
+        ring_n_.push_back(rn);
+        double a = 0.;
+        Vec fc{ { 0., 0., 0. } };
+        for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm_), pm_))
+        {
+          a += get(imp_, target(k, pm_));
+          fc = add(fc, P(target(k, pm_)));
+        }
+        a *= 0.25;
+        c = add(c, mul(fc, 0.25 * a));
+        w += a;
+        Vec un{ { rn[0], rn[1], rn[2] } };
+        normalize(un);
+        n = add(n, un);
+      }
+      if(!ok || !(w > 0.)) continue;
+      c = mul(c, 1. / w);
+      const Vec p = P(v);
+      if(normalize(n)) c = sub(c, mul(n, dot(sub(c, p), n)));
+      for(double step : { 1., 0.5, 0.25 })
+      {
+        const Vec q = add(p, mul(sub(c, p), step));
+        if(q == p) break;
+        const Point qp(q[0], q[1], q[2]);
+        const Point old = get(vpm_, v);
+        put(vpm_, v, qp);
+        bool valid = true;
+        for(std::size_t i = 0; i < ring_.size() && valid; ++i)
+          valid = Operators::is_valid_new_quad(Operators::quad_points(ring_[i], pm_, vpm_), ring_n_[i], gt_);
+        if(valid) break;
+        put(vpm_, v, old);
+      }
+    }
   }
 
   bool check_error(const Vec& p)
@@ -613,8 +703,13 @@ public:
   bool apply_qu(halfedge_descriptor h)
   {
     Operators::Diagonal_collapse_plan<PolygonMesh, Point> plan;
-    const QEM_placement placement{ this };
-    const Operation_result r = Operators::check_collapse_diagonal(h, pm_, vpm_, ecm_, gt_, placement, plan);
+    QEM_placement placement{ this, 0 };
+    Operation_result r = Operators::check_collapse_diagonal(h, pm_, vpm_, ecm_, gt_, placement, plan);
+    for(int mode = 1; mode <= 3 && !r && r.status() == Operation_status::inversion; ++mode)
+    {
+      placement.mode = mode;
+      r = Operators::check_collapse_diagonal(h, pm_, vpm_, ecm_, gt_, placement, plan);
+    }
     if(!r) { refused(false, r); return false; }
     const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
                      CGAL::to_double(plan.position.z()) } };
@@ -694,12 +789,15 @@ private:
   VDouble imp_;
   VVec align_;
   VStamp vstamp_;
+  VInt vinfo_;
   FStamp fver_, fstamp_;
   EStamp estamp_;
   std::unique_ptr<Quad_quadrics<PolygonMesh>> quadrics_;
   std::unique_ptr<Reference_surface<GT>> ref_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
   Valence_set before_, after_;
+  std::vector<face_descriptor> ring_;
+  std::vector<std::array<double, 3>> ring_n_;
   double diag_ = 1.;
   std::size_t nfaces_ = 0;
   std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
