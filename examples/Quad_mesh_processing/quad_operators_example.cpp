@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The six transactional quad-mesh operators, each applied once to a copy of
 // the same generated mesh (the surface of the unit cube, 4 x 4 quads per
-// side): faces, vertices and the valence histogram before and after, and a
+// side; a 2 x 2 x 2 cube for the self-intersecting polychord): faces, vertices
+// and the valence histogram before and after, and a
 // validity check of the result; one refused call shows that a refusal leaves
 // the mesh unchanged. Returns 1 if an operator is refused where it should
 // apply, leaves an invalid mesh, or changes the mesh when it refuses.
@@ -15,6 +16,7 @@
 #include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/pillow_edge_loop.h>
+#include <CGAL/Quad_mesh_processing/polychords.h>
 #include <CGAL/Quad_mesh_processing/remove_doublets.h>
 #include <CGAL/Quad_mesh_processing/split_polychord.h>
 
@@ -75,6 +77,17 @@ int main()
     { "collapse_polychord", nullptr,
       [&](Mesh& m) { // the ring of 16 quads crossing the edge (0.5,0.5,1)-(0.75,0.5,1)
         return QMP::collapse_polychord(find_halfedge(m, top_center, top_right), m); }, false },
+    { "collapse_polychord",
+      [&](Mesh& m) { // a self-intersecting polychord: the 2 x 2 x 2 cube after a diagonal collapse at a corner
+        QMP::make_quad_cube(2, m);
+        return bool(QMP::collapse_diagonal(find_diagonal(m, Point(0., 0., 0.), Point(0.5, 0.5, 0.)), m));
+      },
+      [&](Mesh& m) { // its polychord through the edge (0,0,0.5)-(0,0.5,0.5) crosses one quad twice
+        const halfedge_descriptor h = find_halfedge(m, Point(0., 0., 0.5), Point(0., 0.5, 0.5));
+        if(h == Mesh::null_halfedge() || !QMP::polychord(h, m).is_self_intersecting)
+          return QMP::Operation_result(QMP::Operation_status::invalid_input, "expected a self-intersecting polychord");
+        return QMP::collapse_polychord(h, m);
+      }, false },
     { "collapse_diagonal", nullptr,
       [&](Mesh& m) { // merge (0.5,0.5,1) with the opposite corner (0.75,0.75,1) of their quad
         return QMP::collapse_diagonal(find_diagonal(m, top_center, Point(0.75, 0.75, 1.)), m); }, false },
