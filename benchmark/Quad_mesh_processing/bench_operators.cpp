@@ -26,8 +26,8 @@
 // collapse and the midpoint placement); drawing the element is not (the clock
 // readings add about 30 ns to each timed call, 2-4 % of a CGAL collapse). Each row
 // runs `runs` times (default 3) and reports the best time; the counts must
-// be identical in every run (determinism). After each copy the final mesh is
-// checked: is_valid_quad_mesh(), unchanged Euler characteristic, boundary
+// be identical in every run (determinism). After each copy of the first run
+// the final mesh is checked: is_valid_quad_mesh(), unchanged Euler characteristic, boundary
 // loops, components and feature-graph topology, and every quad passes the operators' exact corner
 // test against its own reference normal (no inverted quad); for CGAL,
 // is_valid_polygon_mesh() and is_triangle_mesh(). The program returns 1 if a
@@ -290,6 +290,7 @@ struct Row
   double best = 1e300;
   bool deterministic = true;
   std::string problem; // empty when the final mesh passed every check
+  bool check = true;    // check the final meshes (first run only: the other runs repeat it exactly)
   double rss = 0.;
   double attempted_rate() const { return double(attempts) / best; }
   double applied_rate() const { return double(applied) / best; }
@@ -301,6 +302,7 @@ static void repeat(Row& row, int runs, const std::function<void(Row&, double&)>&
   for(int r = 0; r < runs; ++r)
   {
     Row x;
+    x.check = (r == 0);
     double t = 0.;
     one_run(x, t);
     if(r == 0)
@@ -358,7 +360,7 @@ void run_halfedge_operator(const Mesh& input, const std::string& name, std::size
         else ++x.refusals[QMP::to_string(r.status())];
       }
       x.faces_after = live_faces(m);
-      const std::string problem = check_quad_mesh(m, before, features_before);
+      const std::string problem = x.check ? check_quad_mesh(m, before, features_before) : std::string();
       if(!problem.empty() && x.problem.empty()) x.problem = problem;
     }
   });
@@ -403,7 +405,8 @@ void run_cgal_collapse(const Mesh& input, std::size_t n, std::size_t copies, uns
         else ++x.refusals["link_condition"];
       }
       x.faces_after = live_faces(m);
-      if(!CGAL::is_valid_polygon_mesh(m)) x.problem = "invalid triangle mesh";
+      if(!x.check) {}
+      else if(!CGAL::is_valid_polygon_mesh(m)) x.problem = "invalid triangle mesh";
       else if(!CGAL::is_triangle_mesh(m)) x.problem = "not a triangle mesh";
     }
   });
@@ -459,7 +462,7 @@ void run_doublets(const Mesh& input, std::size_t n, std::size_t copies, unsigned
         else ++x.refusals[QMP::to_string(r.status())];
       }
       x.faces_after = live_faces(m);
-      const std::string problem = check_quad_mesh(m, before, features_before);
+      const std::string problem = x.check ? check_quad_mesh(m, before, features_before) : std::string();
       if(!problem.empty() && x.problem.empty()) x.problem = problem;
     }
   });
@@ -477,7 +480,7 @@ void run_doublets(const Mesh& input, std::size_t n, std::size_t copies, unsigned
       x.attempts += dv.size();
       if(removed < dv.size()) x.refusals["left"] += dv.size() - removed;
       x.faces_after = live_faces(m);
-      const std::string problem = check_quad_mesh(m, before, features_before);
+      const std::string problem = x.check ? check_quad_mesh(m, before, features_before) : std::string();
       if(!problem.empty() && x.problem.empty()) x.problem = problem;
     }
   });
