@@ -105,8 +105,10 @@ static double peak_rss_mb()
 //
 // Other meshes (Polyhedron_3, whose handles of deleted faces cannot be
 // tested): a snapshot of the faces. Before each operation, the faces within
-// two rings of the faces of the target edge are collected (every face an
-// operation of this benchmark can delete is among them); after an applied
+// two rings of the faces of the target edge are collected (every face that
+// the operators run here on Polyhedron_3, collapse_diagonal(), merge_quad_edge()
+// and CGAL's Euler::collapse_edge(), can delete is among them; not so for a
+// polychord operation, which is not run on Polyhedron_3); after an applied
 // operation they are marked as touched, and a touched face is never drawn
 // again (redrawn instead). The snapshot is rebuilt, and the marks cleared,
 // when a quarter of it is touched. Drawing a face of the snapshot that is
