@@ -60,7 +60,7 @@ void check_applied(World<Mesh>& w, const std::string& sig_before, const std::str
   QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
   // topology of the feature graph (a split feature edge adds one feature edge and one degree-2 vertex)
   auto topo = [](const std::string& s) { return s.substr(s.find(' ') + 1); };
-  const std::string sig = feature_signature(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
   QMP_CHECK(topo(sig) == topo(sig_before), what << ": feature graph " << sig << " vs " << sig_before);
   for(auto f : faces(w.m))
   {
@@ -434,6 +434,10 @@ void test_refusals()
 
 // ---------------------------------------------------------------- random
 
+std::size_t& qe_feature_crossing_attempts() { static std::size_t n = 0; return n; }
+std::size_t& qe_feature_crossings_applied() { static std::size_t n = 0; return n; }
+std::size_t& qe_feature_edges_contracted() { static std::size_t n = 0; return n; }
+
 template <class Mesh>
 void attempt_merge(World<Mesh>& w, std::mt19937& rng)
 {
@@ -442,13 +446,20 @@ void attempt_merge(World<Mesh>& w, std::mt19937& rng)
   auto h = halfedge(f, w.m);
   for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
   const auto before = full_state(w.m, w.ft);
-  const std::string sig = feature_signature(w.m, w.ft);
+  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
   const std::size_t f0 = count_faces(w.m), v0 = count_vertices(w.m);
+  // collapsed feature edges (a, d), (a, e), (b, c), (b, g): contracted if the merge applies (seed 4.2.4.6)
+  std::size_t collapsed_features = 0;
+  if(!is_border(h, w.m) && !is_border(opposite(h, w.m), w.m))
+    for(auto k : { prev(h, w.m), next(h, w.m), next(opposite(h, w.m), w.m), prev(opposite(h, w.m), w.m) })
+      collapsed_features += get(w.ft, edge(k, w.m)) ? 1 : 0;
   const QMP::Operation_result r = QMP::merge_quad_edge(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
   record<Mesh>("merge_quad_edge", r);
   const std::string what = w.name + " merge_quad_edge";
+  if(collapsed_features > 0) ++qe_feature_crossing_attempts();
   if(r)
   {
+    if(collapsed_features > 0) { ++qe_feature_crossings_applied(); qe_feature_edges_contracted() += collapsed_features; }
     const std::size_t df = f0 - count_faces(w.m);
     QMP_CHECK(df >= 2 && df <= 4, what << ": " << df << " faces removed");
     QMP_CHECK(v0 - count_vertices(w.m) == 4, what << ": vertices removed " << (v0 - count_vertices(w.m)));
@@ -474,6 +485,7 @@ void run(std::size_t attempts, unsigned seed)
     init_world(*wp, cs[ci].make, cs[ci].features, name);
     const std::size_t per_case = cs[ci].large ? large_share : rest / ns + (si < rest % ns ? 1 : 0);
     if(!cs[ci].large) ++si;
+    const std::size_t applied0 = stats()["merge_quad_edge"].applied, crossings0 = qe_feature_crossings_applied();
     for(std::size_t k = 0; k < per_case; ++k)
     {
       if(count_faces(wp->m) * 2 < wp->initial_faces || count_faces(wp->m) < 12)
@@ -483,6 +495,9 @@ void run(std::size_t attempts, unsigned seed)
       }
       attempt_merge(*wp, rng);
     }
+    if(cs[ci].large)
+      std::cout << name << ": " << per_case << " attempts, applied " << stats()["merge_quad_edge"].applied - applied0
+                << ", contracting feature edges " << qe_feature_crossings_applied() - crossings0 << std::endl;
   }
 }
 
@@ -499,6 +514,8 @@ void print_stats(std::size_t attempts)
     std::cout << std::endl;
   }
   for(const auto& m : refusal_messages()) std::cout << "  " << m.second << "  " << m.first << std::endl;
+  std::cout << "merges contracting feature edges: attempted " << qe_feature_crossing_attempts() << ", applied "
+            << qe_feature_crossings_applied() << ", feature edges contracted " << qe_feature_edges_contracted() << std::endl;
   std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
   QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
   QMP_EXPECT_EQ(violations(), 0u, "property violations");

@@ -310,7 +310,8 @@ void run(std::size_t attempts, unsigned seed)
     init_world(*wp, cs[ci].make, cs[ci].features, name);
     const std::size_t per_case = cs[ci].large ? large_share : rest / ns + (si < rest % ns ? 1 : 0);
     if(!cs[ci].large) ++si;
-    const std::size_t crossings0 = feature_crossings_applied();
+    const std::size_t crossings0 = feature_crossings_applied(), pc_attempts0 = stats()["collapse_polychord"].attempts,
+                      pc_applied0 = stats()["collapse_polychord"].applied;
     for(std::size_t k = 0; k < per_case; ++k)
     {
       if(count_faces(wp->m) * 3 < wp->initial_faces || count_faces(wp->m) < 8)
@@ -325,7 +326,9 @@ void run(std::size_t attempts, unsigned seed)
       else attempt_remove_doublet(w, rng, cs[ci].features && op >= 18);
     }
     if(cs[ci].large)
-      std::cout << name << ": " << per_case << " attempts, polychord collapses crossing features applied: "
+      std::cout << name << ": " << per_case << " attempts, collapse_polychord attempted "
+                << stats()["collapse_polychord"].attempts - pc_attempts0 << ", applied "
+                << stats()["collapse_polychord"].applied - pc_applied0 << ", of which crossing feature edges "
                 << feature_crossings_applied() - crossings0 << std::endl;
   }
 }
