@@ -428,6 +428,57 @@ void test_qem_on_a_cube()
   }
 }
 
+// QEM_placement keeps the quadrics up to date in collapse_polychord (every merged
+// class, border classes included) and merge_quad_edge (both groups).
+template <class Mesh>
+void test_qem_quadric_updates()
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::string T = std::string(mesh_name<Mesh>()) + " QEM quadric updates";
+  auto same = [](const QMP::Quadric& a, const QMP::Quadric& b) {
+    return (a.A() - b.A()).norm() <= 1e-12 * (1. + a.A().norm()) && (a.b() - b.b()).norm() <= 1e-12 * (1. + a.b().norm()) &&
+           std::fabs(a.c() - b.c()) <= 1e-12 * (1. + std::fabs(a.c()));
+  };
+  { // the column x in [2, 3] of a bent 6 x 6 grid (z = (x - 3)^2 / 8): 7 pairs {(2,y), (3,y)}
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    for(auto v : vertices(m)) { const Point_3 p = point_of(m, v); put(CGAL::vertex_point, m, v, Point_3(p.x(), p.y(), (p.x() - 3) * (p.x() - 3) / 8.)); }
+    QMP::Quad_quadrics<Mesh> quadrics(m);
+    const QMP::QEM_placement<Mesh> qem(quadrics);
+    std::vector<QMP::Quadric> sums;
+    std::vector<std::pair<vertex_descriptor, vertex_descriptor>> pairs;
+    for(int y = 0; y <= 6; ++y)
+    {
+      const auto u = find_vertex(m, 2, y, 0.125), w = find_vertex(m, 3, y, 0.);
+      pairs.emplace_back(u, w);
+      sums.push_back(quadrics[u] + quadrics[w]);
+    }
+    const auto h3 = halfedge(pairs[3].first, pairs[3].second, m);
+    QMP_EXPECT(h3.second, T << ": the edge (2,3)-(3,3)");
+    const QMP::Operation_result r = QMP::collapse_polychord(h3.first, m, CGAL::parameters::get_placement(qem));
+    QMP_EXPECT(r, T << ": collapse_polychord refused: " << r);
+    std::size_t checked = 0;
+    for(std::size_t i = 0; i < pairs.size(); ++i)
+      for(auto v : vertices(m))
+        if(v == pairs[i].first || v == pairs[i].second)
+        {
+          QMP_EXPECT(same(quadrics[v], sums[i]), T << ": quadric of the merged pair " << i);
+          ++checked;
+        }
+    QMP_EXPECT_EQ(checked, 7u, T << ": one survivor per pair");
+  }
+  { // merge_quad_edge: groups {d, a, e} -> a and {g, b, c} -> b
+    Mesh m; QMP::make_quad_grid(6, 6, m, 6., 6.);
+    QMP::Quad_quadrics<Mesh> quadrics(m);
+    const QMP::QEM_placement<Mesh> qem(quadrics);
+    const auto a = find_vertex(m, 2, 3), b = find_vertex(m, 3, 3);
+    const QMP::Quadric qa = quadrics[find_vertex(m, 2, 2)] + quadrics[a] + quadrics[find_vertex(m, 2, 4)];
+    const QMP::Quadric qb = quadrics[find_vertex(m, 3, 2)] + quadrics[b] + quadrics[find_vertex(m, 3, 4)];
+    const QMP::Operation_result r = QMP::merge_quad_edge(hedge(m, 2, 3, 3, 3), m, CGAL::parameters::get_placement(qem));
+    QMP_EXPECT(r, T << ": merge_quad_edge refused: " << r);
+    QMP_EXPECT(same(quadrics[a], qa) && same(quadrics[b], qb), T << ": quadrics of the two merged groups");
+  }
+}
+
 // A user placement with the group shape (a model of VertexPlacement): a pair
 // goes to the point at a quarter from its first vertex, a larger group to its
 // middle vertex.
@@ -503,6 +554,8 @@ int main()
   test_qem_on_a_plane<Polyhedron>();
   test_qem_on_a_cube<SM>();
   test_qem_on_a_cube<Polyhedron>();
+  test_qem_quadric_updates<SM>();
+  test_qem_quadric_updates<Polyhedron>();
   test_user_placement<SM>();
   test_user_placement<Polyhedron>();
   test_polychord_crossing_a_feature_line<SM>();
