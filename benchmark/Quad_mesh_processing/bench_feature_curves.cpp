@@ -11,9 +11,15 @@
 //
 // bench_feature_curves [--model FILE] [--points N] [--noise uniform|gaussian]
 //                      [--levels 0,0.01,...] [--seed S] [--angle DEG]
-//                      [--radius-factors 6,...] [--no-vcm] [--vcm-threshold T]
+//                      [--radius-factors 0,6,...] (0 = default radius) [--no-vcm] [--vcm-threshold T]
 //                      [--vcm-offset 5,10] [--vcm-convolution 3,6]   (VCM radii, x spacing)
-//                      [--write-points PREFIX]
+//                      [--write-points PREFIX] [--diagnose]
+//
+// --diagnose runs the stages one at a time and
+// prints, for every radius factor, per stage the counts and the precision of the intermediate results
+// against the ground truth (candidates: share whose noise-free point lies
+// within R/2 of the truth, recall of the points within R/4; edge cloud and
+// polylines: distance quantiles to the truth in d_B).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -37,6 +43,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <memory>
+#include <algorithm>
 #include <random>
 #include <sstream>
 #include <string>
@@ -53,7 +61,7 @@ struct Row
   double time = 0, peak_mb = 0, param = 0, param2 = 0, outputs = 0, corners = 0;
   QMP::Feature_accuracy acc;
   double stage[5] = {0, 0, 0, 0, 0};
-  double candidates = 0, tau = 0;
+  double candidates = 0, tau = 0, noise = 0;
 };
 
 static double peak_mb()
@@ -110,16 +118,123 @@ static void print_row(const char* method, double level, std::size_t n, const Row
   std::fflush(stdout);
 }
 
+// distance of points to the truth polylines (dense samples of the truth, nearest sample)
+struct Truth_distance
+{
+  std::vector<Point> samples;
+  std::unique_ptr<QMP::internal::Feature_curves::Point_search<K>> search;
+  Truth_distance(const std::vector<std::vector<Point>>& truth, double step)
+  {
+    for(const auto& pl : truth)
+      for(std::size_t i = 1; i < pl.size(); ++i)
+      {
+        double l = std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
+        std::size_t m = (std::max)(std::size_t(1), std::size_t(std::ceil(l / step)));
+        for(std::size_t k = 0; k < m; ++k) samples.push_back(pl[i - 1] + (pl[i] - pl[i - 1]) * (double(k) / double(m)));
+      }
+    if(!truth.empty() && !truth.back().empty()) samples.push_back(truth.back().back());
+    search.reset(new QMP::internal::Feature_curves::Point_search<K>(samples));
+  }
+  double operator()(const Point& p) const { return std::sqrt(CGAL::squared_distance(p, samples[search->nearest(p)])); }
+};
+
+static void print_quantiles(const char* what, std::vector<double> d, double dB)
+{
+  if(d.empty()) { std::printf("#   %-22s empty\n", what); return; }
+  std::sort(d.begin(), d.end());
+  auto q = [&](double f) { return d[std::min(d.size() - 1, std::size_t(f * double(d.size())))] / dB; };
+  std::size_t w1 = 0, w2 = 0;
+  for(double x : d) { if(x <= 0.01 * dB) ++w1; if(x <= 0.02 * dB) ++w2; }
+  std::printf("#   %-22s n %7zu  median %.4f  p90 %.4f  p99 %.4f  max %.4f  within 0.01: %.3f  0.02: %.3f\n", what,
+              d.size(), q(0.5), q(0.9), q(0.99), d.back() / dB, double(w1) / double(d.size()), double(w2) / double(d.size()));
+}
+
+static void diagnose_run(const std::vector<Point>& pts, const std::vector<Point>& clean,
+                         const std::vector<std::vector<Point>>& truth, const std::vector<Point>& truth_corners,
+                         double dB, double spacing, double factor)
+{
+  Truth_distance td(truth, 0.0005 * dB);
+  std::unique_ptr<QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag>> xp;
+  if(factor > 0) xp.reset(new QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing)));
+  else xp.reset(new QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag>(pts));
+  QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag>& x = *xp;
+  const double R = x.result().rmls_radius;
+  factor = R / spacing;
+  auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::size_t>& F = x.select_candidates();
+  const auto& res = x.result();
+  std::vector<double> dclean(pts.size());
+  for(std::size_t i = 0; i < pts.size(); ++i) dclean[i] = td(clean[i]);
+  std::size_t near = 0, near_f = 0, f_near = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i) if(dclean[i] < 0.25 * R) ++near;
+  std::vector<unsigned char> isf(pts.size(), 0);
+  for(std::size_t i : F) { isf[i] = 1; if(dclean[i] < 0.5 * R) ++f_near; }
+  for(std::size_t i = 0; i < pts.size(); ++i) if(isf[i] && dclean[i] < 0.25 * R) ++near_f;
+  std::printf("# diagnose: R = %.1f s = %.5f d_B, spacing %.5f d_B, tau %.4g (= %.3f s), estimated noise %.4g d_B\n", factor,
+              R / dB, spacing / dB, res.tau, res.tau / spacing, x.result().noise_scale / dB);
+  std::printf("#   stage 1 candidates %zu of %zu (%.1f s): precision (within R/2) %.3f, recall (of %zu within R/4) %.3f\n",
+              F.size(), pts.size(), res.stage_seconds[0], F.empty() ? 0. : double(f_near) / double(F.size()), near,
+              near ? double(near_f) / double(near) : 0.);
+  std::vector<Point> E = x.project_candidates();
+  std::vector<double> dE, dU;
+  for(std::size_t i = 0; i < E.size(); ++i) (i < res.edge_points ? dE : dU).push_back(td(E[i]));
+  std::printf("#   stage 2 (%.1f s): %zu projected (%.3f of candidates), %zu upsampled\n", res.stage_seconds[1],
+              std::size_t(res.edge_points), F.empty() ? 0. : double(res.edge_points) / double(F.size()),
+              std::size_t(res.upsampled));
+  print_quantiles("projected to truth", dE, dB);
+  print_quantiles("upsampled to truth", dU, dB);
+  {
+    // what a line fit through the edge cloud would give: every projected point
+    // moved onto the principal line of its projected neighbours within R/2
+    std::vector<QMP::internal::Feature_curves::Vec3> V;
+    for(std::size_t i = 0; i < res.edge_points; ++i) V.emplace_back(E[i].x(), E[i].y(), E[i].z());
+    QMP::internal::Feature_curves::Point_search<K> es(std::vector<Point>(E.begin(), E.begin() + std::ptrdiff_t(res.edge_points)));
+    std::vector<double> dL;
+    std::vector<std::size_t> nb;
+    for(std::size_t i = 0; i < V.size(); ++i)
+    {
+      es.in_ball(E[i], 0.5 * R, nb);
+      if(nb.size() < 5) continue;
+      QMP::internal::Feature_curves::Pca_3 pca = QMP::internal::Feature_curves::compute_pca(V, nb);
+      QMP::internal::Feature_curves::Vec3 d = V[i] - pca.centroid;
+      QMP::internal::Feature_curves::Vec3 q = pca.centroid + d.dot(pca.axis[0]) * pca.axis[0];
+      dL.push_back(td(Point(q.x(), q.y(), q.z())));
+    }
+    print_quantiles("projected, line-fit", dL, dB);
+  }
+  x.grow_polylines();
+  std::vector<double> dP;
+  for(const auto& pl : x.polylines()) for(const Point& p : pl) dP.push_back(td(p));
+  std::printf("#   stage 3 (%.1f s): %zu polylines\n", res.stage_seconds[2], x.polylines().size());
+  print_quantiles("polyline vertices", dP, dB);
+  x.complete_polylines();
+  std::printf("#   stage 4 (%.1f s): gaps %zu corners %zu splits %zu darts %zu\n", res.stage_seconds[3],
+              std::size_t(res.gaps_bridged), std::size_t(res.corners_created), std::size_t(res.edges_split),
+              std::size_t(res.darts));
+  x.fit_curves();
+  std::vector<Point> samples;
+  for(const auto& pl : res.sampled_curves(0.001 * dB)) samples.insert(samples.end(), pl.begin(), pl.end());
+  std::vector<double> dS;
+  for(const Point& p : samples) dS.push_back(td(p));
+  print_quantiles("curve samples", dS, dB);
+  QMP::Feature_accuracy a = QMP::feature_accuracy<K>(samples, res.corners, truth, truth_corners, dB);
+  std::printf("#   stage 5 (%.1f s): %zu curves; total %.1f s; mean %.5f max %.4f cov@0.01 %.3f prec@0.01 %.3f F1@0.01 %.3f F1@0.02 %.3f corners P/R %.2f/%.2f\n",
+              res.stage_seconds[4], res.curves.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.mean, a.max,
+              a.coverage[1], a.precision[1], a.f1[1], a.f1[2], a.corner_precision, a.corner_recall);
+  std::fflush(stdout);
+}
+
 int main(int argc, char** argv)
 {
   std::string model = std::string(QMP_CGAL_DATA_DIR) + "/meshes/fandisk.off";
   std::size_t npoints = 100000;
   std::string noise_kind = "uniform";
   std::vector<double> levels = {0., 0.01, 0.02, 0.04};
-  std::vector<double> radius_factors = {6.};
+  std::vector<double> radius_factors = {0.};  // 0: the library default (from spacing and estimated noise)
   unsigned seed = 1;
   double angle = 30., vcm_threshold = 0.16;
-  bool vcm = true;
+  bool vcm = true, diagnose = false;
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
   for(int i = 1; i < argc; ++i)
@@ -137,6 +252,7 @@ int main(int argc, char** argv)
     else if(a == "--angle") angle = std::atof(next().c_str());
     else if(a == "--radius-factors") radius_factors = parse_list(next());
     else if(a == "--no-vcm") vcm = false;
+    else if(a == "--diagnose") diagnose = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
     else if(a == "--write-points") write_points = next();
     else if(a == "--vcm-offset") vcm_offset = parse_list(next());
@@ -199,6 +315,12 @@ int main(int argc, char** argv)
       std::printf("# wrote %s\n", f.c_str());
     }
 
+    if(diagnose)
+    {
+      for(double factor : radius_factors) diagnose_run(pts, clean, truth, truth_corners, dB, spacing, factor);
+      continue;
+    }
+
     // ---- ours (RMLS radius swept like VCM's radii, best F1 reported)
     Row best_ours;
     bool have_ours = false;
@@ -208,8 +330,9 @@ int main(int argc, char** argv)
       bool ok = in_child([&]() {
         Row row;
         auto t0 = std::chrono::steady_clock::now();
-        QMP::Feature_curves_3<K> res = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
-          pts, QMP::parameters::rmls_radius(factor * spacing));
+        QMP::Feature_curves_3<K> res = factor > 0 ?
+          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing)) :
+          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
         for(const auto& pl : res.sampled_curves(0.001 * dB)) samples.insert(samples.end(), pl.begin(), pl.end());
@@ -219,13 +342,14 @@ int main(int argc, char** argv)
         for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];
         row.candidates = double(res.candidates);
         row.tau = res.tau;
-        row.param = factor;
+        row.param = res.rmls_radius / spacing;
+        row.noise = res.noise_scale / dB;
         return row;
       }, r);
       if(!ok) { std::printf("ours   %6.3f failed\n", level); continue; }
       char note[256];
-      std::snprintf(note, sizeof(note), "R=%.1f*spacing curves (tau %.3g, |F| %.0f, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
-                    factor, r.tau, r.candidates, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
+      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
+                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
       print_row(radius_factors.size() > 1 ? "  ours" : "ours", level, pts.size(), r, note);
       if(!have_ours || r.acc.f1[1] > best_ours.acc.f1[1]) { best_ours = r; have_ours = true; }
     }

@@ -60,21 +60,17 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
                                                   double tau, unsigned seed, double tol, qmp::Progress& bar)
 {
   auto cb = [&bar](double f) { bar.update(f); return true; };
-  // The options the user did not give take the library defaults, derived
-  // from the average spacing the same way as the library does.
+  // The options the user did not give are left to the library, whose
+  // defaults derive from the average spacing and the estimated noise.
   typedef QMP::Feature_curve_extractor<qmp::Kernel, Tag> Extractor;
   if(points.size() < 10) throw qmp::Bad_input("need at least 10 points, got " + std::to_string(points.size()));
-  const double spacing = Extractor::estimate_average_spacing(points);
-  if(!(spacing > 0)) throw qmp::Bad_input("all points coincide");
-  if(!(R > 0)) R = 6. * spacing;
-  if(!(smax > 0)) smax = R;
-  if(!(tol > 0)) tol = 0.1 * smax;
-  Extractor fx(
-    points, QMP::parameters::rmls_radius(R, QMP::parameters::max_segment_length(smax,
-              QMP::parameters::spline_tolerance(tol, QMP::parameters::residual_threshold(tau))))
-              .random_seed(seed)
-              .callback(cb));
-  return fx.run();
+  auto go = [&](const auto& np) { Extractor fx(points, np); return fx.run(); };
+  auto with_tol = [&](const auto& np) { return tol > 0 ? go(QMP::parameters::spline_tolerance(tol, np)) : go(np); };
+  auto with_smax = [&](const auto& np) {
+    return smax > 0 ? with_tol(QMP::parameters::max_segment_length(smax, np)) : with_tol(np);
+  };
+  auto with_radius = [&](const auto& np) { return R > 0 ? with_smax(QMP::parameters::rmls_radius(R, np)) : with_smax(np); };
+  return with_radius(QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb));
 }
 
 int run(int argc, char** argv)
@@ -174,6 +170,7 @@ int run(int argc, char** argv)
     const char* stage[5] = {"identification", "projection", "growing", "completion", "fitting"};
     std::cout << "{\n  \"input\": " << qmp::json_string(in) << ",\n  \"points\": " << points.size()
               << ",\n  \"average_spacing\": " << json_number(r.average_spacing)
+              << ",\n  \"noise_scale\": " << json_number(r.noise_scale)
               << ",\n  \"rmls_radius\": " << json_number(r.rmls_radius)
               << ",\n  \"max_segment_length\": " << json_number(r.max_segment_length)
               << ",\n  \"tau\": " << json_number(r.tau) << ",\n  \"candidates\": " << r.candidates

@@ -18,6 +18,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -61,6 +62,7 @@ struct Feature_curves_3
   double rmls_radius = 0;       ///< R
   double max_segment_length = 0;///< s_max
   double tau = 0;               ///< the residual threshold used
+  double noise_scale = 0;       ///< the noise level estimated from the data (robust sigma of the surface residuals)
   std::size_t candidates = 0;   ///< |F|, the potential feature points
   std::size_t edge_points = 0;  ///< |E| after projection and culling
   std::size_t upsampled = 0;    ///< points added by upsampling
@@ -166,10 +168,21 @@ public:
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: all points coincide (average spacing 0)");
 
     result_.average_spacing = spacing_;
-    R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius), 6. * spacing_);
+    // noise: robust sigma of the offsets from the MLS quadrics of 6-spacing
+    // neighbourhoods; the default radius grows with it
+    internal::Feature_curves::Rmls_options o;
+    o.radius = 6. * spacing_;
+    o.gaussian_scale = 0.5;
+    rmls_.reset(new Engine(points_, o));
+    noise_ = estimate_noise(*rmls_, 6. * spacing_);
+    result_.noise_scale = noise_;
+    R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius), default_rmls_radius(spacing_, noise_));
     double h = choose_parameter(get_parameter(np, internal_np::rmls_gaussian_scale), 0.5 * R_);
     tau_ = choose_parameter(get_parameter(np, internal_np::residual_threshold), 0.);
-    smax_ = choose_parameter(get_parameter(np, internal_np::max_segment_length), R_);
+    noisy_ = noise_ > 0.1 * spacing_;
+    // on noisy input the radius grows with the noise, but the edge cloud is
+    // as dense as without noise: the polyline step stays at 6 spacings
+    smax_ = choose_parameter(get_parameter(np, internal_np::max_segment_length), noisy_ ? (std::min)(R_, 6. * spacing_) : R_);
     alpha_ = choose_parameter(get_parameter(np, internal_np::upsampling_step), 0.75);
     beta_ = choose_parameter(get_parameter(np, internal_np::upsampling_correlation), 0.7);
     growth_angle_ = choose_parameter(get_parameter(np, internal_np::growth_angle), 30.);
@@ -187,15 +200,36 @@ public:
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: upsampling_correlation must be in (0, 1)");
     result_.rmls_radius = R_;
     result_.max_segment_length = smax_;
-    internal::Feature_curves::Rmls_options o;
     o.radius = R_;
     o.gaussian_scale = h / R_;
+    o.noise = noise_;
+    if(noisy_)
+    {
+      // planes instead of quadrics (a quadric follows the noise and bends
+      // around the edge) and a narrower band (2 sigma instead of 3)
+      o.degree = 1;
+      o.kappa = 2.;
+      o.refine = true;
+      o.skip_parallel = true;
+      // tilted noise sheets pass the wedge test: acute wedges only without noise
+      o.wedges = false;
+    }
     o.min_angle_deg = choose_parameter(get_parameter(np, internal_np::feature_angle), 30.);
     if(!(o.min_angle_deg > 0 && o.min_angle_deg < 90))
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: feature_angle must be in (0, 90) degrees");
     o.seed = seed_;
-    rmls_.reset(new Engine(points_, o));
+    rmls_->set_options(o);
   }
+
+  /// the default RMLS radius for a point set of average spacing `spacing`
+  /// and noise scale `noise`: `max(6 spacing, 8 noise)`.
+  static double default_rmls_radius(double spacing, double noise)
+  {
+    return (std::max)(6. * spacing, 8. * noise);
+  }
+
+  /// the noise scale estimated from the data (see `Feature_curves_3::noise_scale`).
+  double noise_scale() const { return noise_; }
 
   /// the average spacing of the input (mean distance to the 6 nearest neighbours).
   double average_spacing() const { return spacing_; }
@@ -249,6 +283,8 @@ public:
     for(std::size_t k = 0; k < e.size(); ++k)
       if(ok[k]) E_.push_back(e[k]);
     result_.edge_points = E_.size();
+    if(noisy_ && !E_.empty())
+      internal::Feature_curves::smooth_edge_cloud<ConcurrencyTag, GeomTraits>(E_, 0.5 * R_, beta_, 2);
     result_.upsampled = E_.empty() ? 0 :
       internal::Feature_curves::upsample_edge_cloud<ConcurrencyTag, GeomTraits>(E_, smax_, alpha_, beta_);
     return internal::Feature_curves::to_points<GeomTraits>(E_);
@@ -284,6 +320,15 @@ public:
     };
     internal::Feature_curves::Completion_stats st =
       internal::Feature_curves::complete_polylines(polys_, corners_, smax_, aperture_, range_, growth_angle_, corner_of);
+    if(noisy_)
+    {
+      // on noisy input, short polylines with two free ends are noise
+      std::vector<internal::Feature_curves::Feature_polyline> kept;
+      for(const auto& f : polys_)
+        if(f.closed || f.node[0] >= 0 || f.node[1] >= 0 || !(f.length() < 3. * smax_)) kept.push_back(f);
+        else { st.darts -= 2; ++st.dropped; }
+      polys_.swap(kept);
+    }
     result_.gaps_bridged = st.gaps;
     result_.corners_created = st.corners;
     result_.edges_split = st.splits;
@@ -440,8 +485,30 @@ public:
   }
 
 private:
+  // robust sigma of the noise along the normal: 1.4826 x the median over
+  // (at most 4000, evenly strided) points of the median offset of their
+  // neighbourhood from its weighted MLS quadric. On noise-free samples of
+  // smooth pieces it is at rounding or curvature level.
+  double estimate_noise(const Engine& engine, double radius) const
+  {
+    const std::size_t n = points_.size();
+    const std::size_t stride = (std::max)(std::size_t(1), n / 4000);
+    const std::size_t m = (n + stride - 1) / stride;
+    std::vector<double> med(m, -1.);
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
+      med[k] = engine.residual_median(k * stride, radius);
+    });
+    std::vector<double> v;
+    for(double x : med) if(x >= 0) v.push_back(x);
+    if(v.empty()) return 0.;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    // for a normal distribution, sigma = 1.4826 x median absolute deviation
+    return 1.4826 * v[v.size() / 2];
+  }
 
   std::vector<Point_3> points_;
+  double noise_ = 0;
+  bool noisy_ = false;
   double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,
          range_ = 0, tolerance_ = 0, falloff_ = 0;
   std::size_t min_vertices_ = 3;

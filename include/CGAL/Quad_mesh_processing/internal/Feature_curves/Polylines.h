@@ -85,6 +85,29 @@ std::size_t upsample_edge_cloud(std::vector<Vec3>& E, double smax, double alpha,
   return E.size() - n0;
 }
 
+/// Noise reduction of the edge cloud (not in the seed; used on noisy input):
+/// every point whose radius-r neighbourhood in E is a line (correlation
+/// above beta) moves onto the principal line of that neighbourhood, through
+/// its centroid. Jacobi-style (all moves computed from the same cloud), so
+/// the result does not depend on the order or the thread schedule.
+template <class ConcurrencyTag, class GeomTraits>
+void smooth_edge_cloud(std::vector<Vec3>& E, double r, double beta, int iterations)
+{
+  for(int it = 0; it < iterations; ++it)
+  {
+    Point_search<GeomTraits> search(to_points<GeomTraits>(E));
+    std::vector<Pca_3> pca;
+    neighborhood_pca<ConcurrencyTag>(E, search, r, pca);
+    std::vector<Vec3> out(E);
+    parallel_for_index<ConcurrencyTag>(E.size(), [&](std::size_t i) {
+      if(!pca[i].valid || !(pca[i].correlation() > beta)) return;
+      const Vec3 d = E[i] - pca[i].centroid;
+      out[i] = pca[i].centroid + d.dot(pca[i].axis[0]) * pca[i].axis[0];
+    });
+    E.swap(out);
+  }
+}
+
 /// Polyline growing of seed 3.2.3.
 template <class ConcurrencyTag, class GeomTraits>
 std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double smax, double growth_angle_deg,
@@ -235,7 +258,7 @@ inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>
 
 struct Completion_stats
 {
-  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0;
+  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0;
 };
 
 /// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the

@@ -45,6 +45,12 @@ struct Rmls_options
   std::size_t max_surfaces = 4;
   std::size_t max_neighbors = 256; // larger neighbourhoods are thinned (every k-th point, by index)
   std::uint64_t seed = 0;
+  int degree = 2;                  // polynomial degree of the forward-search fits
+  bool refine = false;             // refit the two surfaces of an edge projection on their unambiguous points
+  bool skip_parallel = false;      // a surface parallel to an earlier one is skipped (else the search stops)
+  bool wedges = true;              // two surfaces forming an acute wedge are distinct whatever their normal angle
+  double noise = 0.;               // noise scale of the data (robust sigma along the normal), 0 if none:
+  double noise_band = 0.4;         // the inlier bands are at least noise_band * kappa * noise
 };
 
 template <class GeomTraits>
@@ -99,6 +105,29 @@ public:
     return r;
   }
 
+  /// median of the absolute offsets of the radius-`radius` neighbourhood of
+  /// point i from its weighted MLS quadric (the noise estimate), -1 when the
+  /// neighbourhood is too small.
+  double residual_median(std::size_t i, double radius) const
+  {
+    std::vector<std::size_t> nb;
+    neighbors(pts_[i], radius, nb);
+    if(nb.size() < 12) return -1.;
+    const double h = opt_.gaussian_scale * radius;
+    const Vec3& p = pts_[i];
+    Local_surface s;
+    auto w = [&](std::size_t j) { return std::exp(-(pts_[j] - p).squaredNorm() / (h * h)); };
+    if(!fit_local_surface(pts_, nb, w, radius, 2, s)) return -1.;
+    std::vector<double> r;
+    r.reserve(nb.size());
+    for(std::size_t j : nb) r.push_back(std::abs(s.value(pts_[j])));
+    std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
+    return r[r.size() / 2];
+  }
+
+  /// changes the options (the neighbourhood search is kept).
+  void set_options(const Rmls_options& o) { opt_ = o; }
+
   /// The RMLS surfaces of the neighbourhood of x, largest first.
   std::vector<Local_surface> surfaces(const Vec3& x, std::uint64_t stream, double radius_factor = 1.) const
   {
@@ -111,16 +140,23 @@ public:
     Splitmix64 rng(hash_seed(opt_.seed, stream));
     const double cos_min = std::cos(opt_.min_angle_deg * 3.14159265358979323846 / 180.);
     std::vector<std::size_t> inliers;
+    int duplicates = 0;
+    std::vector<std::vector<std::size_t>> support;   // the inliers of each surface of `result`
     while(result.size() < opt_.max_surfaces && remaining.size() >= need)
     {
       Local_surface s;
       if(!find_surface(remaining, rng, radius_factor * opt_.radius, s, inliers)) break;
       if(inliers.size() < need) break;
       bool distinct = true;
-      for(const Local_surface& o : result)
-        if(std::abs(o.n.dot(s.n)) > cos_min) { distinct = false; break; }
-      if(!distinct) break;
-      result.push_back(s);
+      for(std::size_t k = 0; k < result.size() && distinct; ++k)
+        if(std::abs(result[k].n.dot(s.n)) > cos_min &&
+           !(opt_.wedges && is_wedge(result[k], support[k], s, inliers, x, radius_factor * opt_.radius)))
+          distinct = false;
+      // a surface parallel to one found before is the rest of it (noise
+      // beyond its band, the far side of a thin sheet): drop its points and
+      // go on looking for a distinct surface among the others
+      if(distinct) { result.push_back(s); support.push_back(inliers); }
+      else if(!opt_.skip_parallel || ++duplicates > 2) break;
       // remove inliers (both sorted)
       std::vector<std::size_t> rest;
       rest.reserve(remaining.size());
@@ -171,8 +207,45 @@ public:
     std::vector<double> d(sf.size());
     for(std::size_t k = 0; k < sf.size(); ++k) d[k] = sf[k].distance(p);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
-    std::vector<const Local_surface*> two = {&sf[order[0]], &sf[order[1]]};
+    Local_surface a = sf[order[0]], b = sf[order[1]];
+    if(opt_.refine) refine_pair(p, a, b);
+    std::vector<const Local_surface*> two = {&a, &b};
     return newton(two, p, e);
+  }
+
+  /// Refits two surfaces of the neighbourhood of p on the points that are
+  /// unambiguously theirs: a point within the inlier band of both (near the
+  /// intersection, where noise mixes the two sides) or of neither (outlier,
+  /// third surface) is left out, the others go to the closer surface. Without
+  /// this, each forward-search fit keeps a one-sided strip of the other
+  /// surface along the edge and the pair is tilted towards each other (the
+  /// edge is rounded, by a fraction of the noise band).
+  void refine_pair(const Vec3& p, Local_surface& a, Local_surface& b) const
+  {
+    std::vector<std::size_t> nb;
+    neighbors(p, opt_.radius, nb);
+    std::vector<std::size_t> ia, ib;
+    for(int it = 0; it < 3; ++it)
+    {
+      const double band = (std::max)((std::max)(a.band, b.band), opt_.noise_band * opt_.kappa * opt_.noise);
+      ia.clear();
+      ib.clear();
+      for(std::size_t j : nb)
+      {
+        const double da = std::abs(a.value(pts_[j])), db = std::abs(b.value(pts_[j]));
+        if(da < band && db < band) continue;
+        if(da >= band && db >= band) continue;
+        (da < db ? ia : ib).push_back(j);
+      }
+      if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return;
+      Local_surface fa, fb;
+      if(!fit_local_surface(pts_, ia, opt_.radius, opt_.degree, fa) ||
+         !fit_local_surface(pts_, ib, opt_.radius, opt_.degree, fb)) return;
+      fa.band = a.band; fa.support = ia.size();
+      fb.band = b.band; fb.support = ib.size();
+      a = fa;
+      b = fb;
+    }
   }
 
   /// Projection of x onto the intersection of three RMLS surfaces (a
@@ -200,6 +273,44 @@ public:
   }
 
 private:
+  // Two surfaces whose unoriented normals are closer than the feature angle
+  // are still two sides of a sharp feature when they form an acute wedge:
+  // their planes meet within the neighbourhood and both lie on the same side
+  // of the intersection line (a shallow crease has them on opposite sides,
+  // the two noise sheets of one surface do not meet nearby).
+  bool is_wedge(const Local_surface& a, const std::vector<std::size_t>& ia, const Local_surface& b,
+                const std::vector<std::size_t>& ib, const Vec3& x, double radius) const
+  {
+    Vec3 d = a.n.cross(b.n);
+    if(!(d.norm() > 0.05)) return false;   // below 3 degrees: parallel sheets
+    d.normalize();
+    Eigen::Matrix3d M;
+    M.row(0) = a.n.transpose();
+    M.row(1) = b.n.transpose();
+    M.row(2) = d.transpose();
+    const Vec3 rhs(a.n.dot(a.origin), b.n.dot(b.origin), d.dot(x));
+    const Vec3 y = M.fullPivLu().solve(rhs);   // on both planes, level with x
+    if(!y.allFinite() || !((y - x).norm() < radius)) return false;
+    auto side = [&](const std::vector<std::size_t>& idx) {
+      Vec3 w = Vec3::Zero();
+      for(std::size_t j : idx) { Vec3 v = pts_[j] - y; w += v - v.dot(d) * d; }
+      return w;
+    };
+    const Vec3 wa = side(ia), wb = side(ib);
+    if(!(wa.norm() > 0) || !(wb.norm() > 0) || !(wa.dot(wb) > 0)) return false;
+    // both sheets end at the line: (almost) none of their points lie beyond
+    // it (on a smooth surface the line of two fits cuts through the patch)
+    auto ends_at_line = [&](const std::vector<std::size_t>& idx, const Vec3& w, double band) {
+      const Vec3 u = w.normalized();
+      std::size_t beyond = 0;
+      for(std::size_t j : idx)
+        if((pts_[j] - y).dot(u) < -2. * band) ++beyond;
+      return double(beyond) < 0.02 * double(idx.size());
+    };
+    const double band = (std::max)((std::max)(a.band, b.band), opt_.noise_floor * radius);
+    return ends_at_line(ia, wa, band) && ends_at_line(ib, wb, band);
+  }
+
   // Least quantile of squares initial fit, then forward search.
   bool find_surface(const std::vector<std::size_t>& cand, Splitmix64& rng, double radius,
                     Local_surface& best_surface, std::vector<std::size_t>& inliers) const
@@ -243,7 +354,7 @@ private:
     for(int it = 0; it < 20; ++it)
     {
       Local_surface fit;
-      if(!fit_local_surface(pts_, in, radius, 2, fit)) break;
+      if(!fit_local_surface(pts_, in, radius, opt_.degree, fit)) break;
       s = fit;
       // the noise scale is estimated once, on the initial inliers: re-estimating
       // it while growing lets a bending quadric absorb the other surface
@@ -254,7 +365,7 @@ private:
         std::nth_element(inres.begin(), inres.begin() + inres.size() / 2, inres.end());
         // the initial inliers are the smallest residuals of a truncated
         // distribution: their median underestimates sigma, hence the factor 2
-        thr = (std::max)(opt_.kappa * 2. * 1.4826 * inres[inres.size() / 2], floor);
+        thr = (std::max)((std::max)(opt_.kappa * 2. * 1.4826 * inres[inres.size() / 2], floor), opt_.noise_band * opt_.kappa * opt_.noise);
       }
       for(std::size_t j = 0; j < n; ++j) r[j] = std::make_pair(std::abs(s.value(pts_[cand[j]])), cand[j]);
       std::sort(r.begin(), r.end());
