@@ -7,6 +7,8 @@
 
 #include "test_mesh_types.h"
 
+#include <CGAL/Quad_mesh_processing/Bad_input_error.h>
+#include <CGAL/Quad_mesh_processing/curvature_attributes.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
@@ -279,9 +281,71 @@ void test_importance()
   QMP_EXPECT(2 * left > 3 * right, what << ": the important half keeps more faces: " << left << " vs " << right);
 }
 
+// The options beyond the seed: irregular_vertex_factor(1) is the seed's cost, local smoothing can be
+// switched off; both keep every invariant; a factor below 1 is rejected with a clear error.
+template <class Mesh>
+void test_parameters()
+{
+  const std::string what = std::string("split icosahedron options, ") + mesh_name<Mesh>();
+  Mesh m1, m2, m3;
+  QMP::make_split_icosahedron(3, m1);
+  QMP::make_split_icosahedron(3, m2);
+  QMP::make_split_icosahedron(3, m3);
+  const std::size_t f0 = count_faces(m1);
+  QMP::Simplification_report r;
+  run_checked(m1, what + " seed cost", f0 / 4,
+              QMP::parameters::target_face_count(f0 / 4, QMP::parameters::irregular_vertex_factor(1.)), &r);
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": seed cost reaches the target");
+  run_checked(m2, what + " no local smoothing", f0 / 4,
+              QMP::parameters::target_face_count(f0 / 4, QMP::parameters::local_smoothing_iterations(0u)), &r);
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": no smoothing reaches the target");
+  bool thrown = false;
+  try { QMP::qcoarsen(m3, QMP::parameters::target_face_count(f0 / 4, QMP::parameters::irregular_vertex_factor(0.5))); }
+  catch(const QMP::Bad_input_error&) { thrown = true; }
+  QMP_EXPECT(thrown, what << ": irregular_vertex_factor 0.5 is rejected");
+  QMP_EXPECT_EQ(count_faces(m3), f0, what << ": the rejected call leaves the mesh unchanged");
+}
+
+// The fast default attributes of qcoarsen() (curvature at a face cover, degree-2 jets) on a torus
+// R = 2, r = 0.7: every face gets an importance in [1, 3] and a unit tangent vector along a principal
+// direction (toroidal or poloidal: the alignment term of the cost is invariant under 90-degree turns).
+template <class Mesh>
+void test_fast_attributes()
+{
+  const std::string what = std::string("fast curvature attributes on a torus, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_torus(48, 24, m, 2., 0.7);
+  auto imp = get(CGAL::dynamic_face_property_t<double>(), m);
+  auto al = get(CGAL::dynamic_face_property_t<std::array<double, 3>>(), m);
+  auto vpm = get(CGAL::vertex_point, m);
+  QMP::internal::Curvature::fast_face_attributes(m, imp, al, 24, vpm, Kernel());
+  std::size_t n = 0, bad_range = 0, not_unit = 0, misaligned = 0;
+  for(auto f : faces(m))
+  {
+    ++n;
+    double c[3] = { 0., 0., 0. };
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+      for(int k = 0; k < 3; ++k) c[k] += 0.25 * CGAL::to_double(get(vpm, target(h, m))[k]);
+    const double t[3] = { -c[1], c[0], 0. };
+    const double tl = std::sqrt(t[0] * t[0] + t[1] * t[1]);
+    const double i = get(imp, f);
+    const std::array<double, 3> a = get(al, f);
+    const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if(!(i >= 1. && i <= 3.)) ++bad_range;
+    if(std::fabs(l - 1.) > 1e-9) { ++not_unit; continue; }
+    const double cosine = std::fabs(a[0] * t[0] + a[1] * t[1]) / tl;
+    if(cosine > 0.15 && cosine < 0.985) ++misaligned;
+  }
+  QMP_EXPECT_EQ(bad_range, std::size_t(0), what << ": importance outside [1, 3]");
+  QMP_EXPECT_EQ(not_unit, std::size_t(0), what << ": alignment vectors that are not unit");
+  QMP_EXPECT(misaligned * 20 <= n, what << ": " << misaligned << " of " << n << " faces not aligned to a principal direction");
+}
+
 template <class Mesh>
 void run_all()
 {
+  test_parameters<Mesh>();
+  test_fast_attributes<Mesh>();
   test_torus<Mesh>();
   test_torus_regular_steps<Mesh>();
   test_cube<Mesh>();

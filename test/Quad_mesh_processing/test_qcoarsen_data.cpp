@@ -2,8 +2,9 @@
 //
 // qcoarsen() on the linear quad split of CGAL's elephant.off and fandisk.off
 // (with its sharp edges as features) to 1/4 of the faces: valid quad-only
-// manifold, same topology, no inverted quad, the share of ideal vertices goes
-// up substantially (the split has about 50 %), the feature graph is kept.
+// manifold, same topology, no inverted quad, the target reached, quality bounds
+// a little below the measured values (the split has about 50 % ideal vertices),
+// the Hausdorff error bounded, the feature graph kept.
 // Prints the statistics. Arguments: the divisor of the face count (default 4);
 // `all` adds elephant on Polyhedron_3 and fandisk (default: elephant on Surface_mesh only);
 // then optionally the smoothing iterations, `a` and `beta` (defaults 5, 0.01, 100).
@@ -20,6 +21,7 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
+#include <limits>
 #include <map>
 
 namespace QMP = CGAL::Quad_mesh_processing;
@@ -41,7 +43,7 @@ unsigned int g_iterations = 5;
 double g_a = 0.01, g_beta = 100.;
 
 template <class Mesh>
-void run(const std::string& file, bool features, std::size_t divisor, double min_ideal_gain)
+void run(const std::string& file, bool features, std::size_t divisor, double min_ideal, double max_hausdorff)
 {
   const std::string what = file + ", " + mesh_name<Mesh>();
   Mesh m;
@@ -68,10 +70,13 @@ void run(const std::string& file, bool features, std::size_t divisor, double min
   QMP_EXPECT_EQ(s1.connected_components, s0.connected_components, what << ": components");
   QMP_EXPECT(s1.scaled_jacobian.min > 0., what << ": min scaled Jacobian " << s1.scaled_jacobian.min);
   QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": target " << target << " reached");
-  QMP_EXPECT(s1.valence.percent_ideal >= s0.valence.percent_ideal + min_ideal_gain,
-             what << ": ideal vertices " << s0.valence.percent_ideal << " -> " << s1.valence.percent_ideal);
+  QMP_EXPECT(s1.valence.percent_ideal >= min_ideal,
+             what << ": ideal vertices " << s0.valence.percent_ideal << " -> " << s1.valence.percent_ideal
+                  << " %, expected at least " << min_ideal);
+  QMP_EXPECT_EQ(s1.scaled_jacobian.inverted_fraction, 0., what << ": inverted quads");
   QMP_EXPECT_EQ(fg1.first, fg0.first, what << ": feature corners");
   const double hd = QMP::hausdorff_error(input, m, 20000).relative;
+  QMP_EXPECT(hd <= max_hausdorff, what << ": Hausdorff " << hd << " d_B, expected at most " << max_hausdorff);
   std::cout << what << "\n  faces " << r.faces_before << " -> " << r.faces_after << " (target " << target << ")"
             << "\n  ideal " << s0.valence.percent_ideal << " % -> " << s1.valence.percent_ideal << " %, extraordinary "
             << s1.valence.extraordinary << ", worst valence " << s1.valence.worst << "\n  scaled Jacobian min "
@@ -91,12 +96,15 @@ int main(int argc, char** argv)
   if(argc > 3) g_iterations = unsigned(std::atoi(argv[3]));
   if(argc > 4) g_a = std::atof(argv[4]);
   if(argc > 5) g_beta = std::atof(argv[5]);
-  // measured: elephant 50.4 % -> 64.2 %, fandisk 50.1 % -> 65.6 % ideal at 1/4 (see the closing note)
-  run<SM>(dir + "elephant.off", false, divisor, 10.);
+  // measured at 1/4 (Surface_mesh): elephant 50.4 % -> 75.6 % ideal, Hausdorff 0.0080 d_B;
+  // fandisk 50.1 % -> 72.2 %, 0.0027 d_B. Other divisors: only the invariants (and +10 points).
+  const bool quarter = divisor == 4;
+  const double inf = std::numeric_limits<double>::infinity();
+  run<SM>(dir + "elephant.off", false, divisor, quarter ? 74. : 60., quarter ? 0.01 : inf);
   if(all)
   {
-    run<Polyhedron>(dir + "elephant.off", false, divisor, 10.);
-    run<SM>(dir + "fandisk.off", true, divisor, 10.);
+    run<Polyhedron>(dir + "elephant.off", false, divisor, quarter ? 74. : 60., quarter ? 0.01 : inf);
+    run<SM>(dir + "fandisk.off", true, divisor, quarter ? 70. : 60., quarter ? 0.005 : inf);
   }
   return report("test_qcoarsen_data");
 }

@@ -84,7 +84,13 @@ CGAL_QMP_QC_PARAM(local_smoothing_iterations)
  *
  * <b>Cost</b> (seed 4.3.3):
  * `E = (V_b / V_a + a)^2 (D + a)^2 (A_b / A_a + a)^2`, plus `beta * V^w_a`
- * when the worst valence after is farther from ideal than the worst before.
+ * when the worst valence after is farther from ideal than the worst before;
+ * then (not in the seed) multiplied by `c^(n_a - n_b)`, `n` the number of non-ideal
+ * vertices among the vertices the operation changes and `c` the `irregular_vertex_factor`
+ * (default 8, 1 gives the seed's cost). The seed's ratio of ideal shares barely
+ * separates an operation that fixes two extraordinary vertices from one that creates
+ * two when the sets are small; on the linear split of elephant.off to 1/4 this factor
+ * raises the share of ideal vertices from 70 % to 76 %.
  * - `V`: share of ideal vertices (valence 4 inside, 3 on the boundary) among the
  *   vertices whose valence the operation changes, before and after. The valences
  *   after are predicted combinatorially (no dry run): for quMerge of `a` and `c` the
@@ -98,12 +104,18 @@ CGAL_QMP_QC_PARAM(local_smoothing_iterations)
  * - `D`: importance-weighted merge distance relative to the bounding-box diagonal
  *   `d_B` of the input: quMerge, `|a - c|`; qeMerge, the mean distance of the two
  *   merged vertex groups to their centroids; weighted by the mean importance of the corners.
+ *   The alignment after a quMerge is measured from the midpoint of the diagonal
+ *   (the QEM point is only computed for the candidate that is applied).
  * - `A`: the alignment metric of a quad, the mean over its 4 dual chords `c_i`
  *   (centroid to edge midpoint, projected on the tangent plane of the quad's normal)
  *   of `(2 <x, c_i>^2 - 1)^2`, `x` the unit alignment vector of the quad (1 for a null
  *   vector); after the operation, the same metric against the edges the quads collapse
  *   to (qeMerge: the merged edge; quMerge: the two edges from the merged vertex to the
  *   remaining corners). `A_a` is clamped from below to `a`.
+ *
+ * The default attributes are those of `compute_curvature_attributes()`, estimated faster:
+ * degree-2 jets on 24 neighbours at a set of vertices touching every face (about a
+ * quarter of the vertices), in parallel when TBB is available.
  *
  * Importance and alignment are carried by the vertices during the simplification
  * (a vertex takes the mean importance of its incident faces and the alignment of
@@ -114,18 +126,30 @@ CGAL_QMP_QC_PARAM(local_smoothing_iterations)
  * <b>Placement.</b> quMerge places the merged vertex at the minimizer of the
  * sum of the two quadrics (`Quad_quadrics`, seed 4.3.3.1; the best point of
  * the diagonal when the minimizer is ill-conditioned or farther than the
- * diagonal's length); qeMerge uses the operator's placement (group centroids).
+ * diagonal's length); when the operator refuses that point because a quad would
+ * invert, the midpoint of the diagonal, then either end, are tried (not in the seed).
+ * <b>Quality guard</b> (not in the seed): a quMerge is also refused when the worst scaled
+ * Jacobian of the quads around the merged vertex would fall below
+ * `min(0.3, its value before)` (counted in `Simplification_report::quality_refusals`).
+ * qeMerge uses the operator's placement (group centroids).
  * The quadrics of merged vertices are summed and never recomputed after smoothing.
  *
  * <b>Stop.</b> The loop ends when the face count is at most `target_face_count`
  * (within one operation: a qeMerge removes up to 4 faces), when no candidate is
  * left, or when the visitor cancels. `max_relative_error` bounds, cheaply, the
  * distance of the new vertex positions (merged vertices) to the input surface (an
- * AABB tree of the input, `Reference_surface`), checked before each operation;
+ * AABB tree of the input, `Reference_surface`), checked before each operation
+ * (`Simplification_report::max_vertex_error` is only measured when the bound is set);
  * this is not a full Hausdorff distance (one-ring vertices relaxed by qeMerge and the
  * final smoothing are not checked against it; the final smoothing projects onto the input).
  *
- * <b>Smoothing.</b> Once at the end, as the seed reports is fastest (4.3.4):
+ * <b>Smoothing.</b> After each operation, `local_smoothing_iterations` Gauss-Seidel passes of
+ * the seed's importance-weighted centroidal smoothing (4.3.3.1) move the vertices of the
+ * quads around the kept vertices to the weighted average of their face centroids,
+ * projected to their tangent plane (sum of the face normals); a move that would fail the
+ * operators' exact corner test on an incident quad is halved twice, then dropped; border
+ * and feature vertices stay. The candidates of the two-ring are re-evaluated after it.
+ * Once more at the end, as the seed reports is fastest (4.3.4):
  * `smooth_quad_mesh()` with the importance as face weights, projected onto the
  * input (`Reference_surface` of the input with its feature edges); it never inverts a quad.
  *
@@ -145,6 +169,8 @@ CGAL_QMP_QC_PARAM(local_smoothing_iterations)
  *   \cgalParamNBegin{face_alignment_map} \cgalParamDescription{`Quad_mesh_processing::parameters::face_alignment_map()`} \cgalParamDefault{`compute_curvature_attributes()` (null when the mesh has fewer than 24 vertices)} \cgalParamNEnd
  *   \cgalParamNBegin{cost_offset} \cgalParamDescription{the constant `a`} \cgalParamDefault{0.01} \cgalParamNEnd
  *   \cgalParamNBegin{valence_penalty} \cgalParamDescription{the constant `beta`} \cgalParamDefault{100} \cgalParamNEnd
+ *   \cgalParamNBegin{irregular_vertex_factor} \cgalParamDescription{the factor `c` (at least 1)} \cgalParamDefault{8} \cgalParamNEnd
+ *   \cgalParamNBegin{local_smoothing_iterations} \cgalParamDescription{smoothing passes after each operation} \cgalParamDefault{1} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none)} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
  *   \cgalParamNBegin{random_seed} \cgalParamDescription{seed of the tie-breaking between equal costs (`unsigned int`)} \cgalParamDefault{0} \cgalParamNEnd
@@ -154,6 +180,7 @@ CGAL_QMP_QC_PARAM(local_smoothing_iterations)
  *
  * \pre `pmesh` is a valid quad mesh (`check_mesh_validity(pmesh).is_valid_quad_mesh()`)
  * \returns a `Simplification_report`.
+ * \throws Bad_input_error if `irregular_vertex_factor` is below 1 or not finite.
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())

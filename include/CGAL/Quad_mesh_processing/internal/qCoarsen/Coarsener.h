@@ -343,13 +343,24 @@ public:
       const double au = dot(a, u), aw = dot(a, w);
       const double r = std::sqrt(au * au + aw * aw);
       if(!(r > 1e-12)) continue;
-      const double th = std::atan2(aw, au);
-      C += r * std::cos(4. * th);
-      S += r * std::sin(4. * th);
+      // r (cos 4t, sin 4t) = (au + i aw)^4 / r^3, without trigonometry
+      const double zr = au * au - aw * aw, zi = 2. * au * aw;
+      const double r3 = r * r * r;
+      C += (zr * zr - zi * zi) / r3;
+      S += 2. * zr * zi / r3;
     }
-    if(!(C * C + S * S > 1e-24)) return false;
-    const double th = std::atan2(S, C) / 4.;
-    x = add(mul(u, std::cos(th)), mul(w, std::sin(th)));
+    const double l = std::sqrt(C * C + S * S);
+    if(!(l > 1e-12)) return false;
+    // a quarter of the angle of (C, S) in (-pi/4, pi/4], by two half-angle steps
+    double c = C / l, sn = S / l;
+    for(int i = 0; i < 2; ++i)
+    {
+      const double ch = std::sqrt((std::max)(0., 0.5 * (1. + c)));
+      const double sh = std::sqrt((std::max)(0., 0.5 * (1. - c)));
+      sn = (sn < 0.) ? -sh : sh;
+      c = ch;
+    }
+    x = add(mul(u, c), mul(w, sn));
     return true;
   }
 
@@ -474,10 +485,12 @@ public:
       }
     after_.add(va + vc - 2 - ndbl, ba || bc);
 
+    // the alignment after the merge is measured from the midpoint (the QEM point is only
+    // computed for the operation that is applied)
     Vec pm;
     if(ca) pm = P(a);
     else if(cc) pm = P(c);
-    else pm = qem_position(a, c);
+    else pm = mul(add(P(a), P(c)), 0.5);
     const double imp = 0.25 * (get(imp_, a) + get(imp_, b) + get(imp_, c) + get(imp_, d));
     const double D = imp * norm(sub(P(a), P(c))) / diag_;
     Vec x, n;
@@ -497,6 +510,42 @@ public:
     return std::isfinite(E);
   }
 
+  // The fan of the end x = source(hs) of a qeMerge (the structure of Operators::qe_side(), read
+  // without allocation from the cached flags): the one-ring vertices q_j lose their edge to x,
+  // the s_j gain one (added to before_/after_). false when the operator refuses this end
+  // for its boundary or fan structure.
+  bool qe_fan(halfedge_descriptor hs)
+  {
+    const vertex_descriptor x = source(hs, pm_);
+    const halfedge_descriptor stop = next(opposite(hs, pm_), pm_);
+    if(is_border_v(x))
+      return val(x) == 3 && is_border(opposite(prev(hs, pm_), pm_), pm_) && is_border(opposite(stop, pm_), pm_);
+    if(is_border_v(source(prev(hs, pm_), pm_)) || is_border_v(target(stop, pm_))) return false;
+    halfedge_descriptor t = opposite(prev(hs, pm_), pm_); // x -> d, in the first fan face (x, d, p, q1)
+    vertex_descriptor last_s = GTr::null_vertex();
+    for(std::size_t i = 0;; ++i)
+    {
+      if(is_border(t, pm_) || i > 4096) return false;
+      const halfedge_descriptor t1 = next(t, pm_), t3 = next(next(t1, pm_), pm_);
+      if(i > 0)
+      {
+        // face i = (x, q_i, s_i, q_{i+1}); the last face's n2 is r, not an s
+        const vertex_descriptor q = target(t, pm_);
+        before_.add(int(val(q)), is_border_v(q));
+        after_.add(int(val(q)) - 1, is_border_v(q));
+        if(last_s != GTr::null_vertex())
+        {
+          before_.add(int(val(last_s)), is_border_v(last_s));
+          after_.add(int(val(last_s)) + 1, is_border_v(last_s));
+        }
+        last_s = target(t1, pm_);
+      }
+      const halfedge_descriptor tn = opposite(t3, pm_);
+      if(tn == stop) return i >= 1; // an end of valence 3 is refused by the operator
+      t = tn;
+    }
+  }
+
   // qeMerge onto edge(h)
   bool cost_qe(halfedge_descriptor h, double& E)
   {
@@ -506,8 +555,6 @@ public:
     if(Operators::degree_of_face(face(h2, pm_), pm_) != 4) return false;
     for(halfedge_descriptor k : { prev(h, pm_), next(h, pm_), next(h2, pm_), prev(h2, pm_) })
       if(get(ecm_, edge(k, pm_))) return false;
-    Operators::QE_side<PolygonMesh> sa, sb;
-    if(!Operators::qe_side(h, pm_, sa) || !Operators::qe_side(h2, pm_, sb)) return false;
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
                             g = target(next(next(h2, pm_), pm_), pm_);
@@ -516,26 +563,7 @@ public:
     for(vertex_descriptor v : { a, b, c, d, e, g }) before_.add(int(val(v)), is_border_v(v));
     after_.add(int(val(d)) + int(val(e)) - 3, is_border_v(a));
     after_.add(int(val(c)) + int(val(g)) - 3, is_border_v(b));
-    for(const Operators::QE_side<PolygonMesh>* s : { &sa, &sb })
-    {
-      if(s->on_border) continue;
-      for(std::size_t j = 1; j < s->seq.size(); j += 2)
-      {
-        const vertex_descriptor q = s->seq[j];
-        const int vq = int(val(q));
-        const bool bq = is_border_v(q);
-        before_.add(vq, bq);
-        after_.add(vq - 1, bq);
-      }
-      for(std::size_t j = 2; j + 2 < s->seq.size(); j += 2)
-      {
-        const vertex_descriptor q = s->seq[j];
-        const int vq = int(val(q));
-        const bool bq = is_border_v(q);
-        before_.add(vq, bq);
-        after_.add(vq + 1, bq);
-      }
-    }
+    if(!qe_fan(h) || !qe_fan(h2)) return false;
     const Vec pa = P(a), pb = P(b), pc = P(c), pd = P(d), pe = P(e), pg = P(g);
     const Vec ca = mul(add(add(pa, pd), pe), 1. / 3.), cb = mul(add(add(pb, pc), pg), 1. / 3.);
     const double spread_a = (norm(sub(pa, ca)) + norm(sub(pd, ca)) + norm(sub(pe, ca))) / 3.;
@@ -610,10 +638,11 @@ public:
   // candidates of the two-ring of the kept vertices
   void update(const std::vector<vertex_descriptor>& kept)
   {
-    std::vector<face_descriptor> f1;
+    std::vector<face_descriptor>& f1 = buf_f1_;
     faces_around(kept, f1);
     ++vstamp_count_;
-    std::vector<vertex_descriptor> v1;
+    std::vector<vertex_descriptor>& v1 = buf_v1_;
+    v1.clear();
     for(face_descriptor f : f1)
       for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm_), pm_))
       {
@@ -624,7 +653,7 @@ public:
         v1.push_back(v);
       }
     for(unsigned int it = 0; it < s_.local_smoothing_iterations; ++it) smooth_local(v1);
-    std::vector<face_descriptor> f2;
+    std::vector<face_descriptor>& f2 = buf_f2_;
     faces_around(v1, f2);
     push_candidates(f2);
   }
@@ -685,6 +714,52 @@ public:
     }
   }
 
+  // scaled Jacobian of DESIGN section 4 (min over the corners; 0 for a degenerate quad)
+  static double scaled_jacobian(const std::array<Vec, 4>& p)
+  {
+    Vec n = cross(sub(p[2], p[0]), sub(p[3], p[1]));
+    if(!normalize(n)) return 0.;
+    double m = 1.;
+    for(std::size_t i = 0; i < 4; ++i)
+    {
+      const Vec e1 = sub(p[(i + 1) % 4], p[i]), e2 = sub(p[(i + 3) % 4], p[i]);
+      const double l = norm(e1) * norm(e2);
+      if(!(l > 0.)) return 0.;
+      m = (std::min)(m, dot(n, cross(e1, e2)) / l);
+    }
+    return m;
+  }
+
+  // Quality guard of the quMerge (not in the seed): the worst scaled Jacobian of the quads
+  // around the merged vertex must not fall below min(quality_bound, its value before).
+  // Quads through a removed doublet vertex are left out (they are merged).
+  bool quality_ok(const Operators::Diagonal_collapse_plan<PolygonMesh, Point>& plan)
+  {
+    const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
+                     CGAL::to_double(plan.position.z()) } };
+    const face_descriptor f0 = face(plan.h, pm_);
+    double before = 1., after = 1.;
+    for(vertex_descriptor x : { plan.a, plan.c })
+      for(halfedge_descriptor k : CGAL::halfedges_around_target(x, pm_))
+      {
+        if(is_border(k, pm_) || face(k, pm_) == f0) continue;
+        std::array<Vec, 4> q, qn;
+        bool skip = false;
+        halfedge_descriptor t = k;
+        for(std::size_t i = 0; i < 4; ++i, t = next(t, pm_))
+        {
+          const vertex_descriptor w = target(t, pm_);
+          if((plan.doublet_b && w == plan.b) || (plan.doublet_d && w == plan.d)) skip = true;
+          q[i] = P(w);
+          qn[i] = (w == plan.a || w == plan.c) ? pos : q[i];
+        }
+        if(skip) continue;
+        before = (std::min)(before, scaled_jacobian(q));
+        after = (std::min)(after, scaled_jacobian(qn));
+      }
+    return after >= (std::min)(quality_bound_, before);
+  }
+
   bool check_error(const Vec& p)
   {
     if(!ref_) return true;
@@ -703,17 +778,34 @@ public:
   bool apply_qu(halfedge_descriptor h)
   {
     Operators::Diagonal_collapse_plan<PolygonMesh, Point> plan;
+    // placements in this order: QEM, midpoint, either end; the first that the operator accepts
+    // is applied if it passes the quality guard (otherwise the candidate is refused: the later
+    // placements, tried only against inversions, approximate the surface worse)
     QEM_placement placement{ this, 0 };
-    Operation_result r = Operators::check_collapse_diagonal(h, pm_, vpm_, ecm_, gt_, placement, plan);
-    for(int mode = 1; mode <= 3 && !r && r.status() == Operation_status::inversion; ++mode)
+    Operation_result r;
+    bool accepted = false, quality_refused = false;
+    for(int mode = 0; mode <= 3 && !accepted; ++mode)
     {
       placement.mode = mode;
       r = Operators::check_collapse_diagonal(h, pm_, vpm_, ecm_, gt_, placement, plan);
+      if(r)
+      {
+        accepted = quality_ok(plan);
+        quality_refused = !accepted;
+        break;
+      }
+      if(r.status() != Operation_status::inversion)
+        break;
     }
-    if(!r) { refused(false, r); return false; }
+    if(!accepted)
+    {
+      if(quality_refused) ++report_.quality_refusals;
+      else refused(false, r);
+      return false;
+    }
     const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
                      CGAL::to_double(plan.position.z()) } };
-    if(!check_error(pos)) return false;
+    if(std::isfinite(s_.max_error) && !check_error(pos)) return false;
     const Quadric q = (*quadrics_)[plan.a] + (*quadrics_)[plan.c];
     const double imp = 0.5 * (get(imp_, plan.a) + get(imp_, plan.c));
     Vec al = get(align_, plan.a);
@@ -763,11 +855,6 @@ public:
     std::vector<face_descriptor> after;
     faces_around({ a, b }, after);
     nfaces_ -= (n_before - after.size());
-    if(!std::isfinite(s_.max_error) && ref_)
-    {
-      check_error(P(a));
-      check_error(P(b));
-    }
     ++report_.qe_merges;
     update({ a, b });
     return true;
@@ -796,9 +883,11 @@ private:
   std::unique_ptr<Reference_surface<GT>> ref_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
   Valence_set before_, after_;
-  std::vector<face_descriptor> ring_;
+  std::vector<face_descriptor> ring_, buf_f1_, buf_f2_;
+  std::vector<vertex_descriptor> buf_v1_;
   std::vector<std::array<double, 3>> ring_n_;
   double diag_ = 1.;
+  static constexpr double quality_bound_ = 0.3;
   std::size_t nfaces_ = 0;
   std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
   Simplification_report report_;
