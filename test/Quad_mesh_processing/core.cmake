@@ -17,3 +17,14 @@ endif()
 qmp_add_test(test_core_quadrics)
 qmp_add_test(test_core_curvature)
 qmp_add_test(test_core_smoothing)
+
+# The tutorial programs check what they print (validity after every step) and
+# exit non-zero on failure: run them (Release build only; the sanitizer build
+# compiles the tests and qmp, not the examples).
+foreach(example quad_mesh_statistics_example linear_quad_split_example quad_operators_example)
+  if(TARGET ${example} AND NOT QMP_SANITIZE)
+    add_test(NAME ${example} COMMAND ${example} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(${example} PROPERTIES LABELS "default;no_sanitizer"
+                         ENVIRONMENT "QMP_CGAL_DATA_DIR=${QMP_CGAL_DATA_DIR}")
+  endif()
+endforeach()

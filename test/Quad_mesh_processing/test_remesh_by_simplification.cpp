@@ -34,13 +34,15 @@ void test_torus(QMP::Simplification_method method, const char* mname)
   QMP_EXPECT_EQ(v.euler_characteristic, 0L, what);
   QMP_EXPECT_EQ(r.split_faces, std::size_t(3 * 2304), what);
   QMP_EXPECT_EQ(r.final_faces, 4 * r.simplified_faces, what << ": the last split makes 4 quads of each");
-  QMP_EXPECT(r.final_faces >= 576 && r.final_faces <= 2 * 576, what << ": " << r.final_faces << " quads for 576");
+  // issue 4: the result is within 5 % of the requested face count
+  QMP_EXPECT(r.final_faces >= 548 && r.final_faces <= 604, what << ": " << r.final_faces << " quads for 576");
   const auto s = QMP::compute_statistics(out);
   QMP_EXPECT(s.scaled_jacobian.min > 0., what << ": SJ min " << s.scaled_jacobian.min);
   const QMP::Hausdorff_error h = QMP::hausdorff_error(input, out, 20000);
-  // QMS and qCoarsen favour valences over geometry (alpha_v = 0.9): the tube keeps few quads
-  // around, and the chordal error dominates (0.020-0.023 d_B measured)
-  QMP_EXPECT(h.relative < 0.03, what << ": Hausdorff " << h.relative << " d_B");
+  // QMS and qCoarsen favour valences over geometry (alpha_v = 0.9): with 576 quads the tube
+  // keeps few quads around, and the chordal error dominates (0.021 d_B measured with
+  // qCoarsen, 0.032 with QMS)
+  QMP_EXPECT(h.relative < 0.04, what << ": Hausdorff " << h.relative << " d_B");
   std::cout << what << ": " << r.split_faces << " -> " << r.simplified_faces << " -> " << r.final_faces << " quads, "
             << s.valence.percent_ideal << "% ideal, SJ min " << s.scaled_jacobian.min << ", Hausdorff " << h.relative << " d_B" << std::endl;
 }

@@ -31,7 +31,9 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <set>
 #include <tuple>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -43,7 +45,6 @@ using namespace CGAL::internal_np;
 enum alpha_q_t { alpha_q };
 enum alpha_d_t { alpha_d };
 enum alpha_v_t { alpha_v };
-enum quad_batch_fraction_t { quad_batch_fraction };
 } // namespace internal_np
 
 namespace parameters {
@@ -59,10 +60,6 @@ CGAL_QMP_QMS_PARAM(alpha_d, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// weight `alpha_v` of the valence term of the QMS priority. Default 0.9.
 CGAL_QMP_QMS_PARAM(alpha_v, double)
-/// \ingroup PkgQuadMeshProcessingRef
-/// in the quad-merge state of QMS, at most this fraction of the faces is merged
-/// before the polychords are inspected again (at least one merge). Default 0.02.
-CGAL_QMP_QMS_PARAM(quad_batch_fraction, double)
 #undef CGAL_QMP_QMS_PARAM
 } // namespace parameters
 
@@ -162,6 +159,14 @@ void faces_around(const FaceRange& fs, const PolygonMesh& pm,
         if(!is_border(g, pm)) out.insert(face(g, pm));
 }
 
+// Operator visitor that records the changed vertices.
+template <typename VertexDescriptor>
+struct Changed_vertex_collector
+{
+  std::vector<VertexDescriptor>* out;
+  void on_changed_vertex(VertexDescriptor v) const { out->push_back(v); }
+};
+
 } // namespace QMS
 } // namespace internal
 
@@ -215,17 +220,24 @@ void faces_around(const FaceRange& fs, const PolygonMesh& pm,
  * (`number_of_iterations` passes, default 5; 0 disables it) on the input
  * surface and its feature curves (seed section 4.2.4.3).
  *
- * <b>Cost.</b> Each pass of a state scores all candidates of the current mesh
- * (`O(n log n)`); within a pass, candidates with a face that an applied deletion
- * deleted or modified are skipped until the next pass, so each deletion costs
- * the size of its region plus its share of the pass.
+ * <b>Quad state.</b> The quad vertex merges (both diagonals of every quad)
+ * form one mutable priority queue; after each merge the candidates of the
+ * faces around the changed vertices are scored again. After a merge that does
+ * not improve the valences (valence term <= 0), the polychords through the
+ * changed region are scored, and the best acceptable one is collapsed, which
+ * returns the algorithm to the polychord state (figure 4.8: c, d, b).
+ *
+ * <b>Cost.</b> A pass of the polychord state scores all polychords
+ * (`O(n log n)`); within a pass, polychords with a face that an applied
+ * collapse deleted or modified are skipped until the next pass. The quad state
+ * costs `O(n log n)` to build its queue and `O(log n)` plus the size of the
+ * changed region (and of the polychords through it) per merge.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
  * \cgalNamedParamsBegin
  *   \cgalParamNBegin{target_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::target_face_count()`} \cgalParamDefault{0} \cgalParamNEnd
  *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`} \cgalParamDefault{infinite} \cgalParamNEnd
  *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
- *   \cgalParamNBegin{quad_batch_fraction} \cgalParamDefault{0.02} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
@@ -262,7 +274,6 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   const double aq = choose_parameter(get_parameter(np, internal_np::alpha_q), 0.05);
   const double ad = choose_parameter(get_parameter(np, internal_np::alpha_d), 0.05);
   const double av = choose_parameter(get_parameter(np, internal_np::alpha_v), 0.9);
-  const double batch_fraction = choose_parameter(get_parameter(np, internal_np::quad_batch_fraction), 0.02);
   const unsigned int smoothing = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
   Quad_simplification_visitor_base default_visitor;
   auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), default_visitor);
@@ -301,6 +312,97 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   auto reached = [&]() { return target_faces > 0 && face_count(pmesh) <= target_faces; };
   bool stop = reached();
 
+  // Score of a polychord collapse; false if it is not acceptable (a merged vertex
+  // farther from its ideal valence than all of its members, or too far from the input).
+  auto score_polychord = [&](const Polychord<PolygonMesh>& p, double& score) {
+    if(p.is_self_intersecting) return false;
+    if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) return false;
+    // valences first (cheap, and most polychords fail there), then the geometric terms
+    Valence_term ev;
+    for(std::size_t k = 0; k < p.halfedges.size(); ++k)
+    {
+      const halfedge_descriptor h = p.halfedges[k];
+      const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
+      const bool open_end = !p.is_closed && (k == 0 || k + 1 == p.halfedges.size());
+      const double merged_val = valence(u) + valence(w) - 2. - (open_end ? 1. : 2.);
+      const bool bnd = is_boundary(u) || is_boundary(w);
+      const double du = std::fabs(valence(u) - ideal_valence(is_boundary(u))), dw = std::fabs(valence(w) - ideal_valence(is_boundary(w)));
+      const double dm = std::fabs(merged_val - ideal_valence(bnd));
+      if(dm > (std::max)(du, dw)) return false;
+      ev.add_group({ du - dm, dw - dm });
+    }
+    double eq = 0., ed = 0.;
+    for(const halfedge_descriptor h : p.halfedges)
+    {
+      const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
+      const auto pu = point<PolygonMesh>(u, vpm), pw = point<PolygonMesh>(w, vpm);
+      const auto m = mid(pu, pw);
+      if(too_far(m)) return false;
+      eq = (std::max)(eq, qem(u, w, m) / L2);
+      ed = (std::max)(ed, dist(pu, pw) / mean_edge);
+    }
+    score = av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed);
+    return true;
+  };
+
+  // Walks the polychord through edge(e) in both directions and returns true as soon as a
+  // crossed edge would merge into a vertex farther from its ideal valence than both of its
+  // ends (then score_polychord() would reject it too); the visited edges go to `crossed`.
+  // Most polychords of an irregular mesh fail after a few steps, so this avoids tracing
+  // them in full.
+  auto deteriorates_early = [&](halfedge_descriptor e, std::unordered_set<typename GTr::edge_descriptor>& crossed) {
+    auto bad = [&](halfedge_descriptor h) {
+      const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
+      const bool open_end = is_border(edge(h, pmesh), pmesh);
+      const double merged_val = valence(u) + valence(w) - 2. - (open_end ? 1. : 2.);
+      const double du = std::fabs(valence(u) - ideal_valence(is_boundary(u))), dw = std::fabs(valence(w) - ideal_valence(is_boundary(w)));
+      return std::fabs(merged_val - ideal_valence(is_boundary(u) || is_boundary(w))) > (std::max)(du, dw);
+    };
+    const std::size_t limit = static_cast<std::size_t>(num_halfedges(pmesh));
+    for(halfedge_descriptor start : { e, opposite(e, pmesh) })
+    {
+      halfedge_descriptor h = start;
+      for(std::size_t step = 0; step < limit; ++step)
+      {
+        crossed.insert(edge(h, pmesh));
+        if(bad(h)) return true;
+        if(is_border(h, pmesh)) break;
+        h = opposite(next(next(h, pmesh), pmesh), pmesh);
+        if(h == start || h == opposite(start, pmesh)) return false; // closed: all edges seen
+      }
+    }
+    return false;
+  };
+
+  // Score of the quad vertex merge of the diagonal from source(h) in face(h): the seed's
+  // E_v(q) (the merged pair and the two other corners, which lose an edge), E_q, E_d.
+  auto score_merge = [&](halfedge_descriptor h, double& score, double& valence_term) {
+    const vertex_descriptor a = source(h, pmesh), b = target(h, pmesh), c = target(next(h, pmesh), pmesh),
+                            d = target(next(next(h, pmesh), pmesh), pmesh);
+    const bool bnd = is_boundary(a) || is_boundary(c);
+    const double merged_val = valence(a) + valence(c) - 2.;
+    const double dm = std::fabs(merged_val - ideal_valence(bnd));
+    const double da = std::fabs(valence(a) - ideal_valence(is_boundary(a))), dc = std::fabs(valence(c) - ideal_valence(is_boundary(c)));
+    const double db0 = std::fabs(valence(b) - ideal_valence(is_boundary(b))), db1 = std::fabs(valence(b) - 1. - ideal_valence(is_boundary(b)));
+    const double dd0 = std::fabs(valence(d) - ideal_valence(is_boundary(d))), dd1 = std::fabs(valence(d) - 1. - ideal_valence(is_boundary(d)));
+    Valence_term ev;
+    ev.add_group({ da - dm, dc - dm });
+    ev.add_group({ db0 - db1 });
+    ev.add_group({ dd0 - dd1 });
+    const auto pa = point<PolygonMesh>(a, vpm), pc = point<PolygonMesh>(c, vpm);
+    const auto m = mid(pa, pc);
+    if(too_far(m)) return false;
+    const double eq = qem(a, c, m) / L2, ed = dist(pa, pc) / mean_edge;
+    valence_term = ev.value();
+    score = av * scaled(valence_term) + aq * std::exp(-eq) + ad * std::exp(-ed);
+    return true;
+  };
+
+  // Collects the vertices of the region an operator changed.
+  std::vector<vertex_descriptor> changed;
+  Changed_vertex_collector<vertex_descriptor> collector{ &changed };
+  auto op_cnp = op_np.visitor(collector);
+
   while(!stop)
   {
     // ---------------------------------------------------------------- polychord state
@@ -310,33 +412,8 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     std::vector<std::pair<double, std::size_t>> order;
     for(std::size_t i = 0; i < pcs.size(); ++i)
     {
-      const Polychord<PolygonMesh>& p = pcs[i];
-      if(p.is_self_intersecting) continue;
-      if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) continue;
-      Valence_term ev;
-      double eq = 0., ed = 0.;
-      bool deteriorates = false, far = false;
-      for(std::size_t k = 0; k < p.halfedges.size(); ++k)
-      {
-        const halfedge_descriptor h = p.halfedges[k];
-        const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
-        const bool open_end = !p.is_closed && (k == 0 || k + 1 == p.halfedges.size());
-        const double merged_val = valence(u) + valence(w) - 2. - (open_end ? 1. : 2.);
-        const bool bnd = is_boundary(u) || is_boundary(w);
-        const double ideal = ideal_valence(bnd);
-        const double du = std::fabs(valence(u) - ideal_valence(is_boundary(u))), dw = std::fabs(valence(w) - ideal_valence(is_boundary(w)));
-        const double dm = std::fabs(merged_val - ideal);
-        if(dm > (std::max)(du, dw)) deteriorates = true;
-        ev.add_group({ du - dm, dw - dm });
-        const auto pu = point<PolygonMesh>(u, vpm), pw = point<PolygonMesh>(w, vpm);
-        const auto m = mid(pu, pw);
-        eq = (std::max)(eq, qem(u, w, m) / L2);
-        ed = (std::max)(ed, dist(pu, pw) / mean_edge);
-        if(too_far(m)) far = true;
-      }
-      if(deteriorates || far) continue;
-      const double score = av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed);
-      order.emplace_back(-score, i);
+      double score;
+      if(score_polychord(pcs[i], score)) order.emplace_back(-score, i);
     }
     std::stable_sort(order.begin(), order.end(),
                      [](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) { return a.first < b.first; });
@@ -363,61 +440,136 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     if(applied > 0) continue;
 
     // --------------------------------------------------------------------- quad state
+    // One mutable queue of quad vertex merges (both diagonals of every quad). After each
+    // merge, the candidates of the changed region are scored again, and when the merge
+    // did not improve the valences, the polychords through the changed region are
+    // inspected (figure 4.8, transitions c, d and b): the best acceptable one is
+    // collapsed and the algorithm goes back to the polychord state.
     ++report.quad_rounds;
-    // (-score, valence term, face, halfedge)
-    std::vector<std::tuple<double, double, face_descriptor, halfedge_descriptor>> qc;
-    for(face_descriptor f : faces(pmesh))
-    {
+    typedef std::tuple<double, std::size_t, int> Entry; // (-score, face id, diagonal)
+    std::set<Entry> queue;
+    std::unordered_map<face_descriptor, std::size_t> face_id;
+    std::vector<face_descriptor> id_face;
+    std::vector<std::array<double, 2>> id_score; // queued -score per diagonal (NaN: none)
+    std::vector<std::array<double, 2>> id_valence;
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    auto unqueue = [&](std::size_t id) {
+      for(int k = 0; k < 2; ++k)
+        if(!std::isnan(id_score[id][k])) { queue.erase(Entry(id_score[id][k], id, k)); id_score[id][k] = none; }
+    };
+    auto enqueue = [&](face_descriptor f) {
+      auto it = face_id.find(f);
+      std::size_t id;
+      if(it == face_id.end())
+      {
+        id = id_face.size();
+        face_id.emplace(f, id);
+        id_face.push_back(f);
+        id_score.push_back({ { none, none } });
+        id_valence.push_back({ { 0., 0. } });
+      }
+      else { id = it->second; unqueue(id); }
       const halfedge_descriptor h0 = halfedge(f, pmesh);
+      int k = 0;
       for(halfedge_descriptor h : { h0, next(h0, pmesh) })
       {
-        const vertex_descriptor a = source(h, pmesh), b = target(h, pmesh), c = target(next(h, pmesh), pmesh),
-                                d = target(next(next(h, pmesh), pmesh), pmesh);
-        const bool bnd = is_boundary(a) || is_boundary(c);
-        const double merged_val = valence(a) + valence(c) - 2.;
-        const double dm = std::fabs(merged_val - ideal_valence(bnd));
-        const double da = std::fabs(valence(a) - ideal_valence(is_boundary(a))), dc = std::fabs(valence(c) - ideal_valence(is_boundary(c)));
-        const double db0 = std::fabs(valence(b) - ideal_valence(is_boundary(b))), db1 = std::fabs(valence(b) - 1. - ideal_valence(is_boundary(b)));
-        const double dd0 = std::fabs(valence(d) - ideal_valence(is_boundary(d))), dd1 = std::fabs(valence(d) - 1. - ideal_valence(is_boundary(d)));
-        Valence_term ev;
-        ev.add_group({ da - dm, dc - dm });
-        ev.add_group({ db0 - db1 });
-        ev.add_group({ dd0 - dd1 });
-        const auto pa = point<PolygonMesh>(a, vpm), pc = point<PolygonMesh>(c, vpm);
-        const auto m = mid(pa, pc);
-        if(too_far(m)) continue;
-        const double eq = qem(a, c, m) / L2, ed = dist(pa, pc) / mean_edge;
-        qc.emplace_back(-(av * scaled(ev.value()) + aq * std::exp(-eq) + ad * std::exp(-ed)), ev.value(), f, h);
+        double sc, vt;
+        if(score_merge(h, sc, vt))
+        {
+          id_score[id][k] = -sc;
+          id_valence[id][k] = vt;
+          queue.insert(Entry(-sc, id, k));
+        }
+        ++k;
       }
-    }
-    std::stable_sort(qc.begin(), qc.end(),
-                     [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
-    // Merges that improve the valences (valence term > 0) are applied in a batch; a merge
-    // that does not is applied alone, and the polychords are inspected right after it
-    // (figure 4.8, transitions c and d): a batch of them would spread extraordinary
-    // vertices over regular regions before any polychord could absorb them.
-    const std::size_t batch = (std::max)(std::size_t(1), static_cast<std::size_t>(batch_fraction * double(face_count(pmesh))));
-    std::unordered_set<face_descriptor> touched_q;
+    };
+    // drops the candidates of faces that an operation may delete or modify
+    auto forget = [&](const std::unordered_set<face_descriptor>& region) {
+      for(face_descriptor g : region)
+      {
+        auto it = face_id.find(g);
+        if(it == face_id.end()) continue;
+        unqueue(it->second);
+        face_id.erase(it);
+      }
+    };
+    // the faces around the vertices the last operation changed
+    auto around_changed = [&](std::unordered_set<face_descriptor>& out) {
+      for(vertex_descriptor v : changed)
+        for(auto g : CGAL::halfedges_around_target(v, pmesh))
+          if(!is_border(g, pmesh)) out.insert(face(g, pmesh));
+    };
+    for(face_descriptor f : faces(pmesh)) enqueue(f);
+
     std::size_t merged = 0;
-    for(const auto& c : qc)
+    while(!queue.empty() && !stop)
     {
-      if(merged > 0 && !(std::get<1>(c) > 0.)) break;
-      // The candidate is valid as long as its face was not deleted or modified by an
-      // applied merge: test the face descriptor first, never dereference a dead halfedge.
-      const face_descriptor f = std::get<2>(c);
-      if(touched_q.count(f)) continue;
-      const halfedge_descriptor h = std::get<3>(c);
+      const Entry top = *queue.begin();
+      queue.erase(queue.begin());
+      const std::size_t id = std::get<1>(top);
+      const int k = std::get<2>(top);
+      id_score[id][k] = none;
+      const face_descriptor f = id_face[id];
+      const halfedge_descriptor h = k == 0 ? halfedge(f, pmesh) : next(halfedge(f, pmesh), pmesh);
+      const bool improving = id_valence[id][k] > 0.;
+      // every face a merge (with its doublet removals) can delete or modify; their
+      // descriptors leave the queue before the mesh changes, dead ones are never used again
       std::unordered_set<face_descriptor> region;
       faces_around(std::array<face_descriptor, 1>{ { f } }, pmesh, region);
-      const Operation_result r = collapse_diagonal(h, pmesh, op_np);
+      changed.clear();
+      const Operation_result r = collapse_diagonal(h, pmesh, op_cnp);
       if(!r) { ++report.refusals[r.status()]; continue; }
-      touched_q.insert(region.begin(), region.end());
       ++merged;
       ++report.diagonal_collapses;
+      forget(region);
       if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; break; }
       if(reached()) { stop = true; break; }
-      if(merged >= batch || !(std::get<1>(c) > 0.)) break;
+      std::unordered_set<face_descriptor> rescore;
+      around_changed(rescore);
+      for(face_descriptor g : rescore) enqueue(g);
+      if(improving) continue;
+      // The polychords through the changed region are the only ones whose acceptance the
+      // merge can have changed: collapse the best acceptable one, and repeat around it.
+      while(!stop)
+      {
+        std::vector<std::pair<double, Polychord<PolygonMesh>>> local;
+        std::unordered_set<typename GTr::edge_descriptor> crossed;
+        for(face_descriptor g : rescore)
+        {
+          const halfedge_descriptor g0 = halfedge(g, pmesh);
+          for(halfedge_descriptor e : { g0, next(g0, pmesh) })
+          {
+            if(crossed.count(edge(e, pmesh))) continue;
+            if(deteriorates_early(e, crossed)) continue;
+            Polychord<PolygonMesh> p = polychord(e, pmesh);
+            for(halfedge_descriptor x : p.halfedges) crossed.insert(edge(x, pmesh));
+            double sc;
+            if(score_polychord(p, sc)) local.emplace_back(-sc, std::move(p));
+          }
+        }
+        std::stable_sort(local.begin(), local.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+        bool collapsed = false;
+        for(const auto& lp : local)
+        {
+          std::unordered_set<face_descriptor> pregion;
+          faces_around(lp.second.faces, pmesh, pregion);
+          changed.clear();
+          const Operation_result pr = collapse_polychord(lp.second.halfedges.front(), pmesh, op_cnp);
+          if(!pr) { ++report.refusals[pr.status()]; continue; }
+          ++report.polychord_collapses;
+          forget(pregion);
+          collapsed = true;
+          if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; }
+          if(reached()) stop = true;
+          break;
+        }
+        if(!collapsed || stop) break;
+        rescore.clear();
+        around_changed(rescore);
+        for(face_descriptor g : rescore) enqueue(g);
+      }
     }
+    if(stop) break;
     if(merged == 0) break; // nothing applicable is left
   }
 
