@@ -20,10 +20,12 @@
 //
 // The meshes: 14 generated ones, plus the linear quad splits of CGAL's
 // fandisk.off (sharp edges, 30 degrees, as features) and elephant.off when
-// QMP_CGAL_DATA_DIR points to CGAL's data set (attempts / 100 each: every
-// check is O(mesh) on these 40k-quad meshes).
+// QMP_CGAL_DATA_DIR points to CGAL's data set (attempts / argv[2] each, per
+// mesh type: every check is O(mesh) on these 40k-quad meshes, about 35 ms per
+// attempt in Release).
 //
-// argv[1]: total number of attempts (default 20000).
+// argv[1]: total number of attempts (default 20000); argv[2]: divisor of the
+// share of each large mesh (default 200; the long run uses 100).
 
 #include "test_mesh_types.h"
 
@@ -292,13 +294,13 @@ std::vector<Mesh_case<Mesh>> cases()
 }
 
 template <class Mesh>
-void run(std::size_t attempts, unsigned seed)
+void run(std::size_t attempts, unsigned seed, std::size_t large_divisor)
 {
   const auto cs = cases<Mesh>();
-  // large (real) meshes get attempts / 100 each, the generated ones share the rest
+  // large (real) meshes get attempts / large_divisor each, the generated ones share the rest
   std::size_t nl = 0;
   for(const auto& c : cs) nl += c.large ? 1 : 0;
-  const std::size_t large_share = attempts / 100, rest = attempts - nl * large_share, ns = cs.size() - nl;
+  const std::size_t large_share = attempts / large_divisor, rest = attempts - nl * large_share, ns = cs.size() - nl;
   std::size_t si = 0;
 
   for(std::size_t ci = 0; ci < cs.size(); ++ci)
@@ -336,8 +338,9 @@ void run(std::size_t attempts, unsigned seed)
 int main(int argc, char** argv)
 {
   const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 20000;
-  run<SM>(attempts / 2, 12345u);
-  run<Polyhedron>(attempts - attempts / 2, 12345u);
+  const std::size_t large_divisor = argc > 2 ? (std::max)(std::size_t(20), std::size_t(std::strtoul(argv[2], nullptr, 10))) : 200;
+  run<SM>(attempts / 2, 12345u, large_divisor);
+  run<Polyhedron>(attempts - attempts / 2, 12345u, large_divisor);
 
   std::size_t total = 0;
   std::cout << std::left << std::setw(26) << "operator" << std::setw(10) << "attempts" << std::setw(10) << "applied"
