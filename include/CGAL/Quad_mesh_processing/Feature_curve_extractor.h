@@ -121,10 +121,10 @@ public:
    *
    * \cgalNamedParamsBegin
    *   \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
-   *   \cgalParamNBegin{rmls_radius} R \cgalParamDefault{6 x average spacing} \cgalParamNEnd
+   *   \cgalParamNBegin{rmls_radius} R \cgalParamDefault{`max(6 s, 8 sigma)`, s the average spacing, sigma the estimated noise} \cgalParamNEnd
    *   \cgalParamNBegin{rmls_gaussian_scale} h \cgalParamDefault{R/2} \cgalParamNEnd
    *   \cgalParamNBegin{residual_threshold} tau \cgalParamDefault{automatic: mean residual} \cgalParamNEnd
-   *   \cgalParamNBegin{max_segment_length} s_max \cgalParamDefault{R} \cgalParamNEnd
+   *   \cgalParamNBegin{max_segment_length} s_max \cgalParamDefault{R; `min(R, 6 s)` on noisy input (sigma > 0.1 s)} \cgalParamNEnd
    *   \cgalParamNBegin{upsampling_step} alpha \cgalParamDefault{0.75} \cgalParamNEnd
    *   \cgalParamNBegin{upsampling_correlation} beta \cgalParamDefault{0.7} \cgalParamNEnd
    *   \cgalParamNBegin{growth_angle} degrees \cgalParamDefault{30} \cgalParamNEnd

@@ -55,7 +55,8 @@ using namespace CGAL::parameters;
 
 /// \ingroup PkgQuadMeshProcessingRef
 /// radius `R` of the robust MLS neighbourhoods (seed 3.1, 3.2.1, 3.2.2).
-/// Default: 6 times the average point spacing (mean distance to the 6 nearest neighbours).
+/// Default: `max(6 s, 8 sigma)`, `s` the average point spacing (mean distance to the 6 nearest
+/// neighbours), `sigma` the noise estimated from the MLS residuals (`Feature_curves_3::noise_scale`).
 CGAL_QMP_FC_PARAM(rmls_radius, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// spatial scale `h` of the Gaussian MLS weights `exp(-s^2/h^2)`. Default: `R / 2`.
@@ -65,7 +66,8 @@ CGAL_QMP_FC_PARAM(rmls_gaussian_scale, double)
 /// the automatic threshold, the mean residual over all points.
 CGAL_QMP_FC_PARAM(residual_threshold, double)
 /// \ingroup PkgQuadMeshProcessingRef
-/// maximal polyline segment length `s_max` (seed 3.2.3). Default: `R`.
+/// maximal polyline segment length `s_max` (seed 3.2.3). Default: `R`; on noisy input
+/// (estimated noise above 0.1 spacings) `min(R, 6 s)`.
 CGAL_QMP_FC_PARAM(max_segment_length, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// upsampling offset `alpha`, in units of `s_max` (seed 3.2.2). Default: 0.75.
