@@ -83,6 +83,10 @@ int main(int argc, char** argv)
   std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10.5f\n", "CGAL GH edge_collapse (tris)", t_faces0, t_faces1,
               t_gh, rate_gh, "-", "-", "-", hd_gh);
   std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f\n", rate_qc / rate_gh);
+  // the targets of the package (issue 4): under 10 s for bunny00 -> 10k quads, at least 1/3 of CGAL's rate
+  std::printf("targets: time %.2f s %s 10 s, rate ratio %.3f %s 0.333, inverted quads %s\n", t_qc, t_qc < 10. ? "<" : ">=",
+              rate_qc / rate_gh, rate_qc / rate_gh >= 1. / 3. ? ">=" : "<",
+              s1.scaled_jacobian.inverted_fraction > 0. ? "yes" : "none");
   std::printf("qcoarsen phases: attributes %.3f s, simplification %.3f s, smoothing %.3f s\n", r.time_attributes,
               r.time_simplification, r.time_smoothing);
   std::cout << r;
