@@ -17,11 +17,6 @@ list(SORT QMP_COMMAND_SOURCES)
 add_executable(qmp qmp/main.cpp ${QMP_COMMAND_SOURCES})
 target_link_libraries(qmp PRIVATE CGAL::Quad_mesh_processing)
 target_include_directories(qmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/qmp)
-if(QMP_SANITIZE)
-  # the sanitizer build compiles qmp only for the command-line tests, which are short:
-  # -O0 compiles 1.8 times faster than -O1 under the sanitizers
-  target_compile_options(qmp PRIVATE -O0)
-endif()
 if(QMP_CGAL_DATA_DIR)
   target_compile_definitions(qmp PRIVATE "QMP_DEFAULT_DATA_DIR=\"${QMP_CGAL_DATA_DIR}\"")
 endif()

@@ -30,7 +30,6 @@ set(QMP_TEST_SUITE_OF_refinement operators)
 set(QMP_TEST_SUITE_OF_qms simplification)
 set(QMP_TEST_SUITE_OF_qcoarsen simplification)
 set(QMP_TEST_SUITE_OF_remesh simplification)
-set(QMP_SANITIZE_O0_SUITES core simplification)
 
 add_custom_target(qmp_tests)
 if(TARGET qmp)
@@ -138,13 +137,6 @@ function(qmp_add_test_suite suite)
   add_executable(test_suite_${suite} ${driver})
   target_include_directories(test_suite_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   qmp_configure_test_target(test_suite_${suite})
-  # Under the sanitizers a translation unit compiles 2.7 times slower at -O1 than at
-  # -O2 without them, and 1.8 times faster at -O0 than at -O1 (test_suite_core: 205 s,
-  # 115 s, against 75 s). Suites whose tests are short run at -O0 there; the randomized
-  # operator and feature-curve suites, which run for minutes, keep -O1.
-  if(QMP_SANITIZE AND suite IN_LIST QMP_SANITIZE_O0_SUITES)
-    target_compile_options(test_suite_${suite} PRIVATE -O0)
-  endif()
 endfunction()
 
 file(GLOB QMP_TEST_TOPICS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
