@@ -8,6 +8,7 @@
 #include <CGAL/Quad_mesh_processing/extract_feature_curves.h>
 #include <CGAL/Quad_mesh_processing/feature_aligned_segmentation.h>
 #include <CGAL/Quad_mesh_processing/feature_curve_accuracy.h>
+#include "feature_test_util.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -18,87 +19,8 @@
 #include <string>
 #include <vector>
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef K::Point_3 Point;
-typedef std::vector<Point> Polyline;
 namespace QMP = CGAL::Quad_mesh_processing;
-
-static int failures = 0;
-static void expect(bool ok, const std::string& what)
-{
-  if(!ok) { ++failures; std::cerr << "FAILED: " << what << std::endl; }
-  else std::cout << "ok: " << what << std::endl;
-}
-static std::string str(double v) { return std::to_string(v); }
-
-struct Sampler
-{
-  std::mt19937 gen;
-  std::uniform_real_distribution<double> u{0., 1.};
-  double noise;
-  Sampler(unsigned seed, double noise_) : gen(seed), noise(noise_) {}
-  double operator()() { return u(gen); }
-  // uniform in the ball of radius `noise`
-  Point jitter(double x, double y, double z)
-  {
-    if(noise <= 0) return Point(x, y, z);
-    double a, b, c;
-    do { a = 2 * u(gen) - 1; b = 2 * u(gen) - 1; c = 2 * u(gen) - 1; } while(a * a + b * b + c * c > 1);
-    return Point(x + noise * a, y + noise * b, z + noise * c);
-  }
-};
-
-static std::vector<Point> cube_points(std::size_t n, double noise, unsigned seed)
-{
-  Sampler s(seed, noise);
-  std::vector<Point> pts;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    int f = int(s() * 6) % 6;
-    double c[3];
-    c[f / 2] = double(f % 2);
-    c[(f / 2 + 1) % 3] = s();
-    c[(f / 2 + 2) % 3] = s();
-    pts.push_back(s.jitter(c[0], c[1], c[2]));
-  }
-  return pts;
-}
-
-static std::vector<Polyline> cube_edges(std::vector<Point>& corners)
-{
-  std::vector<Polyline> edges;
-  for(int a = 0; a < 3; ++a)
-    for(int i = 0; i < 2; ++i)
-      for(int j = 0; j < 2; ++j)
-      {
-        double p[3], q[3];
-        p[a] = 0; q[a] = 1;
-        p[(a + 1) % 3] = q[(a + 1) % 3] = i;
-        p[(a + 2) % 3] = q[(a + 2) % 3] = j;
-        edges.push_back({Point(p[0], p[1], p[2]), Point(q[0], q[1], q[2])});
-      }
-  for(int c = 0; c < 8; ++c) corners.push_back(Point(c & 1, (c >> 1) & 1, (c >> 2) & 1));
-  return edges;
-}
-
-static std::vector<Point> all_samples(const QMP::Feature_curves_3<K>& r, double step)
-{
-  std::vector<Point> out;
-  for(const Polyline& pl : r.sampled_curves(step)) out.insert(out.end(), pl.begin(), pl.end());
-  return out;
-}
-
-static double max_corner_error(const std::vector<Point>& found, const std::vector<Point>& truth)
-{
-  double worst = 0;
-  for(const Point& t : truth)
-  {
-    double best = 1e300;
-    for(const Point& f : found) best = (std::min)(best, std::sqrt(CGAL::squared_distance(t, f)));
-    worst = (std::max)(worst, best);
-  }
-  return worst;
-}
+using namespace qmp_feature_test;
 
 static void test_cube(double noise, double corner_tol, double max_tol)
 {
@@ -150,15 +72,7 @@ static void test_cube(double noise, double corner_tol, double max_tol)
 static void test_two_planes(double angle_deg)
 {
   const std::string tag = "two planes at " + str(angle_deg) + " degrees: ";
-  const double t = angle_deg * 3.14159265358979323846 / 180.;
-  Sampler s(11, 0.);
-  std::vector<Point> pts;
-  for(int i = 0; i < 16000; ++i)
-  {
-    double x = s(), v = s();
-    if(s() < 0.5) pts.push_back(Point(x, v, 0));
-    else pts.push_back(Point(x, v * std::cos(t), v * std::sin(t)));
-  }
+  std::vector<Point> pts = two_planes_points(16000, angle_deg, 0., 11);
   QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts);
   expect(r.curves.size() == 1, tag + "1 curve, got " + std::to_string(r.curves.size()));
   std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
@@ -241,7 +155,5 @@ int main()
   test_cylinder();
   test_smooth("sphere", [](double, double, double) { return 1.; });
   test_smooth("smooth blob", [](double x, double y, double z) { return 1. + 0.15 * std::sin(2 * x) * std::cos(3 * y) + 0.1 * z * z; });
-  if(failures) { std::cerr << failures << " check(s) failed" << std::endl; return EXIT_FAILURE; }
-  std::cout << "all checks passed" << std::endl;
-  return EXIT_SUCCESS;
+  return report();
 }

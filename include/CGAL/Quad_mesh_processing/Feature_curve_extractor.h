@@ -273,20 +273,18 @@ public:
     const std::vector<Vec3>& P = rmls_->points();
     std::vector<Vec3> e(candidates_.size());
     std::vector<unsigned char> ok(candidates_.size(), 0);
+    const double cull = (noisy_ ? noisy_cull_ : 1.) * R_;
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
       const std::size_t i = candidates_[k];
       std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i);
       Vec3 x;
-      if(rmls_->project_to_edge(P[i], sf, x) && (x - P[i]).norm() < R_) { e[k] = x; ok[k] = 1; }
+      if(rmls_->project_to_edge(P[i], sf, x) && (x - P[i]).norm() < cull) { e[k] = x; ok[k] = 1; }
     });
     E_.clear();
     for(std::size_t k = 0; k < e.size(); ++k)
       if(ok[k]) E_.push_back(e[k]);
     result_.edge_points = E_.size();
-    if(noisy_ && !E_.empty())
-      internal::Feature_curves::smooth_edge_cloud<ConcurrencyTag, GeomTraits>(E_, 0.5 * R_, beta_, 2);
-    result_.upsampled = E_.empty() ? 0 :
-      internal::Feature_curves::upsample_edge_cloud<ConcurrencyTag, GeomTraits>(E_, smax_, alpha_, beta_);
+    postprocess_edge_cloud();
     return internal::Feature_curves::to_points<GeomTraits>(E_);
   }
 
@@ -296,7 +294,11 @@ public:
   {
     Timer t(result_.stage_seconds[2]);
     polys_.clear();
-    for(auto& pl : internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_))
+    std::vector<std::vector<Vec3>> grown =
+      internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_, noisy_ && open_ends_);
+    if(noisy_)
+      internal::Feature_curves::filter_by_support<GeomTraits>(grown, E_, smax_, support_fraction_, min_vertices_);
+    for(auto& pl : grown)
     {
       internal::Feature_curves::Feature_polyline f;
       f.pts = pl;
@@ -457,6 +459,16 @@ private:
     ~Timer() { out = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
   };
 
+  // the end of stage 2 on the projected points E_: noise reduction (noisy
+  // input only) and upsampling
+  void postprocess_edge_cloud()
+  {
+    if(noisy_ && !E_.empty())
+      internal::Feature_curves::smooth_edge_cloud<ConcurrencyTag, GeomTraits>(E_, 0.5 * R_, beta_, 2);
+    result_.upsampled = E_.empty() ? 0 :
+      internal::Feature_curves::upsample_edge_cloud<ConcurrencyTag, GeomTraits>(E_, smax_, alpha_, beta_);
+  }
+
   bool progress(double f) { return !callback_ || callback_(f); }
   const Result& cancel() { result_.cancelled = true; return result_; }
 
@@ -487,26 +499,44 @@ public:
 private:
   // robust sigma of the noise along the normal: 1.4826 x the median over
   // (at most 4000, evenly strided) points of the median offset of their
-  // neighbourhood from its weighted MLS quadric. On noise-free samples of
-  // smooth pieces it is at rounding or curvature level.
+  // neighbourhood from its weighted MLS quadric, at the radius `radius` and
+  // at half of it. Noise does not depend on the scale: the estimate at half
+  // the radius is then close to the full one (0.8 of it at 3 spacings of
+  // noise, 0.55 at 12). Offsets from the geometry do: a thin part, a
+  // feature or a strong curvature within the neighbourhood give residuals
+  // that shrink quickly with the radius (a clean turbine blade, thinner than
+  // 6 spacings, gives 1.17 s at 6 s but 0.007 s at 3 s). When the estimate at
+  // half the radius is below a quarter of the full one, the residuals are
+  // geometry and the half-radius estimate is returned.
   double estimate_noise(const Engine& engine, double radius) const
   {
     const std::size_t n = points_.size();
     const std::size_t stride = (std::max)(std::size_t(1), n / 4000);
     const std::size_t m = (n + stride - 1) / stride;
-    std::vector<double> med(m, -1.);
+    std::vector<double> med(m, -1.), half(m, -1.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
       med[k] = engine.residual_median(k * stride, radius);
+      half[k] = engine.residual_median(k * stride, 0.5 * radius);
     });
-    std::vector<double> v;
-    for(double x : med) if(x >= 0) v.push_back(x);
-    if(v.empty()) return 0.;
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
     // for a normal distribution, sigma = 1.4826 x median absolute deviation
-    return 1.4826 * v[v.size() / 2];
+    auto robust_sigma = [](const std::vector<double>& x) {
+      std::vector<double> v;
+      for(double a : x) if(a >= 0) v.push_back(a);
+      if(v.empty()) return -1.;
+      std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+      return 1.4826 * v[v.size() / 2];
+    };
+    const double full = robust_sigma(med), small = robust_sigma(half);
+    if(!(full > 0)) return 0.;
+    if(small >= 0 && small < 0.25 * full) return small;
+    return full;
   }
 
   std::vector<Point_3> points_;
+  // noisy input: projection distance cull (x R), support filter of the grown
+  // polylines, and whether a grown polyline leaves the points beyond its ends
+  double noisy_cull_ = 1., support_fraction_ = 0.;
+  bool open_ends_ = false;
   double noise_ = 0;
   bool noisy_ = false;
   double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,

@@ -111,7 +111,7 @@ void smooth_edge_cloud(std::vector<Vec3>& E, double r, double beta, int iteratio
 /// Polyline growing of seed 3.2.3.
 template <class ConcurrencyTag, class GeomTraits>
 std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double smax, double growth_angle_deg,
-                                              std::size_t min_vertices)
+                                              std::size_t min_vertices, bool open_ends = false)
 {
   typedef typename GeomTraits::Point_3 Point_3;
   std::vector<std::vector<Vec3>> result;
@@ -180,15 +180,72 @@ std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double
     std::vector<Vec3> poly(bwd.rbegin(), bwd.rend());
     poly.push_back(E[seed]);
     poly.insert(poly.end(), fwd.begin(), fwd.end());
-    for(const Vec3& v : poly)
+    // the polyline consumes the points within s_max of its vertices; with
+    // `open_ends`, not the ones beyond its two ends
+    for(std::size_t k = 0; k < poly.size(); ++k)
     {
-      ball(v, smax);
-      for(std::size_t j : nb) removed[j] = 1;
+      ball(poly[k], smax);
+      for(std::size_t j : nb)
+      {
+        if(removed[j]) continue;
+        bool inside = !open_ends || (k > 0 && k + 1 < poly.size());
+        if(!inside && poly.size() >= 2)
+        {
+          const Vec3 d = (k == 0) ? (poly[1] - poly[0]) : (poly[k - 1] - poly[k]);
+          inside = (E[j] - poly[k]).dot(d) >= 0;
+        }
+        if(inside) removed[j] = 1;
+      }
     }
     removed[seed] = 1;
     if(poly.size() >= min_vertices) result.push_back(poly);
   }
   return result;
+}
+
+/// Support filter of grown polylines (not in the seed; used on noisy input):
+/// the support of a vertex is the number of points of E within s_max / 2 of
+/// it. With `ref` the median support over all vertices, end vertices whose
+/// support is below `fraction * ref` are trimmed, and polylines left with
+/// fewer than `min_vertices` vertices or a mean support below `fraction *
+/// ref` are dropped: a polyline grown through the scattered noise of the
+/// edge cloud is as densely sampled as one along a feature, but it gathers
+/// far fewer points. Returns the number of polylines dropped.
+template <class GeomTraits>
+std::size_t filter_by_support(std::vector<std::vector<Vec3>>& polys, const std::vector<Vec3>& E, double smax,
+                              double fraction, std::size_t min_vertices)
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  if(polys.empty() || E.empty() || !(fraction > 0)) return 0;
+  Point_search<GeomTraits> search(to_points<GeomTraits>(E));
+  std::vector<std::vector<double>> support(polys.size());
+  std::vector<double> all;
+  std::vector<std::size_t> nb;
+  for(std::size_t i = 0; i < polys.size(); ++i)
+    for(const Vec3& v : polys[i])
+    {
+      search.in_ball(Point_3(v.x(), v.y(), v.z()), 0.5 * smax, nb);
+      support[i].push_back(double(nb.size()));
+      all.push_back(double(nb.size()));
+    }
+  std::nth_element(all.begin(), all.begin() + std::ptrdiff_t(all.size() / 2), all.end());
+  const double low = fraction * all[all.size() / 2];
+  std::vector<std::vector<Vec3>> kept;
+  for(std::size_t i = 0; i < polys.size(); ++i)
+  {
+    std::size_t a = 0, b = polys[i].size();
+    while(a < b && support[i][a] < low) ++a;
+    while(b > a && support[i][b - 1] < low) --b;
+    if(b - a < min_vertices) continue;
+    double mean = 0;
+    for(std::size_t k = a; k < b; ++k) mean += support[i][k];
+    mean /= double(b - a);
+    if(mean < low) continue;
+    kept.push_back(std::vector<Vec3>(polys[i].begin() + std::ptrdiff_t(a), polys[i].begin() + std::ptrdiff_t(b)));
+  }
+  const std::size_t dropped = polys.size() - kept.size();
+  polys.swap(kept);
+  return dropped;
 }
 
 /// A polyline of the feature graph; `node[k]` is the corner index at its
