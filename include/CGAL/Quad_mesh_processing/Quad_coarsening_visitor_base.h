@@ -47,6 +47,9 @@ struct Simplification_report
   std::array<std::size_t, 8> refusals{ {} };
   std::size_t error_bound_refusals = 0; ///< candidates refused because a new position exceeded `max_relative_error`
   std::size_t quality_refusals = 0;   ///< quMerge candidates refused by the quality guard (scaled Jacobian, see `qcoarsen()`)
+  std::size_t edge_rotations = 0;     ///< applied `rotate_quad_edge()` (valence-improving rotations, see `qcoarsen()`)
+  std::size_t rotation_refusals = 0;  ///< valence-improving rotations refused by `rotate_quad_edge()`
+  std::size_t rotation_quality_refusals = 0; ///< valence-improving rotations refused by the quality guard of `qcoarsen()`
   std::size_t queue_pops = 0;         ///< entries popped from the queue (including stale ones)
   std::size_t stale_pops = 0;         ///< popped entries whose neighbourhood had changed since their evaluation
   std::size_t evaluations = 0;        ///< candidate cost evaluations
@@ -79,6 +82,7 @@ inline std::ostream& operator<<(std::ostream& os, const Simplification_report& r
   for(std::size_t i = 1; i < r.refusals.size(); ++i)
     if(r.refusals[i]) os << " " << to_string(Operation_status(i)) << "=" << r.refusals[i];
   os << " error_bound=" << r.error_bound_refusals << " quality=" << r.quality_refusals << "\n"
+     << "edge rotations " << r.edge_rotations << " (refused " << r.rotation_refusals << ", quality " << r.rotation_quality_refusals << ")\n"
      << "pops " << r.queue_pops << " (stale " << r.stale_pops << ", requeued " << r.requeued << "), evaluations " << r.evaluations << "\n"
      << "max vertex error " << r.max_vertex_error << " d_B, smoothing moves " << r.smoothing_moves << "\n"
      << "time: attributes " << r.time_attributes << " s, simplification " << r.time_simplification

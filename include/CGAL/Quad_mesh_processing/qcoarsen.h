@@ -30,6 +30,7 @@ enum cost_offset_t { cost_offset };
 enum valence_penalty_t { valence_penalty };
 enum irregular_vertex_factor_t { irregular_vertex_factor };
 enum local_smoothing_iterations_t { local_smoothing_iterations };
+enum edge_rotations_t { edge_rotations };
 } // namespace internal_np
 
 namespace parameters {
@@ -62,6 +63,11 @@ CGAL_QMP_QC_PARAM(irregular_vertex_factor)
 /// passes of the importance-weighted centroidal smoothing (seed 4.3.3.1) applied to the vertices of the
 /// one-ring quads of each operation (`unsigned int`). Default: 1; 0 smooths only at the end.
 CGAL_QMP_QC_PARAM(local_smoothing_iterations)
+/// \ingroup PkgQuadMeshProcessingRef
+/// whether `qcoarsen()` applies valence-improving `rotate_quad_edge()` rotations around each
+/// operation and over the whole mesh before the final smoothing (`bool`). Default: `true`;
+/// `false` gives the deletion-only algorithm of the seed.
+CGAL_QMP_QC_PARAM(edge_rotations)
 
 #undef CGAL_QMP_QC_PARAM
 } // namespace parameters
@@ -204,6 +210,7 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
     throw Bad_input_error(Bad_input_error::OTHER, "qcoarsen: irregular_vertex_factor must be a finite number >= 1");
   s.local_smoothing_iterations = choose_parameter(get_parameter(np, internal_np::local_smoothing_iterations), 1u);
   s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
+  s.edge_rotations = choose_parameter(get_parameter(np, internal_np::edge_rotations), true);
   s.seed = choose_parameter(get_parameter(np, internal_np::random_seed), 0u);
 
   VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));

@@ -15,6 +15,7 @@
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/curvature_attributes.h>
 #include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 
 #include <CGAL/Random.h>
@@ -47,6 +48,7 @@ struct Settings
   double a = 0.01, beta = 100.;
   double irregular_factor = 8.;
   unsigned int local_smoothing_iterations = 1;
+  bool edge_rotations = true;
   unsigned int smoothing_iterations = 5;
   unsigned int seed = 0;
 };
@@ -254,6 +256,7 @@ public:
     else if(!cancelled)
       report_.stop_reason = Simplification_report::target_reached;
     if(cancelled) report_.stop_reason = Simplification_report::cancelled;
+    if(!cancelled && s_.edge_rotations) rotate_all();
     report_.time_simplification = seconds_since(t1);
 
     if(!cancelled && s_.smoothing_iterations > 0 && ref_)
@@ -636,7 +639,7 @@ public:
   }
 
   // candidates of the two-ring of the kept vertices
-  void update(const std::vector<vertex_descriptor>& kept)
+  void one_ring_vertices(const std::vector<vertex_descriptor>& kept)
   {
     std::vector<face_descriptor>& f1 = buf_f1_;
     faces_around(kept, f1);
@@ -652,10 +655,118 @@ public:
         refresh_info(v);
         v1.push_back(v);
       }
+  }
+
+  void update(const std::vector<vertex_descriptor>& kept_in)
+  {
+    one_ring_vertices(kept_in);
+    if(s_.edge_rotations)
+    {
+      // valence-improving edge rotations on the edges of the one-ring quads (and of the quads
+      // they create); the region of the update grows by the vertices they touch
+      std::vector<halfedge_descriptor>& work = buf_h_;
+      work.clear();
+      for(face_descriptor f : buf_f1_)
+        for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) work.push_back(k);
+      std::vector<vertex_descriptor>& kept = buf_kept_;
+      kept.assign(kept_in.begin(), kept_in.end());
+      const std::size_t n0 = kept.size();
+      std::size_t rotations = 0;
+      for(std::size_t i = 0; i < work.size() && rotations < 32; ++i)
+      {
+        const halfedge_descriptor k = work[i];
+        if(!try_rotate(k, &kept)) continue;
+        ++rotations;
+        for(halfedge_descriptor g : { k, opposite(k, pm_) })
+          for(halfedge_descriptor t : CGAL::halfedges_around_face(g, pm_))
+            if(t != g) work.push_back(t);
+      }
+      if(kept.size() > n0) one_ring_vertices(kept);
+    }
+    std::vector<vertex_descriptor>& v1 = buf_v1_;
     for(unsigned int it = 0; it < s_.local_smoothing_iterations; ++it) smooth_local(v1);
     std::vector<face_descriptor>& f2 = buf_f2_;
     faces_around(v1, f2);
     push_candidates(f2);
+  }
+
+  // ---------------------------------------------------------------- edge rotations
+  // Valence change of the rotation of edge(h) to the diagonal (hex[s], hex[s+3]) of
+  // Operators::Edge_rotation_plan, from the cached valences: the ends lose one edge, the
+  // ends of the new diagonal gain one. Accepted when it is a Pareto improvement of
+  // (number of non-ideal vertices, sum of squared deviations from the ideal valence)
+  // among these four vertices; gain = 4 * (fewer non-ideal) + (smaller squared sum).
+  bool rotation_gain(halfedge_descriptor h, int s, int& gain) const
+  {
+    const halfedge_descriptor h2 = opposite(h, pm_);
+    const vertex_descriptor lose[2] = { target(h, pm_), source(h, pm_) };
+    const vertex_descriptor win[2] = { s == 1 ? target(next(h, pm_), pm_) : target(next(next(h, pm_), pm_), pm_),
+                                       s == 1 ? target(next(h2, pm_), pm_) : target(next(next(h2, pm_), pm_), pm_) };
+    int dn = 0, de = 0;
+    for(int i = 0; i < 2; ++i)
+    {
+      for(int side = 0; side < 2; ++side)
+      {
+        const vertex_descriptor x = side == 0 ? lose[i] : win[i];
+        const int d = int(val(x)) - ideal(is_border_v(x));
+        const int d2 = d + (side == 0 ? -1 : 1);
+        dn += (d2 != 0 ? 1 : 0) - (d != 0 ? 1 : 0);
+        de += d2 * d2 - d * d;
+      }
+    }
+    if(!(dn <= 0 && de <= 0 && (dn < 0 || de < 0))) return false;
+    gain = -(4 * dn + de);
+    return true;
+  }
+
+  // applies the better valence-improving rotation of edge(h) if the operator accepts it and
+  // the worst scaled Jacobian of the two new quads is at least min(rotation_quality_, the
+  // worst of the two old ones); the touched vertices are appended to touched
+  bool try_rotate(halfedge_descriptor h, std::vector<vertex_descriptor>* touched)
+  {
+    if(is_border(h, pm_) || is_border(opposite(h, pm_), pm_) || get(ecm_, edge(h, pm_))) return false;
+    int g1 = 0, g2 = 0;
+    const bool ok1 = rotation_gain(h, 1, g1), ok2 = rotation_gain(h, 2, g2);
+    if(!ok1 && !ok2) return false;
+    int order[2] = { 1, 2 };
+    if(!ok1 || (ok2 && g2 > g1)) { order[0] = 2; order[1] = 1; }
+    for(int s : order)
+    {
+      if(s == 1 ? !ok1 : !ok2) continue;
+      Operators::Edge_rotation_plan<PolygonMesh, Point>& plan = rot_plan_;
+      const Operation_result r = Operators::check_rotate_quad_edge(
+          h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan);
+      if(!r) { ++report_.rotation_refusals; continue; }
+      auto to_vec = [](const std::array<Point, 4>& q) {
+        std::array<Vec, 4> r;
+        for(std::size_t i = 0; i < 4; ++i)
+          r[i] = Vec{ { CGAL::to_double(q[i].x()), CGAL::to_double(q[i].y()), CGAL::to_double(q[i].z()) } };
+        return r;
+      };
+      double before = 1., after = 1.;
+      for(const auto& q : plan.old_quads) before = (std::min)(before, scaled_jacobian(to_vec(q)));
+      for(const auto& q : plan.new_quads) after = (std::min)(after, scaled_jacobian(to_vec(q)));
+      if(after < (std::min)(rotation_quality_, before)) { ++report_.rotation_quality_refusals; continue; }
+      Operators::apply_rotate_quad_edge(plan, pm_, vpm_);
+      for(std::size_t i : { std::size_t(0), std::size_t(3), std::size_t(s), std::size_t(s) + 3 }) refresh_info(plan.hex[i]);
+      if(touched) touched->insert(touched->end(), plan.hex.begin(), plan.hex.end());
+      ++report_.edge_rotations;
+      return true;
+    }
+    return false;
+  }
+
+  // rotations over the whole mesh until none applies (at most 8 sweeps)
+  void rotate_all()
+  {
+    std::vector<halfedge_descriptor> hs;
+    for(edge_descriptor e : edges(pm_)) hs.push_back(halfedge(e, pm_));
+    for(int pass = 0; pass < 8; ++pass)
+    {
+      std::size_t n = 0;
+      for(halfedge_descriptor h : hs) n += try_rotate(h, nullptr) ? 1 : 0;
+      if(n == 0) break;
+    }
   }
 
   // one Gauss-Seidel pass of the importance-weighted centroidal smoothing of seed 4.3.3.1
@@ -884,10 +995,13 @@ private:
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
   Valence_set before_, after_;
   std::vector<face_descriptor> ring_, buf_f1_, buf_f2_;
-  std::vector<vertex_descriptor> buf_v1_;
+  std::vector<vertex_descriptor> buf_v1_, buf_kept_;
+  std::vector<halfedge_descriptor> buf_h_;
+  Operators::Edge_rotation_plan<PolygonMesh, Point> rot_plan_;
   std::vector<std::array<double, 3>> ring_n_;
   double diag_ = 1.;
   static constexpr double quality_bound_ = 0.3;
+  static constexpr double rotation_quality_ = 0.2;
   std::size_t nfaces_ = 0;
   std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
   Simplification_report report_;
