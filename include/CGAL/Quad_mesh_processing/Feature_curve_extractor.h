@@ -67,6 +67,7 @@ struct Feature_curves_3
   std::size_t edge_points = 0;  ///< |E| after projection and culling
   std::size_t upsampled = 0;    ///< points added by upsampling
   std::size_t grown_polylines = 0;
+  std::size_t unsupported = 0;  ///< grown polylines dropped on noisy input for a low support (see the manual)
   std::size_t gaps_bridged = 0, corners_created = 0, edges_split = 0, darts = 0;
   /// wall-clock seconds of the stages: identification, projection (incl. upsampling),
   /// polyline growing, completion, spline fitting.
@@ -121,7 +122,8 @@ public:
    *
    * \cgalNamedParamsBegin
    *   \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
-   *   \cgalParamNBegin{rmls_radius} R \cgalParamDefault{`max(6 s, 8 sigma)`, s the average spacing, sigma the estimated noise} \cgalParamNEnd
+   *   \cgalParamNBegin{rmls_radius} R \cgalParamDefault{`max(6 s, 8 sigma)`, s the average spacing, sigma the estimated noise;
+   *                    `3 s` on samples too coarse for their geometry (see the manual, "Noisy Input")} \cgalParamNEnd
    *   \cgalParamNBegin{rmls_gaussian_scale} h \cgalParamDefault{R/2} \cgalParamNEnd
    *   \cgalParamNBegin{residual_threshold} tau \cgalParamDefault{automatic: mean residual} \cgalParamNEnd
    *   \cgalParamNBegin{max_segment_length} s_max \cgalParamDefault{R; `min(R, 6 s)` on noisy input (sigma > 0.1 s)} \cgalParamNEnd
@@ -129,7 +131,7 @@ public:
    *   \cgalParamNBegin{upsampling_correlation} beta \cgalParamDefault{0.7} \cgalParamNEnd
    *   \cgalParamNBegin{growth_angle} degrees \cgalParamDefault{30} \cgalParamNEnd
    *   \cgalParamNBegin{completion_aperture} degrees \cgalParamDefault{60} \cgalParamNEnd
-   *   \cgalParamNBegin{completion_range} in units of s_max \cgalParamDefault{1.5} \cgalParamNEnd
+   *   \cgalParamNBegin{completion_range} in units of s_max \cgalParamDefault{1.5; 3 on noisy input (sigma > 0.1 s)} \cgalParamNEnd
    *   \cgalParamNBegin{spline_tolerance} \cgalParamDefault{s_max / 10} \cgalParamNEnd
    *   \cgalParamNBegin{spline_falloff} \cgalParamDefault{s_max / 2} \cgalParamNEnd
    *   \cgalParamNBegin{minimal_polyline_vertices} \cgalParamDefault{3} \cgalParamNEnd
@@ -174,9 +176,17 @@ public:
     o.radius = 6. * spacing_;
     o.gaussian_scale = 0.5;
     rmls_.reset(new Engine(points_, o));
-    noise_ = estimate_noise(*rmls_, 6. * spacing_);
+    double full = 0, half = 0;
+    estimate_noise(*rmls_, 6. * spacing_, full, half);
+    // residuals that shrink quickly with the radius are geometry, not noise
+    const bool geometry = half >= 0 && half < 0.25 * full;
+    noise_ = geometry ? half : full;
+    // a sample too coarse for its geometry at 6 spacings (thin parts, close
+    // features: the 6 s residuals would read as noise) gets a 3 s radius
+    coarse_ = geometry && full > 0.1 * spacing_;
     result_.noise_scale = noise_;
-    R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius), default_rmls_radius(spacing_, noise_));
+    R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius),
+                          coarse_ ? 3. * spacing_ : default_rmls_radius(spacing_, noise_));
     double h = choose_parameter(get_parameter(np, internal_np::rmls_gaussian_scale), 0.5 * R_);
     tau_ = choose_parameter(get_parameter(np, internal_np::residual_threshold), 0.);
     noisy_ = noise_ > 0.1 * spacing_;
@@ -187,7 +197,8 @@ public:
     beta_ = choose_parameter(get_parameter(np, internal_np::upsampling_correlation), 0.7);
     growth_angle_ = choose_parameter(get_parameter(np, internal_np::growth_angle), 30.);
     aperture_ = choose_parameter(get_parameter(np, internal_np::completion_aperture), 60.);
-    range_ = choose_parameter(get_parameter(np, internal_np::completion_range), 1.5);
+    // on noisy input the filtered polylines leave longer gaps: search twice as far
+    range_ = choose_parameter(get_parameter(np, internal_np::completion_range), noisy_ ? 3. : 1.5);
     tolerance_ = choose_parameter(get_parameter(np, internal_np::spline_tolerance), 0.1 * smax_);
     falloff_ = choose_parameter(get_parameter(np, internal_np::spline_falloff), 0.5 * smax_);
     min_vertices_ = choose_parameter(get_parameter(np, internal_np::minimal_polyline_vertices), std::size_t(3));
@@ -273,12 +284,11 @@ public:
     const std::vector<Vec3>& P = rmls_->points();
     std::vector<Vec3> e(candidates_.size());
     std::vector<unsigned char> ok(candidates_.size(), 0);
-    const double cull = (noisy_ ? noisy_cull_ : 1.) * R_;
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
       const std::size_t i = candidates_[k];
       std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i);
       Vec3 x;
-      if(rmls_->project_to_edge(P[i], sf, x) && (x - P[i]).norm() < cull) { e[k] = x; ok[k] = 1; }
+      if(rmls_->project_to_edge(P[i], sf, x) && (x - P[i]).norm() < R_) { e[k] = x; ok[k] = 1; }
     });
     E_.clear();
     for(std::size_t k = 0; k < e.size(); ++k)
@@ -295,9 +305,11 @@ public:
     Timer t(result_.stage_seconds[2]);
     polys_.clear();
     std::vector<std::vector<Vec3>> grown =
-      internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_, noisy_ && open_ends_);
+      internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_);
+    // on noisy input, polylines grown through the scattered noise of the
+    // edge cloud gather few of its points: trim and drop them
     if(noisy_)
-      internal::Feature_curves::filter_by_support<GeomTraits>(grown, E_, smax_, support_fraction_, min_vertices_);
+      result_.unsupported = internal::Feature_curves::filter_by_support<GeomTraits>(grown, E_, smax_, 0.25, min_vertices_);
     for(auto& pl : grown)
     {
       internal::Feature_curves::Feature_polyline f;
@@ -499,24 +511,23 @@ public:
 private:
   // robust sigma of the noise along the normal: 1.4826 x the median over
   // (at most 4000, evenly strided) points of the median offset of their
-  // neighbourhood from its weighted MLS quadric, at the radius `radius` and
-  // at half of it. Noise does not depend on the scale: the estimate at half
-  // the radius is then close to the full one (0.8 of it at 3 spacings of
-  // noise, 0.55 at 12). Offsets from the geometry do: a thin part, a
-  // feature or a strong curvature within the neighbourhood give residuals
-  // that shrink quickly with the radius (a clean turbine blade, thinner than
-  // 6 spacings, gives 1.17 s at 6 s but 0.007 s at 3 s). When the estimate at
-  // half the radius is below a quarter of the full one, the residuals are
-  // geometry and the half-radius estimate is returned.
-  double estimate_noise(const Engine& engine, double radius) const
+  // neighbourhood from its weighted MLS quadric, at the radius `radius`
+  // (`full`) and at half of it (`half`, -1 when no neighbourhood is large
+  // enough). Noise does not depend on the scale: `half` is then close to
+  // `full` (0.8 of it at 3 spacings of noise, 0.55 at 12). Offsets from the
+  // geometry do: a thin part, a feature or a strong curvature within the
+  // neighbourhood give residuals that shrink quickly with the radius (a clean
+  // turbine blade, thinner than 6 spacings, gives 1.17 s at 6 s but 0.007 s
+  // at 3 s).
+  void estimate_noise(const Engine& engine, double radius, double& full, double& half) const
   {
     const std::size_t n = points_.size();
     const std::size_t stride = (std::max)(std::size_t(1), n / 4000);
     const std::size_t m = (n + stride - 1) / stride;
-    std::vector<double> med(m, -1.), half(m, -1.);
+    std::vector<double> med(m, -1.), small(m, -1.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
       med[k] = engine.residual_median(k * stride, radius);
-      half[k] = engine.residual_median(k * stride, 0.5 * radius);
+      small[k] = engine.residual_median(k * stride, 0.5 * radius);
     });
     // for a normal distribution, sigma = 1.4826 x median absolute deviation
     auto robust_sigma = [](const std::vector<double>& x) {
@@ -526,19 +537,13 @@ private:
       std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
       return 1.4826 * v[v.size() / 2];
     };
-    const double full = robust_sigma(med), small = robust_sigma(half);
-    if(!(full > 0)) return 0.;
-    if(small >= 0 && small < 0.25 * full) return small;
-    return full;
+    full = (std::max)(0., robust_sigma(med));
+    half = robust_sigma(small);
   }
 
   std::vector<Point_3> points_;
-  // noisy input: projection distance cull (x R), support filter of the grown
-  // polylines, and whether a grown polyline leaves the points beyond its ends
-  double noisy_cull_ = 1., support_fraction_ = 0.;
-  bool open_ends_ = false;
   double noise_ = 0;
-  bool noisy_ = false;
+  bool noisy_ = false, coarse_ = false;
   double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,
          range_ = 0, tolerance_ = 0, falloff_ = 0;
   std::size_t min_vertices_ = 3;

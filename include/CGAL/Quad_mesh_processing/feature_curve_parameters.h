@@ -83,7 +83,7 @@ CGAL_QMP_FC_PARAM(growth_angle, double)
 CGAL_QMP_FC_PARAM(completion_aperture, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// largest cone length of the completion search, in units of `s_max`; the
-/// search widens over `(0, completion_range]` (seed 3.2.4). Default: 1.5.
+/// search widens over `(0, completion_range]` (seed 3.2.4). Default: 1.5, 3 on noisy input.
 CGAL_QMP_FC_PARAM(completion_range, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// knot insertion tolerance of the B-spline fit (seed 3.2.5). Default: `s_max / 10` (the seed uses `s_max`, which leaves visible chord errors on curved features).

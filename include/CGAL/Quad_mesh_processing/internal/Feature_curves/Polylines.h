@@ -111,7 +111,7 @@ void smooth_edge_cloud(std::vector<Vec3>& E, double r, double beta, int iteratio
 /// Polyline growing of seed 3.2.3.
 template <class ConcurrencyTag, class GeomTraits>
 std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double smax, double growth_angle_deg,
-                                              std::size_t min_vertices, bool open_ends = false)
+                                              std::size_t min_vertices)
 {
   typedef typename GeomTraits::Point_3 Point_3;
   std::vector<std::vector<Vec3>> result;
@@ -180,22 +180,10 @@ std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double
     std::vector<Vec3> poly(bwd.rbegin(), bwd.rend());
     poly.push_back(E[seed]);
     poly.insert(poly.end(), fwd.begin(), fwd.end());
-    // the polyline consumes the points within s_max of its vertices; with
-    // `open_ends`, not the ones beyond its two ends
-    for(std::size_t k = 0; k < poly.size(); ++k)
+    for(const Vec3& v : poly)
     {
-      ball(poly[k], smax);
-      for(std::size_t j : nb)
-      {
-        if(removed[j]) continue;
-        bool inside = !open_ends || (k > 0 && k + 1 < poly.size());
-        if(!inside && poly.size() >= 2)
-        {
-          const Vec3 d = (k == 0) ? (poly[1] - poly[0]) : (poly[k - 1] - poly[k]);
-          inside = (E[j] - poly[k]).dot(d) >= 0;
-        }
-        if(inside) removed[j] = 1;
-      }
+      ball(v, smax);
+      for(std::size_t j : nb) removed[j] = 1;
     }
     removed[seed] = 1;
     if(poly.size() >= min_vertices) result.push_back(poly);
