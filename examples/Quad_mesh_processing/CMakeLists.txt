@@ -14,7 +14,7 @@ qmp_add_example(quad_operators_example)
 # qmp: every qmp/cmd_*.cpp registers one subcommand.
 file(GLOB QMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/qmp/cmd_*.cpp)
 list(SORT QMP_COMMAND_SOURCES)
-add_executable(qmp qmp/main.cpp ${QMP_COMMAND_SOURCES})
+add_executable(qmp qmp/main.cpp qmp/qmp_features.cpp ${QMP_COMMAND_SOURCES})
 target_link_libraries(qmp PRIVATE CGAL::Quad_mesh_processing)
 target_include_directories(qmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/qmp)
 if(QMP_CGAL_DATA_DIR)

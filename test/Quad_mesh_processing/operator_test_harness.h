@@ -15,7 +15,12 @@
 #include <CGAL/Quad_mesh_processing/collapse_polychord.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/linear_quad_split.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
 #include <functional>
 #include <memory>
 #include <iomanip>
@@ -261,6 +266,167 @@ void init_world(World<Mesh>& w, const std::function<void(Mesh&)>& make, bool fea
   refresh_reference(w);
   for(auto f : faces(w.m))
     QMP_EXPECT(QOP::quad_corners_positive(corners(f, w.m), w.ref[f], Kernel()), name << ": a generated quad fails the corner test");
+}
+
+// with QMP_REFUSAL_MESSAGES set in the environment, the refusal messages are counted and printed
+std::map<std::string, std::size_t>& refusal_messages()
+{
+  static std::map<std::string, std::size_t> m;
+  return m;
+}
+
+template <class Mesh>
+void record(const std::string& op, const QMP::Operation_result& r)
+{
+  Op_stats& s = stats()[op];
+  ++s.attempts;
+  if(r) ++s.applied;
+  else ++s.refusals[QMP::to_string(r.status())];
+  if(!r && std::getenv("QMP_REFUSAL_MESSAGES")) ++refusal_messages()[op + ": " + r.message()];
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::vertex_descriptor vertex_at(const Mesh& m, double x, double y, double z = 0.)
+{
+  for(auto v : vertices(m))
+  {
+    const auto p = get(CGAL::vertex_point, m, v);
+    if(std::abs(p.x() - x) < 1e-9 && std::abs(p.y() - y) < 1e-9 && std::abs(p.z() - z) < 1e-9) return v;
+  }
+  QMP_EXPECT(false, "no vertex at " << x << " " << y << " " << z);
+  return boost::graph_traits<Mesh>::null_vertex();
+}
+
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor he(const Mesh& m, double x0, double y0, double x1, double y1)
+{
+  auto r = halfedge(vertex_at(m, x0, y0), vertex_at(m, x1, y1), m);
+  QMP_EXPECT(r.second, "no halfedge (" << x0 << "," << y0 << ")->(" << x1 << "," << y1 << ")");
+  return r.first;
+}
+
+template <class Mesh>
+std::map<std::size_t, std::size_t> valence_histogram(const Mesh& m)
+{
+  std::map<std::size_t, std::size_t> h;
+  for(auto v : vertices(m)) ++h[QOP::valence(v, m)];
+  return h;
+}
+
+template <class Mesh>
+std::size_t valence_at(const Mesh& m, double x, double y) { return QOP::valence(vertex_at(m, x, y), m); }
+
+template <class Mesh>
+bool valid_quad(const Mesh& m) { return QMP::check_mesh_validity(m).is_valid_quad_mesh(); }
+
+template <class Mesh>
+typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type no_features(Mesh& m)
+{
+  auto ft = get(CGAL::dynamic_edge_property_t<bool>(), m);
+  for(auto e : edges(m)) put(ft, e, false);
+  return ft;
+}
+template <class Mesh>
+struct Mesh_case
+{
+  std::string name;
+  std::function<void(Mesh&)> make;
+  bool features;
+  bool large = false; // a real mesh of tens of thousands of quads: fewer attempts (each check is O(mesh))
+};
+
+inline std::string data_file(const char* name)
+{
+  const char* d = std::getenv("QMP_CGAL_DATA_DIR");
+  if(!d || !*d) return std::string();
+  const std::string f = std::string(d) + "/meshes/" + name;
+  std::ifstream in(f);
+  return in ? f : std::string();
+}
+
+template <class Mesh>
+std::vector<Mesh_case<Mesh>> cases()
+{
+  auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
+  auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
+  std::vector<Mesh_case<Mesh>> r = {
+    { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
+    { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
+    { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
+    { "torus12x8+features", [](Mesh& m) { QMP::make_quad_torus(12, 8, m); }, true },
+    { "genus2", [](Mesh& m) { QMP::make_quad_genus2(1, m); }, false },
+    { "genus2x2+features", [](Mesh& m) { QMP::make_quad_genus2(2, m); }, true },
+    { "grid7x6", [](Mesh& m) { QMP::make_quad_grid(7, 6, m); }, false },
+    { "cylinder10x5", [](Mesh& m) { QMP::make_quad_open_cylinder(10, 5, m); }, false },
+    { "cylinder8x3+features", [](Mesh& m) { QMP::make_quad_open_cylinder(8, 3, m); }, true },
+    { "icosa1+features", [](Mesh& m) { QMP::make_split_icosahedron(1, m); }, true },
+    { "icosa2", [](Mesh& m) { QMP::make_split_icosahedron(2, m); }, false },
+    { "voxelL+features", [L](Mesh& m) { QMP::make_voxel_quad_surface(2, 2, 1, L, 2, m); }, true },
+    { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
+    { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
+  };
+  // Linear quad splits of CGAL's fandisk (sharp edges as features) and elephant, when the data set is there.
+  for(const char* f : { "fandisk.off", "elephant.off" })
+  {
+    const std::string file = data_file(f);
+    if(file.empty()) { std::cout << "CGAL data set not found, skipping " << f << std::endl; continue; }
+    const bool fandisk = std::string(f) == "fandisk.off";
+    Mesh_case<Mesh> mc{ std::string(f) + " split" + (fandisk ? "+features" : ""), [file](Mesh& m) {
+                          QMP_EXPECT(CGAL::IO::read_polygon_mesh(file, m), "cannot read " << file);
+                          QMP::linear_quad_split(m);
+                        }, fandisk };
+    mc.large = true;
+    r.push_back(mc);
+  }
+  return r;
+}
+
+// Checks the invariants every applied operation keeps: a valid quad mesh with the same
+// Euler characteristic, boundary loops and components, the same feature graph up to the
+// number of feature edges (with `curves`, also the corners by position and the curves by
+// their end corners), and every quad positive in the exact corner test against its own normal.
+template <class Mesh>
+void check_applied_invariants(const World<Mesh>& w, const std::string& sig_before, const std::string& what, bool curves)
+{
+  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
+  QMP_CHECK(mv.is_valid_quad_mesh(), what << ": invalid mesh after the operation: " << mv.first_problem());
+  QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
+  QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
+  QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
+  // a contraction (a split) removes (adds) feature edges and degree-2 vertices: compare without the edge count
+  auto topo = [](const std::string& s) { return s.substr(s.find(' ') + 1); };
+  const std::string sig = feature_signature(w.m, w.ft) + (curves ? " " + feature_curves_signature(w.m, w.ft) : std::string());
+  QMP_CHECK(topo(sig) == topo(sig_before), what << ": feature graph " << sig << " vs " << sig_before);
+  for(auto f : faces(w.m))
+  {
+    std::array<double, 3> n{ 0, 0, 0 };
+    const bool ok = QOP::quad_reference_normal(corners(f, w.m), n) && QOP::quad_corners_positive(corners(f, w.m), n, Kernel());
+    QMP_CHECK(ok, what << ": a quad has a non-positive scaled Jacobian (exact corner test against its own normal)");
+  }
+}
+
+// Prints the table of attempts, applications and refusals by reason (and the refusal
+// messages, with QMP_REFUSAL_MESSAGES), then `extra`, and checks that every attempt was
+// counted, that no property was violated, and that every operator was applied at least once.
+inline void print_operator_stats(std::size_t attempts, int width, const std::function<void()>& extra = {})
+{
+  std::size_t total = 0;
+  std::cout << std::left << std::setw(width) << "operator" << std::setw(10) << "attempts" << std::setw(10) << "applied"
+            << "refusals by reason" << std::endl;
+  for(const auto& s : stats())
+  {
+    total += s.second.attempts;
+    std::cout << std::left << std::setw(width) << s.first << std::setw(10) << s.second.attempts << std::setw(10) << s.second.applied;
+    for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
+    std::cout << std::endl;
+  }
+  for(const auto& m : refusal_messages()) std::cout << "  " << m.second << "  " << m.first << std::endl;
+  if(extra) extra();
+  std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
+  QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
+  QMP_EXPECT_EQ(violations(), 0u, "property violations");
+  for(const auto& s : stats())
+    QMP_EXPECT(s.second.applied > 0, s.first << " was never applied: the test would not exercise it");
 }
 
 #endif // QMP_TEST_OPERATOR_TEST_HARNESS_H

@@ -4,6 +4,7 @@
 // validity report and the linear quad split, on Surface_mesh and Polyhedron_3.
 
 #include "test_mesh_types.h"
+#include "test_fixtures.h"
 
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
@@ -357,31 +358,8 @@ template <class Mesh>
 void test_self_intersecting()
 {
   const std::string what = std::string("cube with one diagonal merge on ") + mesh_name<Mesh>();
-  SM cube;
-  QMP::make_quad_cube(2, cube);
-  Soup s = to_soup(cube);
-  std::map<std::size_t, std::size_t> val;
-  {
-    std::set<std::pair<std::size_t, std::size_t>> es;
-    for(const auto& F : s.faces)
-      for(std::size_t i = 0; i < 4; ++i)
-        es.insert(std::make_pair(std::min(F[i], F[(i + 1) % 4]), std::max(F[i], F[(i + 1) % 4])));
-    for(const auto& e : es) { ++val[e.first]; ++val[e.second]; }
-  }
-  std::size_t q = 0, k = 0;
-  for(q = 0; q < s.faces.size(); ++q)
-  {
-    for(k = 0; k < 4; ++k) if(val[s.faces[q][k]] == 3) break;
-    if(k < 4) break;
-  }
-  const std::size_t corner = s.faces[q][k], centre = s.faces[q][(k + 2) % 4];
-  s.faces.erase(s.faces.begin() + long(q));
-  for(auto& F : s.faces) for(auto& i : F) if(i == centre) i = corner;
-  std::vector<Point_3> pts;
-  for(const auto& p : s.points) pts.push_back(Point_3(p[0], p[1], p[2]));
-  CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(pts, s.faces);
   Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, s.faces, m);
+  make_self_intersecting_cube(m);
   const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
   QMP_EXPECT(v.is_manifold() && v.is_quad_only() && v.euler_characteristic == 2 - 0, what << ": " << v.first_problem());
   QMP_EXPECT_EQ(count_faces(m), std::size_t(23), what);

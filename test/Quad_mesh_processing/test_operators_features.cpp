@@ -18,6 +18,7 @@
 //   vertices are summed; a user functor is used by all three operators.
 
 #include "test_mesh_types.h"
+#include "test_fixtures.h"
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
@@ -123,39 +124,6 @@ void expect_feature_refusal(Mesh& m, const ECM& ecm, const Op& op, const std::st
   QMP_EXPECT(!r, what << ": expected a feature_violation refusal, but it was applied");
   QMP_EXPECT_EQ(std::string(QMP::to_string(r.status())), std::string("feature_violation"), what << " (" << r << ")");
   QMP_EXPECT(same_state(full_state(m, ecm), before), what << ": the refused operation changed the mesh");
-}
-
-// The 2x2-per-face cube after merging one cube corner with the centre of one
-// of its faces (23 quads, 25 vertices): the two polychords through that quad
-// join into one that crosses itself in the quad diagonally opposite on the
-// same face (test_core_generators.cpp builds the same mesh).
-template <class Mesh>
-void make_self_intersecting_cube(Mesh& m)
-{
-  SM cube;
-  QMP::make_quad_cube(2, cube);
-  Soup s = to_soup(cube);
-  std::map<std::size_t, std::size_t> val;
-  {
-    std::set<std::pair<std::size_t, std::size_t>> es;
-    for(const auto& F : s.faces)
-      for(std::size_t i = 0; i < 4; ++i)
-        es.insert(std::make_pair(std::min(F[i], F[(i + 1) % 4]), std::max(F[i], F[(i + 1) % 4])));
-    for(const auto& e : es) { ++val[e.first]; ++val[e.second]; }
-  }
-  std::size_t q = 0, k = 0;
-  for(q = 0; q < s.faces.size(); ++q)
-  {
-    for(k = 0; k < 4; ++k) if(val[s.faces[q][k]] == 3) break;
-    if(k < 4) break;
-  }
-  const std::size_t corner = s.faces[q][k], centre = s.faces[q][(k + 2) % 4];
-  s.faces.erase(s.faces.begin() + long(q));
-  for(auto& F : s.faces) for(auto& i : F) if(i == centre) i = corner;
-  std::vector<Point_3> pts;
-  for(const auto& p : s.points) pts.push_back(Point_3(p[0], p[1], p[2]));
-  CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(pts, s.faces);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, s.faces, m);
 }
 
 template <class Mesh>

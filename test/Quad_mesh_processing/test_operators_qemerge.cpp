@@ -50,140 +50,6 @@ namespace QMP = CGAL::Quad_mesh_processing;
 
 // Invariants after an applied operation (new faces have no previous reference:
 // every quad must pass the exact corner test against its own normal).
-template <class Mesh>
-void check_applied(World<Mesh>& w, const std::string& sig_before, const std::string& what)
-{
-  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
-  QMP_CHECK(mv.is_valid_quad_mesh(), what << ": invalid mesh after the operation: " << mv.first_problem());
-  QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
-  QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
-  QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
-  // topology of the feature graph (a split feature edge adds one feature edge and one degree-2 vertex)
-  auto topo = [](const std::string& s) { return s.substr(s.find(' ') + 1); };
-  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
-  QMP_CHECK(topo(sig) == topo(sig_before), what << ": feature graph " << sig << " vs " << sig_before);
-  for(auto f : faces(w.m))
-  {
-    std::array<double, 3> n{ 0, 0, 0 };
-    const bool ok = QOP::quad_reference_normal(corners(f, w.m), n) && QOP::quad_corners_positive(corners(f, w.m), n, Kernel());
-    QMP_CHECK(ok, what << ": a quad fails the exact corner test against its own normal");
-  }
-}
-
-// with QMP_REFUSAL_MESSAGES set in the environment, the refusal messages are counted and printed
-std::map<std::string, std::size_t>& refusal_messages()
-{
-  static std::map<std::string, std::size_t> m;
-  return m;
-}
-
-template <class Mesh>
-void record(const std::string& op, const QMP::Operation_result& r)
-{
-  Op_stats& s = stats()[op];
-  ++s.attempts;
-  if(r) ++s.applied;
-  else ++s.refusals[QMP::to_string(r.status())];
-  if(!r && std::getenv("QMP_REFUSAL_MESSAGES")) ++refusal_messages()[op + ": " + r.message()];
-}
-
-template <class Mesh>
-typename boost::graph_traits<Mesh>::vertex_descriptor vertex_at(const Mesh& m, double x, double y, double z = 0.)
-{
-  for(auto v : vertices(m))
-  {
-    const auto p = get(CGAL::vertex_point, m, v);
-    if(std::abs(p.x() - x) < 1e-9 && std::abs(p.y() - y) < 1e-9 && std::abs(p.z() - z) < 1e-9) return v;
-  }
-  QMP_EXPECT(false, "no vertex at " << x << " " << y << " " << z);
-  return boost::graph_traits<Mesh>::null_vertex();
-}
-
-template <class Mesh>
-typename boost::graph_traits<Mesh>::halfedge_descriptor he(const Mesh& m, double x0, double y0, double x1, double y1)
-{
-  auto r = halfedge(vertex_at(m, x0, y0), vertex_at(m, x1, y1), m);
-  QMP_EXPECT(r.second, "no halfedge (" << x0 << "," << y0 << ")->(" << x1 << "," << y1 << ")");
-  return r.first;
-}
-
-template <class Mesh>
-std::map<std::size_t, std::size_t> valence_histogram(const Mesh& m)
-{
-  std::map<std::size_t, std::size_t> h;
-  for(auto v : vertices(m)) ++h[QOP::valence(v, m)];
-  return h;
-}
-
-template <class Mesh>
-std::size_t valence_at(const Mesh& m, double x, double y) { return QOP::valence(vertex_at(m, x, y), m); }
-
-template <class Mesh>
-bool valid_quad(const Mesh& m) { return QMP::check_mesh_validity(m).is_valid_quad_mesh(); }
-
-template <class Mesh>
-typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type no_features(Mesh& m)
-{
-  auto ft = get(CGAL::dynamic_edge_property_t<bool>(), m);
-  for(auto e : edges(m)) put(ft, e, false);
-  return ft;
-}
-template <class Mesh>
-struct Mesh_case
-{
-  std::string name;
-  std::function<void(Mesh&)> make;
-  bool features;
-  bool large = false; // a real mesh of tens of thousands of quads: fewer attempts (each check is O(mesh))
-};
-
-inline std::string data_file(const char* name)
-{
-  const char* d = std::getenv("QMP_CGAL_DATA_DIR");
-  if(!d || !*d) return std::string();
-  const std::string f = std::string(d) + "/meshes/" + name;
-  std::ifstream in(f);
-  return in ? f : std::string();
-}
-
-template <class Mesh>
-std::vector<Mesh_case<Mesh>> cases()
-{
-  auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
-  auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
-  std::vector<Mesh_case<Mesh>> r = {
-    { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
-    { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
-    { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
-    { "torus12x8+features", [](Mesh& m) { QMP::make_quad_torus(12, 8, m); }, true },
-    { "genus2", [](Mesh& m) { QMP::make_quad_genus2(1, m); }, false },
-    { "genus2x2+features", [](Mesh& m) { QMP::make_quad_genus2(2, m); }, true },
-    { "grid7x6", [](Mesh& m) { QMP::make_quad_grid(7, 6, m); }, false },
-    { "cylinder10x5", [](Mesh& m) { QMP::make_quad_open_cylinder(10, 5, m); }, false },
-    { "cylinder8x3+features", [](Mesh& m) { QMP::make_quad_open_cylinder(8, 3, m); }, true },
-    { "icosa1+features", [](Mesh& m) { QMP::make_split_icosahedron(1, m); }, true },
-    { "icosa2", [](Mesh& m) { QMP::make_split_icosahedron(2, m); }, false },
-    { "voxelL+features", [L](Mesh& m) { QMP::make_voxel_quad_surface(2, 2, 1, L, 2, m); }, true },
-    { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
-    { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
-  };
-  // Linear quad splits of CGAL's fandisk (sharp edges as features) and elephant, when the data set is there.
-  for(const char* f : { "fandisk.off", "elephant.off" })
-  {
-    const std::string file = data_file(f);
-    if(file.empty()) { std::cout << "CGAL data set not found, skipping " << f << std::endl; continue; }
-    const bool fandisk = std::string(f) == "fandisk.off";
-    Mesh_case<Mesh> mc{ std::string(f) + " split" + (fandisk ? "+features" : ""), [file](Mesh& m) {
-                          QMP_EXPECT(CGAL::IO::read_polygon_mesh(file, m), "cannot read " << file);
-                          QMP::linear_quad_split(m);
-                        }, fandisk };
-    mc.large = true;
-    r.push_back(mc);
-  }
-  return r;
-}
-
-
 // ---------------------------------------------------------------- exact cases
 
 // a user group placement: the first vertex of the group
@@ -463,7 +329,7 @@ void attempt_merge(World<Mesh>& w, std::mt19937& rng)
     const std::size_t df = f0 - count_faces(w.m);
     QMP_CHECK(df >= 2 && df <= 4, what << ": " << df << " faces removed");
     QMP_CHECK(v0 - count_vertices(w.m) == 4, what << ": vertices removed " << (v0 - count_vertices(w.m)));
-    check_applied(w, sig, what);
+    check_applied_invariants(w, sig, what, true);
   }
   else QMP_CHECK(same_state(full_state(w.m, w.ft), before), what << ": refused (" << r << ") but the mesh changed");
 }
@@ -503,23 +369,10 @@ void run(std::size_t attempts, unsigned seed)
 
 void print_stats(std::size_t attempts)
 {
-  std::size_t total = 0;
-  std::cout << std::left << std::setw(26) << "operator" << std::setw(10) << "attempts" << std::setw(10) << "applied"
-            << "refusals by reason" << std::endl;
-  for(const auto& s : stats())
-  {
-    total += s.second.attempts;
-    std::cout << std::left << std::setw(26) << s.first << std::setw(10) << s.second.attempts << std::setw(10) << s.second.applied;
-    for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
-    std::cout << std::endl;
-  }
-  for(const auto& m : refusal_messages()) std::cout << "  " << m.second << "  " << m.first << std::endl;
-  std::cout << "merges contracting feature edges: attempted " << qe_feature_crossing_attempts() << ", applied "
-            << qe_feature_crossings_applied() << ", feature edges contracted " << qe_feature_edges_contracted() << std::endl;
-  std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
-  QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
-  QMP_EXPECT_EQ(violations(), 0u, "property violations");
-  for(const auto& s : stats()) QMP_EXPECT(s.second.applied > 0, s.first << " was never applied");
+  print_operator_stats(attempts, 26, [] {
+    std::cout << "merges contracting feature edges: attempted " << qe_feature_crossing_attempts() << ", applied "
+              << qe_feature_crossings_applied() << ", feature edges contracted " << qe_feature_edges_contracted() << std::endl;
+  });
 }
 
 int main(int argc, char** argv)
