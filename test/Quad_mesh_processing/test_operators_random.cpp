@@ -61,22 +61,11 @@ template <class Mesh>
 // deleted faces: only the test against their own normal applies to them.
 void check_applied(World<Mesh>& w, const std::string& sig_before, const std::string& what, bool rebuilt = false)
 {
-  const QMP::Mesh_validity mv = QMP::check_mesh_validity(w.m);
-  QMP_CHECK(mv.is_valid_quad_mesh(), what << ": invalid mesh after the operation: " << mv.first_problem());
-  QMP_CHECK(mv.euler_characteristic == w.euler, what << ": Euler characteristic " << mv.euler_characteristic << " vs " << w.euler);
-  QMP_CHECK(mv.boundary_loops == w.loops, what << ": boundary loops " << mv.boundary_loops << " vs " << w.loops);
-  QMP_CHECK(mv.connected_components == w.components, what << ": components " << mv.connected_components << " vs " << w.components);
-  // a contraction removes one feature edge and one degree-2 vertex: compare without the edge count
-  auto topo = [](const std::string& x) { return x.substr(x.find(' ') + 1); };
-  const std::string sig = feature_signature(w.m, w.ft) + " " + feature_curves_signature(w.m, w.ft);
-  QMP_CHECK(topo(sig) == topo(sig_before), what << ": feature graph " << sig << " vs " << sig_before);
+  check_applied_invariants(w, sig_before, what, true);
   for(auto f : faces(w.m))
   {
     auto it = w.ref.find(f);
     QMP_CHECK(rebuilt || it != w.ref.end(), what << ": a face appeared that was not there before");
-    std::array<double, 3> own_n{ 0, 0, 0 };
-    const bool own_ok = QOP::quad_reference_normal(corners(f, w.m), own_n) && QOP::quad_corners_positive(corners(f, w.m), own_n, Kernel());
-    QMP_CHECK(own_ok, what << ": a quad has a non-positive scaled Jacobian (exact corner test against its own normal)");
     if(rebuilt || it == w.ref.end()) continue;
     if(!QOP::quad_corners_positive(corners(f, w.m), it->second, Kernel()))
     {
@@ -89,15 +78,6 @@ void check_applied(World<Mesh>& w, const std::string& sig_before, const std::str
     }
   }
   refresh_reference(w);
-}
-
-template <class Mesh>
-void record(const std::string& op, const QMP::Operation_result& r)
-{
-  Op_stats& s = stats()[op];
-  ++s.attempts;
-  if(r) ++s.applied;
-  else ++s.refusals[QMP::to_string(r.status())];
 }
 
 template <class Mesh>
@@ -143,8 +123,12 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
   // distinct quads (a quad where the polychord crosses itself appears twice)
   const std::size_t length = std::set<typename boost::graph_traits<Mesh>::face_descriptor>(pc.faces.begin(), pc.faces.end()).size();
   const std::size_t crossed_ft = crossed_feature_edges(pc, w.m, w.ft);
-  const QMP::Operation_result r = QMP::collapse_polychord(h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft));
-  record<Mesh>("collapse_polychord", r);
+  // every other attempt relaxes the free groups when pinned ones invert a quad
+  static std::size_t calls = 0;
+  const bool relax = (calls++ % 2) == 1;
+  const QMP::Operation_result r = QMP::collapse_polychord(
+      h, w.m, CGAL::parameters::edge_is_constrained_map(w.ft).number_of_relaxation_steps(relax ? 3u : 0u));
+  record<Mesh>(relax ? "collapse_polychord(relaxed)" : "collapse_polychord", r);
   const std::string what = w.name + " collapse_polychord";
   if(crossed_ft > 0) ++feature_crossing_attempts();
   if(r)
@@ -239,61 +223,6 @@ void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doub
 }
 
 template <class Mesh>
-struct Mesh_case
-{
-  std::string name;
-  std::function<void(Mesh&)> make;
-  bool features;
-  bool large = false; // a real mesh of tens of thousands of quads: fewer attempts (each check is O(mesh))
-};
-
-inline std::string data_file(const char* name)
-{
-  const char* d = std::getenv("QMP_CGAL_DATA_DIR");
-  if(!d || !*d) return std::string();
-  const std::string f = std::string(d) + "/meshes/" + name;
-  std::ifstream in(f);
-  return in ? f : std::string();
-}
-
-template <class Mesh>
-std::vector<Mesh_case<Mesh>> cases()
-{
-  auto L = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // L-shape in 2x2x1
-  auto ring = [](std::size_t i, std::size_t j, std::size_t) { return !(i == 1 && j == 1); }; // 3x3x1 ring
-  std::vector<Mesh_case<Mesh>> r = {
-    { "cube3", [](Mesh& m) { QMP::make_quad_cube(3, m); }, false },
-    { "cube4+features", [](Mesh& m) { QMP::make_quad_cube(4, m); }, true },
-    { "torus10x6", [](Mesh& m) { QMP::make_quad_torus(10, 6, m); }, false },
-    { "torus12x8+features", [](Mesh& m) { QMP::make_quad_torus(12, 8, m); }, true },
-    { "genus2", [](Mesh& m) { QMP::make_quad_genus2(1, m); }, false },
-    { "genus2x2+features", [](Mesh& m) { QMP::make_quad_genus2(2, m); }, true },
-    { "grid7x6", [](Mesh& m) { QMP::make_quad_grid(7, 6, m); }, false },
-    { "cylinder10x5", [](Mesh& m) { QMP::make_quad_open_cylinder(10, 5, m); }, false },
-    { "cylinder8x3+features", [](Mesh& m) { QMP::make_quad_open_cylinder(8, 3, m); }, true },
-    { "icosa1+features", [](Mesh& m) { QMP::make_split_icosahedron(1, m); }, true },
-    { "icosa2", [](Mesh& m) { QMP::make_split_icosahedron(2, m); }, false },
-    { "voxelL+features", [L](Mesh& m) { QMP::make_voxel_quad_surface(2, 2, 1, L, 2, m); }, true },
-    { "voxelring+features", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 1, m); }, true },
-    { "voxelring2", [ring](Mesh& m) { QMP::make_voxel_quad_surface(3, 3, 1, ring, 2, m); }, false },
-  };
-  // Linear quad splits of CGAL's fandisk (sharp edges as features) and elephant, when the data set is there.
-  for(const char* f : { "fandisk.off", "elephant.off" })
-  {
-    const std::string file = data_file(f);
-    if(file.empty()) { std::cout << "CGAL data set not found, skipping " << f << std::endl; continue; }
-    const bool fandisk = std::string(f) == "fandisk.off";
-    Mesh_case<Mesh> mc{ std::string(f) + " split" + (fandisk ? "+features" : ""), [file](Mesh& m) {
-                          QMP_EXPECT(CGAL::IO::read_polygon_mesh(file, m), "cannot read " << file);
-                          QMP::linear_quad_split(m);
-                        }, fandisk };
-    mc.large = true;
-    r.push_back(mc);
-  }
-  return r;
-}
-
-template <class Mesh>
 void run(std::size_t attempts, unsigned seed, std::size_t large_divisor)
 {
   const auto cs = cases<Mesh>();
@@ -342,26 +271,12 @@ int main(int argc, char** argv)
   run<SM>(attempts / 2, 12345u, large_divisor);
   run<Polyhedron>(attempts - attempts / 2, 12345u, large_divisor);
 
-  std::size_t total = 0;
-  std::cout << std::left << std::setw(26) << "operator" << std::setw(10) << "attempts" << std::setw(10) << "applied"
-            << "refusals by reason" << std::endl;
-  for(const auto& s : stats())
-  {
-    total += s.second.attempts;
-    std::cout << std::left << std::setw(26) << s.first << std::setw(10) << s.second.attempts << std::setw(10)
-              << s.second.applied;
-    for(const auto& r : s.second.refusals) std::cout << r.first << "=" << r.second << " ";
-    std::cout << std::endl;
-  }
-  std::cout << "polychord collapses applied: closed " << closed_collapsed() << ", open " << open_collapsed()
-            << ", self-adjacent " << self_adjacent_collapsed() << ", self-intersecting " << self_intersecting_collapsed()
-            << ", with doublet removal " << doublets_removed_by_polychord() << std::endl;
-  std::cout << "polychord collapses crossing feature edges: attempted " << feature_crossing_attempts() << ", applied "
-            << feature_crossings_applied() << ", feature edges contracted " << feature_edges_contracted() << std::endl;
-  std::cout << "total attempts " << total << ", violations " << violations() << std::endl;
-  QMP_EXPECT_EQ(total, attempts, "every attempt is counted");
-  QMP_EXPECT_EQ(violations(), 0u, "property violations");
-  for(const auto& s : stats())
-    QMP_EXPECT(s.second.applied > 0, s.first << " was never applied: the test would not exercise it");
+  print_operator_stats(attempts, 26, [] {
+    std::cout << "polychord collapses applied: closed " << closed_collapsed() << ", open " << open_collapsed()
+              << ", self-adjacent " << self_adjacent_collapsed() << ", self-intersecting " << self_intersecting_collapsed()
+              << ", with doublet removal " << doublets_removed_by_polychord() << std::endl;
+    std::cout << "polychord collapses crossing feature edges: attempted " << feature_crossing_attempts() << ", applied "
+              << feature_crossings_applied() << ", feature edges contracted " << feature_edges_contracted() << std::endl;
+  });
   return report("test_operators_random");
 }

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -52,6 +53,7 @@ struct Polychord_collapse_plan
   std::vector<std::vector<std::size_t>> sources;            // final face -> indices in region it replaces
   std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>> groups; // class rep -> merged vertices
   std::size_t crossed_features = 0;                  // number of crossed feature edges (contracted)
+  unsigned relaxation_steps = 0;                     // input: relax the free classes when the placement inverts a quad
 };
 
 // Position of the vertex replacing `group`: the placement's group shape, or the
@@ -123,6 +125,7 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   for(halfedge_descriptor c : pc.halfedges) crossed_edges.insert(edge(c, pm));
 
   Small_union_find uf;
+  std::set<std::size_t> free_classes; // classes placed by the placement policy
   auto lid = [&](vertex_descriptor v) {
     auto it = plan.id.find(v);
     if(it != plan.id.end()) return it->second;
@@ -233,7 +236,7 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
     }
     else if(!fpin.empty()) p = get(vpm, plan.local[fpin[0]]);
     else if(bpin.size() == 1) p = get(vpm, plan.local[bpin[0]]);
-    else p = polychord_group_placement(placement, group, pm, vpm, 0);
+    else { p = polychord_group_placement(placement, group, pm, vpm, 0); free_classes.insert(cl.first); }
     if(!is_finite_point(p)) return refuse(Operation_status::invalid_input, "collapse_polychord: non-finite placement");
     plan.position[cl.first] = p;
     plan.groups.emplace_back(cl.first, std::move(group));
@@ -446,19 +449,50 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
     auto it = plan.position.find(r);
     return it != plan.position.end() ? it->second : Point(get(vpm, plan.local[r]));
   };
-  for(std::size_t k = 0; k < final_faces.size(); ++k)
-  {
-    std::array<Point, 4> new_q;
-    for(int i = 0; i < 4; ++i) new_q[i] = position_of(final_faces[k][i]);
-    for(std::size_t src : sources[k])
+  auto geometry = [&]() {
+    for(std::size_t k = 0; k < final_faces.size(); ++k)
     {
-      std::array<double, 3> nrm;
-      if(!quad_reference_normal(quad_points<VPM>(region[src], pm, vpm), nrm))
-        return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord has no reference normal");
-      if(!is_valid_new_quad(new_q, nrm, gt))
-        return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord would not be positively oriented");
+      std::array<Point, 4> new_q;
+      for(int i = 0; i < 4; ++i) new_q[i] = position_of(final_faces[k][i]);
+      for(std::size_t src : sources[k])
+      {
+        std::array<double, 3> nrm;
+        if(!quad_reference_normal(quad_points<VPM>(region[src], pm, vpm), nrm))
+          return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord has no reference normal");
+        if(!is_valid_new_quad(new_q, nrm, gt))
+          return refuse(Operation_status::inversion, "collapse_polychord: a quad next to the polychord would not be positively oriented");
+      }
     }
+    return Operation_result();
+  };
+  Operation_result geo = geometry();
+  if(!geo && plan.relaxation_steps > 0 && !free_classes.empty() && free_classes.size() < plan.position.size())
+  {
+    // Some classes are pinned (feature or boundary vertices): relax the free ones
+    // (Jacobi steps of the umbrella average over the result faces), then test again.
+    std::map<std::size_t, std::set<std::size_t>> ring;
+    for(const auto& F : final_faces)
+      for(int i = 0; i < 4; ++i)
+        if(free_classes.count(F[i])) { ring[F[i]].insert(F[(i + 1) % 4]); ring[F[i]].insert(F[(i + 3) % 4]); }
+    for(unsigned step = 0; step < plan.relaxation_steps; ++step)
+    {
+      std::map<std::size_t, Point> next_position;
+      for(const auto& r : ring)
+      {
+        double c[3] = { 0., 0., 0. };
+        for(std::size_t q : r.second)
+        {
+          const Point pq = position_of(q);
+          for(int k = 0; k < 3; ++k) c[k] += CGAL::to_double(pq[k]);
+        }
+        const double w = double(r.second.size());
+        next_position.emplace(r.first, Point(c[0] / w, c[1] / w, c[2] / w));
+      }
+      for(const auto& np : next_position) plan.position[np.first] = np.second;
+    }
+    geo = geometry();
   }
+  if(!geo) return geo;
   plan.region = region;
   plan.final_faces = final_faces;
   plan.sources = sources;
@@ -722,6 +756,16 @@ apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, Poly
  *     \cgalParamType{a model of `VertexPlacement`}
  *     \cgalParamDefault{`Centroid_placement()`}
  *   \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_relaxation_steps}
+ *     \cgalParamDescription{when some merged groups are pinned (to a feature or boundary vertex, or to a
+ *                           contracted feature path) and the positions of the other groups make a quad next to
+ *                           the polychord fail the inversion test, these other groups are relaxed by this many
+ *                           Jacobi steps of the umbrella operator (each goes to the average of its neighbours in
+ *                           the result) and the test is run again; the collapse is committed with the relaxed
+ *                           positions if it passes. 0 disables it (the policy's positions are final)}
+ *     \cgalParamType{unsigned int}
+ *     \cgalParamDefault{0}
+ *   \cgalParamNEnd
  *   \cgalParamNBegin{visitor}
  *     \cgalParamDescription{a visitor with the interface of `Default_operator_visitor`, told the vertices of the changed region after a committed operation}
  *     \cgalParamDefault{`Default_operator_visitor()`}
@@ -738,6 +782,7 @@ Operation_result collapse_polychord(typename boost::graph_traits<PolygonMesh>::h
   typedef boost::graph_traits<PolygonMesh> GTr;
   P prm(pmesh, np);
   internal::Operators::Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
+  plan.relaxation_steps = parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_relaxation_steps), 0u);
   Operation_result r = internal::Operators::check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
   if(!r) return r;
   std::vector<typename GTr::vertex_descriptor> cores;

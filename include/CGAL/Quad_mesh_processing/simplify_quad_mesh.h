@@ -129,6 +129,14 @@ inline double dist(const std::array<double, 3>& a, const std::array<double, 3>& 
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+// Distances to the ideal valence of two merging vertices (du, dw) and of the merged one (dm).
+struct Merged_pair
+{
+  double du, dw, dm;
+  // the merged vertex is farther from the ideal valence than both members
+  bool deteriorates() const { return dm > (std::max)(du, dw); }
+};
+
 // Valence improvement of one merged vertex group: sum over its members of the change of
 // the distance to the ideal valence (positive: better), with the seed's worst case.
 struct Valence_term
@@ -180,7 +188,10 @@ struct Changed_vertex_collector
  * "quad"), after which the polychords are inspected again. Doublets are
  * removed by the operators in the same transaction as the collapse that
  * creates them. All validity decisions (topology, features, inversions) are
- * the operators'; a refused candidate is skipped.
+ * the operators'; a refused candidate is skipped. Polychord collapses are
+ * called with `number_of_relaxation_steps(3)`: when the groups pinned to
+ * feature vertices would fold a quad, the free groups are relaxed before the
+ * collapse is refused (see `collapse_polychord()`).
  *
  * <b>Priority.</b> A candidate deletion gets the score
  * `S = alpha_v s(E_v) + alpha_q exp(-E_q) + alpha_d exp(-E_d)` and the
@@ -305,8 +316,22 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     const double area = q.A().trace(); // sum of the plane weights (unit normals)
     return area > 0. ? q.error(m) / area : 0.;
   };
+  // Distances to the ideal valence of two vertices u, w and of the vertex they merge into,
+  // which loses `lost` edges besides the one joining u and w.
+  auto merged_pair = [&](vertex_descriptor u, vertex_descriptor w, double lost) {
+    const double vu = valence(u), vw = valence(w);
+    const bool bu = is_boundary(u), bw = is_boundary(w);
+    return Merged_pair{ std::fabs(vu - ideal_valence(bu)), std::fabs(vw - ideal_valence(bw)),
+                        std::fabs(vu + vw - 2. - lost - ideal_valence(bu || bw)) };
+  };
+  // The merge of the ends of an edge crossed by a polychord collapse: the merged vertex
+  // also loses the edges of the two collapsed quads (one at the border).
+  auto crossed_edge_merge = [&](halfedge_descriptor h) {
+    return merged_pair(source(h, pmesh), target(h, pmesh), is_border(edge(h, pmesh), pmesh) ? 1. : 2.);
+  };
+  // polychord collapses pinned to feature vertices relax their free groups before refusing for inversion
   auto op_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
-      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
+      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits))).number_of_relaxation_steps(3u);
 
   visitor.on_started(report.initial_faces);
   auto reached = [&]() { return target_faces > 0 && face_count(pmesh) <= target_faces; };
@@ -319,17 +344,11 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) return false;
     // valences first (cheap, and most polychords fail there), then the geometric terms
     Valence_term ev;
-    for(std::size_t k = 0; k < p.halfedges.size(); ++k)
+    for(const halfedge_descriptor h : p.halfedges)
     {
-      const halfedge_descriptor h = p.halfedges[k];
-      const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
-      const bool open_end = !p.is_closed && (k == 0 || k + 1 == p.halfedges.size());
-      const double merged_val = valence(u) + valence(w) - 2. - (open_end ? 1. : 2.);
-      const bool bnd = is_boundary(u) || is_boundary(w);
-      const double du = std::fabs(valence(u) - ideal_valence(is_boundary(u))), dw = std::fabs(valence(w) - ideal_valence(is_boundary(w)));
-      const double dm = std::fabs(merged_val - ideal_valence(bnd));
-      if(dm > (std::max)(du, dw)) return false;
-      ev.add_group({ du - dm, dw - dm });
+      const Merged_pair mp = crossed_edge_merge(h);
+      if(mp.deteriorates()) return false;
+      ev.add_group({ mp.du - mp.dm, mp.dw - mp.dm });
     }
     double eq = 0., ed = 0.;
     for(const halfedge_descriptor h : p.halfedges)
@@ -351,13 +370,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   // Most polychords of an irregular mesh fail after a few steps, so this avoids tracing
   // them in full.
   auto deteriorates_early = [&](halfedge_descriptor e, std::unordered_set<typename GTr::edge_descriptor>& crossed) {
-    auto bad = [&](halfedge_descriptor h) {
-      const vertex_descriptor u = source(h, pmesh), w = target(h, pmesh);
-      const bool open_end = is_border(edge(h, pmesh), pmesh);
-      const double merged_val = valence(u) + valence(w) - 2. - (open_end ? 1. : 2.);
-      const double du = std::fabs(valence(u) - ideal_valence(is_boundary(u))), dw = std::fabs(valence(w) - ideal_valence(is_boundary(w)));
-      return std::fabs(merged_val - ideal_valence(is_boundary(u) || is_boundary(w))) > (std::max)(du, dw);
-    };
+    auto bad = [&](halfedge_descriptor h) { return crossed_edge_merge(h).deteriorates(); };
     const std::size_t limit = static_cast<std::size_t>(num_halfedges(pmesh));
     for(halfedge_descriptor start : { e, opposite(e, pmesh) })
     {
@@ -379,16 +392,16 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   auto score_merge = [&](halfedge_descriptor h, double& score, double& valence_term) {
     const vertex_descriptor a = source(h, pmesh), b = target(h, pmesh), c = target(next(h, pmesh), pmesh),
                             d = target(next(next(h, pmesh), pmesh), pmesh);
-    const bool bnd = is_boundary(a) || is_boundary(c);
-    const double merged_val = valence(a) + valence(c) - 2.;
-    const double dm = std::fabs(merged_val - ideal_valence(bnd));
-    const double da = std::fabs(valence(a) - ideal_valence(is_boundary(a))), dc = std::fabs(valence(c) - ideal_valence(is_boundary(c)));
-    const double db0 = std::fabs(valence(b) - ideal_valence(is_boundary(b))), db1 = std::fabs(valence(b) - 1. - ideal_valence(is_boundary(b)));
-    const double dd0 = std::fabs(valence(d) - ideal_valence(is_boundary(d))), dd1 = std::fabs(valence(d) - 1. - ideal_valence(is_boundary(d)));
+    const Merged_pair ac = merged_pair(a, c, 0.);
+    // the two other corners lose one edge each
+    auto loss = [&](vertex_descriptor x) {
+      const double vx = valence(x), ix = ideal_valence(is_boundary(x));
+      return std::fabs(vx - ix) - std::fabs(vx - 1. - ix);
+    };
     Valence_term ev;
-    ev.add_group({ da - dm, dc - dm });
-    ev.add_group({ db0 - db1 });
-    ev.add_group({ dd0 - dd1 });
+    ev.add_group({ ac.du - ac.dm, ac.dw - ac.dm });
+    ev.add_group({ loss(b) });
+    ev.add_group({ loss(d) });
     const auto pa = point<PolygonMesh>(a, vpm), pc = point<PolygonMesh>(c, vpm);
     const auto m = mid(pa, pc);
     if(too_far(m)) return false;
