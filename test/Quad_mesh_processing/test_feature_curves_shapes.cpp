@@ -22,10 +22,10 @@
 namespace QMP = CGAL::Quad_mesh_processing;
 using namespace qmp_feature_test;
 
-static void test_cube(double noise, double corner_tol, double max_tol)
+static void test_cube(std::size_t n, double noise, double corner_tol, double max_tol)
 {
-  const std::string tag = "cube noise " + str(noise) + ": ";
-  std::vector<Point> pts = cube_points(24000, noise, 7);
+  const std::string tag = "cube " + std::to_string(n) + " points, noise " + str(noise) + ": ";
+  std::vector<Point> pts = cube_points(n, noise, 7);
   QMP::Feature_curves_3<K> r = QMP::extract_feature_curves(pts);
   std::vector<Point> truth_corners;
   std::vector<Polyline> truth = cube_edges(truth_corners);
@@ -90,7 +90,7 @@ static void test_cylinder()
   Sampler s(5, 0.);
   std::vector<Point> pts;
   const double side = 2 * M_PI * rho * H, cap = M_PI * rho * rho;
-  for(int i = 0; i < 24000; ++i)
+  for(int i = 0; i < 16000; ++i)
   {
     double w = s() * (side + 2 * cap);
     if(w < side)
@@ -132,7 +132,7 @@ static void test_smooth(const std::string& name, const std::function<double(doub
   Sampler s(3, 0.);
   std::vector<Point> pts;
   std::normal_distribution<double> g;
-  for(int i = 0; i < 16000; ++i)
+  for(int i = 0; i < 8000; ++i)
   {
     double x = g(s.gen), y = g(s.gen), z = g(s.gen), l = std::sqrt(x * x + y * y + z * z);
     x /= l; y /= l; z /= l;
@@ -148,8 +148,11 @@ static void test_smooth(const std::string& name, const std::function<double(doub
 
 int main()
 {
-  test_cube(0., 0.01, 0.005);
-  test_cube(0.003, 0.04, 0.035);
+  // the point counts are the smallest that the bounds need (the sanitized CI
+  // run is the budget): the noisy cube, the cylinder and the smooth shapes
+  // hold with 12000, 16000 and 8000 points
+  test_cube(24000, 0., 0.01, 0.005);
+  test_cube(12000, 0.003, 0.04, 0.035);
   test_two_planes(90.);
   test_two_planes(135.);
   test_cylinder();

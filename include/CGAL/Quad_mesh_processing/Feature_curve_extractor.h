@@ -181,9 +181,11 @@ public:
     // residuals that shrink quickly with the radius are geometry, not noise
     const bool geometry = half >= 0 && half < 0.25 * full;
     noise_ = geometry ? half : full;
-    // a sample too coarse for its geometry at 6 spacings (thin parts, close
-    // features: the 6 s residuals would read as noise) gets a 3 s radius
-    coarse_ = geometry && full > 0.1 * spacing_;
+    // a sample too coarse for its geometry at 6 spacings gets a 3 s radius:
+    // a median offset of half a spacing and more at 6 s that vanishes at 3 s
+    // is two sheets of a thin part in most neighbourhoods (blade: 1.17 s; a
+    // clean coarse cube, 0.12 s, keeps 6 s)
+    coarse_ = geometry && full > 0.5 * spacing_;
     result_.noise_scale = noise_;
     R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius),
                           coarse_ ? 3. * spacing_ : default_rmls_radius(spacing_, noise_));
