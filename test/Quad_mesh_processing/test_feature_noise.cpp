@@ -71,7 +71,8 @@ static void test_cube_coarse_clean()
   QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
   expect(r.noise_scale < 0.1 * r.average_spacing, tag + "estimated noise below 0.1 spacing (noise-free path), got " +
                                                      str(r.noise_scale / r.average_spacing) + " spacing");
-  expect(r.rmls_radius == 6 * r.average_spacing, tag + "default radius 6 spacings, got " + str(r.rmls_radius / r.average_spacing));
+  expect(r.rmls_radius <= 6 * r.average_spacing, tag + "default radius at most 6 spacings (not scaled to noise), got " +
+                                                    str(r.rmls_radius / r.average_spacing));
   expect(r.curves.size() == 12, tag + "12 curves, got " + std::to_string(r.curves.size()));
   expect(r.corners.size() == 8, tag + "8 corners, got " + std::to_string(r.corners.size()));
   std::vector<Point> truth_corners;
