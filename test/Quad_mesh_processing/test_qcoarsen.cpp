@@ -281,8 +281,8 @@ void test_importance()
   QMP_EXPECT(2 * left > 3 * right, what << ": the important half keeps more faces: " << left << " vs " << right);
 }
 
-// The options beyond the seed: irregular_vertex_factor(1) is the seed's cost, local smoothing can be
-// switched off; both keep every invariant; a factor below 1 is rejected with a clear error.
+// The options beyond the seed: irregular_vertex_factor(1) is the seed's cost, local smoothing and
+// edge rotations can be switched off; all keep every invariant; a factor below 1 is rejected with a clear error.
 template <class Mesh>
 void test_parameters()
 {
@@ -299,6 +299,17 @@ void test_parameters()
   run_checked(m2, what + " no local smoothing", f0 / 4,
               QMP::parameters::target_face_count(f0 / 4, QMP::parameters::local_smoothing_iterations(0u)), &r);
   QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": no smoothing reaches the target");
+  // edge rotations: applied by default (the split icosahedron has many valence-3/5/6 vertices),
+  // none when switched off; both runs keep every invariant
+  Mesh m4, m5;
+  QMP::make_split_icosahedron(3, m4);
+  QMP::make_split_icosahedron(3, m5);
+  run_checked(m4, what + " default (edge rotations)", f0 / 4, QMP::parameters::target_face_count(f0 / 4), &r);
+  QMP_EXPECT(r.edge_rotations > 0, what << ": no edge rotation applied by default");
+  run_checked(m5, what + " no edge rotations", f0 / 4,
+              QMP::parameters::target_face_count(f0 / 4, QMP::parameters::edge_rotations(false)), &r);
+  QMP_EXPECT_EQ(r.edge_rotations, std::size_t(0), what << ": edge_rotations(false) applies no rotation");
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": no rotations reaches the target");
   bool thrown = false;
   try { QMP::qcoarsen(m3, QMP::parameters::target_face_count(f0 / 4, QMP::parameters::irregular_vertex_factor(0.5))); }
   catch(const QMP::Bad_input_error&) { thrown = true; }

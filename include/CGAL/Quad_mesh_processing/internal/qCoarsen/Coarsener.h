@@ -156,6 +156,7 @@ public:
       put(vstamp_, v, 0);
       refresh_info(v);
     }
+    for(int k = -8; k <= 8; ++k) irregular_pow_[std::size_t(k + 8)] = std::pow(s_.irregular_factor, double(k));
     diag_ = norm(sub(hi, lo));
     if(!(diag_ > 0.)) diag_ = 1.;
     for(face_descriptor f : faces(pm_)) { put(fver_, f, 0); put(fstamp_, f, 0); ++nfaces_; }
@@ -431,7 +432,8 @@ public:
         for(const auto& x : vs.v) n += (x.first != ideal(x.second)) ? 1 : 0;
         return n;
       };
-      E *= std::pow(s_.irregular_factor, double(irregular(after) - irregular(before)));
+      const int k = irregular(after) - irregular(before);
+      E *= (k >= -8 && k <= 8) ? irregular_pow_[std::size_t(k + 8)] : std::pow(s_.irregular_factor, double(k));
     }
     if(da > db) E += s_.beta * double(dv_a);
     return E;
@@ -1002,6 +1004,7 @@ private:
   double diag_ = 1.;
   static constexpr double quality_bound_ = 0.3;
   static constexpr double rotation_quality_ = 0.2;
+  std::array<double, 17> irregular_pow_; // irregular_factor^k for k = -8..8
   std::size_t nfaces_ = 0;
   std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
   Simplification_report report_;
