@@ -101,7 +101,8 @@ int run(int argc, char** argv)
        << ",\n  \"faces\": { \"split\": " << r.split_faces << ", \"simplified\": " << r.simplified_faces
        << ", \"final\": " << r.final_faces << " }"
        << ",\n  \"operations\": { \"polychord_collapses\": " << r.polychord_collapses
-       << ", \"diagonal_collapses\": " << r.diagonal_collapses << ", \"quad_edge_merges\": " << r.quad_edge_merges << " }"
+       << ", \"diagonal_collapses\": " << r.diagonal_collapses << ", \"quad_edge_merges\": " << r.quad_edge_merges
+       << ", \"edge_rotations\": " << r.edge_rotations << " }"
        << ",\n  \"time_seconds\": { \"split\": " << json_number(r.time_split) << ", \"simplify\": " << json_number(r.time_simplify)
        << ", \"subdivide\": " << json_number(r.time_subdivide) << ", \"smooth\": " << json_number(r.time_smooth)
        << ", \"total\": " << json_number(t_total) << ", \"hausdorff\": " << json_number(t_h) << " }"

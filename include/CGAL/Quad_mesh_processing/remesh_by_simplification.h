@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_mesh_processing/Bad_input_error.h>
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/improve_valences.h>
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
 #include <CGAL/Quad_mesh_processing/simplification_parameters.h>
@@ -58,6 +59,7 @@ struct Remeshing_report
   std::size_t polychord_collapses = 0; ///< applied by QMS
   std::size_t diagonal_collapses = 0;  ///< applied by QMS or qCoarsen
   std::size_t quad_edge_merges = 0;    ///< applied by qCoarsen
+  std::size_t edge_rotations = 0;      ///< applied by `improve_valences_by_edge_rotations()` on the simplified mesh
   double time_split = 0., time_simplify = 0., time_subdivide = 0., time_smooth = 0.; ///< seconds
 };
 
@@ -67,7 +69,9 @@ struct Remeshing_report
  * simplification-based quad remeshing (seed section 4.5): `input`, any polygon
  * mesh, is copied into `output`, made quad-only by `linear_quad_split()`,
  * simplified with QMS (`simplify_quad_mesh()`) or `qcoarsen()` to a quarter of
- * `target_faces`, split once more, and its vertices are relaxed with
+ * `target_faces`, its valences are improved by edge rotations
+ * (`improve_valences_by_edge_rotations()`, which keeps the face count and the
+ * feature edges), it is split once more, and its vertices are relaxed with
  * `smooth_quad_mesh()` and projected onto `input` (an AABB tree of it) and,
  * for vertices on features or on the boundary, onto the input's feature curves
  * and boundary. The result has about `target_faces` quads (four times the
@@ -146,6 +150,8 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
     report.quad_edge_merges = r.qe_merges;
     report.diagonal_collapses = r.qu_merges;
   }
+  // valence-improving rotations on the base mesh before it is subdivided
+  report.edge_rotations = improve_valences_by_edge_rotations(output, parameters::edge_is_constrained_map(output_features));
   report.simplified_faces = static_cast<std::size_t>(std::distance(faces(output).begin(), faces(output).end()));
   auto t3 = now();
   report.time_simplify = secs(t2, t3);

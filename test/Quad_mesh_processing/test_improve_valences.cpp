@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Valence improvement by edge rotations (improve_valences_by_edge_rotations):
+// exact cases on a grid and invariants on an irregular closed mesh.
+
+#include "test_mesh_types.h"
+
+#include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/improve_valences.h>
+#include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
+
+#include <map>
+#include <random>
+#include <vector>
+#include <unordered_map>
+
+namespace QMP = CGAL::Quad_mesh_processing;
+using namespace qmp_test;
+
+template <class Mesh>
+std::map<std::size_t, std::size_t> valences(const Mesh& m)
+{
+  std::map<std::size_t, std::size_t> h;
+  for(auto v : vertices(m)) ++h[QMP::internal::vertex_valence(v, m)];
+  return h;
+}
+
+// the interior edge of the grid whose source is nearest to (x, y)
+template <class Mesh>
+typename boost::graph_traits<Mesh>::halfedge_descriptor interior_halfedge_near(const Mesh& m, double x, double y)
+{
+  typename boost::graph_traits<Mesh>::halfedge_descriptor best = boost::graph_traits<Mesh>::null_halfedge();
+  double bd = 1e300;
+  for(auto h : halfedges(m))
+  {
+    if(is_border_edge(h, m)) continue;
+    const auto p = get(CGAL::vertex_point, m, source(h, m)), q = get(CGAL::vertex_point, m, target(h, m));
+    const double d = CGAL::square(0.5 * (p.x() + q.x()) - x) + CGAL::square(0.5 * (p.y() + q.y()) - y);
+    if(d < bd) { bd = d; best = h; }
+  }
+  return best;
+}
+
+// A rotated edge in a regular grid makes two valence-3 and two valence-5 vertices;
+// the valence improvement finds the rotation back and restores every valence.
+template <class Mesh>
+void test_grid_roundtrip()
+{
+  const std::string what = std::string("grid round trip on ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_grid(6, 6, m);
+  const auto before = valences(m);
+  const auto h = interior_halfedge_near(m, 0.5, 0.5 + 1. / 12.);
+  QMP_EXPECT(bool(QMP::rotate_quad_edge(h, QMP::Rotation_direction::counterclockwise, m)), what << ": setup rotation refused");
+  const auto rotated = valences(m);
+  QMP_EXPECT(rotated != before, what << ": the rotation changed no valence");
+  QMP_EXPECT_EQ(rotated.count(5) ? rotated.at(5) : 0u, std::size_t(2), what << ": valence-5 vertices after the setup rotation");
+  const std::size_t n = QMP::improve_valences_by_edge_rotations(m);
+  QMP_EXPECT_EQ(n, std::size_t(1), what << ": rotations applied");
+  QMP_EXPECT(valences(m) == before, what << ": valences not restored");
+  QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": invalid mesh");
+  QMP_EXPECT(QMP::compute_statistics(m).scaled_jacobian.min > 0., what << ": inverted quad");
+  // nothing left to improve: a second call applies nothing and leaves the mesh as it is
+  QMP_EXPECT_EQ(QMP::improve_valences_by_edge_rotations(m), std::size_t(0), what << ": second call");
+}
+
+// Feature edges are never rotated: with the rotated edge constrained, that edge stays.
+template <class Mesh>
+void test_feature_kept()
+{
+  const std::string what = std::string("grid with a feature edge on ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_grid(6, 6, m);
+  const auto h = interior_halfedge_near(m, 0.5, 0.5 + 1. / 12.);
+  QMP_EXPECT(bool(QMP::rotate_quad_edge(h, QMP::Rotation_direction::counterclockwise, m)), what << ": setup rotation refused");
+  std::unordered_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> f;
+  for(auto e : edges(m)) f[e] = false;
+  const auto e0 = edge(h, m);
+  f[e0] = true;
+  const auto s0 = source(h, m), t0 = target(h, m);
+  QMP::improve_valences_by_edge_rotations(m, CGAL::parameters::edge_is_constrained_map(boost::make_assoc_property_map(f)));
+  QMP_EXPECT(source(halfedge(e0, m), m) == s0 && target(halfedge(e0, m), m) == t0, what << ": the feature edge was rotated");
+  std::size_t nf = 0;
+  for(auto e : edges(m)) nf += f[e] ? 1 : 0;
+  QMP_EXPECT_EQ(nf, std::size_t(1), what << ": feature edges");
+  QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": invalid mesh");
+}
+
+// A grid made irregular by random rotations (fixed seed): counts, topology and validity
+// kept, fewer irregular vertices.
+template <class Mesh>
+void test_scrambled_grid()
+{
+  const std::string what = std::string("scrambled grid on ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_grid(10, 10, m);
+  std::mt19937 rng(7);
+  std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> hs;
+  for(auto e : edges(m)) if(!is_border(e, m)) hs.push_back(halfedge(e, m));
+  std::size_t scrambled = 0;
+  for(int k = 0; k < 40 && scrambled < 12; ++k)
+  {
+    const auto h = hs[rng() % hs.size()];
+    const auto dir = rng() % 2 ? QMP::Rotation_direction::clockwise : QMP::Rotation_direction::counterclockwise;
+    if(QMP::rotate_quad_edge(h, dir, m)) ++scrambled;
+  }
+  QMP_EXPECT(scrambled >= 6, what << ": only " << scrambled << " setup rotations");
+  const QMP::Mesh_validity v0 = QMP::check_mesh_validity(m);
+  const auto s0 = QMP::compute_statistics(m);
+  const std::size_t n = QMP::improve_valences_by_edge_rotations(m);
+  const QMP::Mesh_validity v1 = QMP::check_mesh_validity(m);
+  const auto s1 = QMP::compute_statistics(m);
+  QMP_EXPECT(v1.is_valid_quad_mesh(), what << ": " << v1.first_problem());
+  QMP_EXPECT_EQ(v1.euler_characteristic, v0.euler_characteristic, what);
+  QMP_EXPECT_EQ(count_faces(m), std::size_t(v0.number_of_faces), what);
+  QMP_EXPECT_EQ(count_vertices(m), std::size_t(v0.number_of_vertices), what);
+  QMP_EXPECT(n > 0, what << ": no rotation applied");
+  QMP_EXPECT(s1.valence.extraordinary < s0.valence.extraordinary, what << ": " << s0.valence.extraordinary << " -> " << s1.valence.extraordinary);
+  QMP_EXPECT(s1.scaled_jacobian.min > 0., what << ": inverted quad");
+  QMP_EXPECT_EQ(s1.valence.extraordinary, std::size_t(0), what << ": irregular interior vertices left (seed 7)");
+  std::cout << what << ": " << n << " rotations, " << s0.valence.percent_ideal << " -> " << s1.valence.percent_ideal
+            << " % ideal" << std::endl;
+}
+
+int main()
+{
+  test_grid_roundtrip<SM>();
+  test_grid_roundtrip<Polyhedron>();
+  test_feature_kept<SM>();
+  test_feature_kept<Polyhedron>();
+  test_scrambled_grid<SM>();
+  test_scrambled_grid<Polyhedron>();
+  return report("test_improve_valences");
+}
