@@ -145,8 +145,11 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   }
   else
   {
+    // without qCoarsen's interleaved rotations, which cost accuracy at this reduction (torus of
+    // the tests: Hausdorff 0.02 -> 0.07-0.14 d_B); the rotation pass below runs on its result
     const Simplification_report r = qcoarsen(
-        output, parameters::target_face_count(quarter).edge_is_constrained_map(output_features).number_of_iterations(5u));
+        output, parameters::edge_rotations(false, parameters::target_face_count(quarter)
+                                                      .edge_is_constrained_map(output_features).number_of_iterations(5u)));
     report.quad_edge_merges = r.qe_merges;
     report.diagonal_collapses = r.qu_merges;
   }
