@@ -142,6 +142,13 @@ endfunction()
 file(GLOB QMP_TEST_TOPICS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 list(SORT QMP_TEST_TOPICS)
+# QMP_RANDOM_ATTEMPTS: the sanitized build runs the randomized operator tests with half of the attempts (ASan + UBSan make
+# them 3-4 times slower and they dominated its test time); the Release run makes all 20,000.
+if(QMP_SANITIZE)
+  set(QMP_RANDOM_ATTEMPTS 10000)
+else()
+  set(QMP_RANDOM_ATTEMPTS 20000)
+endif()
 foreach(topic ${QMP_TEST_TOPICS})
   get_filename_component(QMP_TEST_TOPIC ${topic} NAME_WE)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${topic})

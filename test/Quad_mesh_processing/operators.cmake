@@ -1,6 +1,6 @@
 # Tests of the transactional quad-mesh operators (collapse_diagonal, remove_doublet(s), collapse_polychord).
 qmp_add_test(test_operators_exact)
-qmp_add_test(test_operators_random DATA)
+qmp_add_test(test_operators_random DATA ARGS ${QMP_RANDOM_ATTEMPTS})
 qmp_add_test(test_operators_random_long SOURCES test_operators_random.cpp ARGS 200000 100 LABELS long DATA)
 qmp_add_test(test_operators_features)
 qmp_add_test(test_operators_rotate)
