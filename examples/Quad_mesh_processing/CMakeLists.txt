@@ -15,6 +15,10 @@ qmp_add_example(quad_operators_example)
 file(GLOB QMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/qmp/cmd_*.cpp)
 list(SORT QMP_COMMAND_SOURCES)
 add_executable(qmp qmp/main.cpp qmp/qmp_features.cpp ${QMP_COMMAND_SOURCES})
+# One translation unit: the commands instantiate the same mesh, IO and
+# package templates, and compiled apart they cost 2-3 times the CPU time of
+# the unity build (each command file keeps its own named namespace).
+set_target_properties(qmp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(qmp PRIVATE CGAL::Quad_mesh_processing)
 target_include_directories(qmp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/qmp)
 if(QMP_CGAL_DATA_DIR)

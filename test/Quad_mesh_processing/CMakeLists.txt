@@ -26,6 +26,16 @@
 # (faster incremental builds while working on one test).
 # `qmp_tests` builds every test program and qmp (used by the sanitizer build).
 option(QMP_UNITY_TESTS "Compile the tests of one suite as one translation unit" ON)
+# QMP_TESTS_SURFACE_MESH_ONLY: the tests instantiate and run on Surface_mesh only, not also on
+# Polyhedron_3 (test_mesh_types.h). The sanitized build of scripts/test.sh uses it: fewer
+# instantiations (the core suite: 205 s instead of 259 s of compile time at -O0 with ASan +
+# UBSan) and shorter runs; the Release run covers Polyhedron_3.
+# QMP_SANITIZE_SUITES: the suites a sanitized build (QMP_SANITIZE) builds and registers, or
+# "all". scripts/test.sh (CI) sanitizes "core;operators" by default: the generic mesh code
+# (validity, split, smoothing, statistics, every transactional operator) within the 30-minute
+# budget; QMP_SANITIZE_SUITES=all scripts/test.sh sanitizes every suite (about 27 min more).
+set(QMP_SANITIZE_SUITES "all" CACHE STRING "Test suites of a sanitized build (a list, or all)")
+option(QMP_TESTS_SURFACE_MESH_ONLY "Run the tests on Surface_mesh only (not also on Polyhedron_3)" OFF)
 set(QMP_TEST_SUITE_OF_refinement operators)
 set(QMP_TEST_SUITE_OF_qms simplification)
 set(QMP_TEST_SUITE_OF_qcoarsen simplification)
@@ -39,6 +49,13 @@ endif()
 function(qmp_configure_test_target target)
   target_link_libraries(${target} PRIVATE CGAL::Quad_mesh_processing)
   target_compile_options(${target} PRIVATE -UNDEBUG)
+  if(QMP_TESTS_SURFACE_MESH_ONLY)
+    target_compile_definitions(${target} PRIVATE QMP_TEST_SURFACE_MESH_ONLY)
+  endif()
+  if(QMP_SANITIZE)
+    # a test may leave its largest inputs to the Release run (see test_feature_noise.cpp)
+    target_compile_definitions(${target} PRIVATE QMP_TEST_SANITIZED)
+  endif()
   add_dependencies(qmp_tests ${target})
   if(NOT QMP_SANITIZE)
     target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
@@ -49,6 +66,13 @@ function(qmp_add_test name)
   cmake_parse_arguments(T "DATA" "" "SOURCES;ARGS;LABELS" ${ARGN})
   if(T_DATA AND NOT QMP_CGAL_DATA_DIR)
     message(STATUS "Skipping ${name}: CGAL data set missing")
+    return()
+  endif()
+  set(suite_of_test ${QMP_TEST_TOPIC})
+  if(DEFINED QMP_TEST_SUITE_OF_${QMP_TEST_TOPIC})
+    set(suite_of_test ${QMP_TEST_SUITE_OF_${QMP_TEST_TOPIC}})
+  endif()
+  if(QMP_SANITIZE AND NOT QMP_SANITIZE_SUITES STREQUAL "all" AND NOT suite_of_test IN_LIST QMP_SANITIZE_SUITES)
     return()
   endif()
   if(NOT T_SOURCES)
@@ -137,15 +161,23 @@ function(qmp_add_test_suite suite)
   add_executable(test_suite_${suite} ${driver})
   target_include_directories(test_suite_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   qmp_configure_test_target(test_suite_${suite})
+  # QMP_SANITIZE_FLAGS_<suite> (set in a topic file): compile options of the suite in the
+  # sanitized build, after the build type's (e.g. -O1 for Eigen-heavy code that -O0 makes
+  # 20 times slower)
+  if(QMP_SANITIZE AND DEFINED QMP_SANITIZE_FLAGS_${suite})
+    target_compile_options(test_suite_${suite} PRIVATE ${QMP_SANITIZE_FLAGS_${suite}})
+  endif()
 endfunction()
 
 file(GLOB QMP_TEST_TOPICS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 list(SORT QMP_TEST_TOPICS)
-# QMP_RANDOM_ATTEMPTS: the sanitized build runs the randomized operator tests with half of the attempts (ASan + UBSan make
-# them 3-4 times slower and they dominated its test time); the Release run makes all 20,000.
+# QMP_RANDOM_ATTEMPTS: the randomized operator tests (random, qemerge, refine) make 20,000
+# attempts in the Release run, half on each mesh type. The sanitized build of scripts/test.sh
+# (-O0, ASan + UBSan, Surface_mesh only) runs them 25-40 times slower (test_operators_random:
+# 284 s for 4,000 attempts): it makes 1,000, all on Surface_mesh.
 if(QMP_SANITIZE)
-  set(QMP_RANDOM_ATTEMPTS 10000)
+  set(QMP_RANDOM_ATTEMPTS 1000)
 else()
   set(QMP_RANDOM_ATTEMPTS 20000)
 endif()

@@ -2,7 +2,10 @@
 qmp_add_test(test_core_generators)
 qmp_add_test(test_core_statistics)
 qmp_add_test(test_core_data DATA)
-qmp_add_test(test_qmp_cli DATA)
+# the command-line tests need the qmp program (not built by the sanitized build of scripts/test.sh)
+if(TARGET qmp)
+  qmp_add_test(test_qmp_cli DATA)
+endif()
 
 # Downstream use of the installed package (find_package + CGAL::Quad_mesh_processing).
 if(NOT QMP_SANITIZE)

@@ -129,8 +129,8 @@ void test_bad_input()
 
 int main()
 {
-  test_sphere<SM>(); test_sphere<Polyhedron>();
-  test_torus<SM>(); test_torus<Polyhedron>();
+  test_sphere<SM>(); QMP_ALSO_ON_POLYHEDRON(test_sphere<Polyhedron>());
+  test_torus<SM>(); QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>());
   test_bad_input();
   return qmp_test::report("test_core_curvature");
 }

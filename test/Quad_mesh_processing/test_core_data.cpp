@@ -97,15 +97,19 @@ void test_split_data(const std::string& dir, const std::string& name)
   const Independent_stats r = independent_stats(split_soup(soup));
   std::size_t sum_deg = 0;
   for(const auto& F : soup.faces) sum_deg += F.size();
-  std::size_t f_sm = 0, f_ph = 0;
+  std::size_t f_sm = 0;
   const QMP::Quad_mesh_statistics s = split_file<SM>(file, name + " on Surface_mesh", &f_sm);
-  const QMP::Quad_mesh_statistics p = split_file<Polyhedron>(file, name + " on Polyhedron_3", &f_ph);
   expect_same_statistics(s, r, name + " split on Surface_mesh");
-  expect_same_statistics(p, r, name + " split on Polyhedron_3");
   QMP_EXPECT_EQ(s.faces, sum_deg, name);
   QMP_EXPECT_EQ(s.vertices, tri.vertices + tri.edges + tri.faces, name);
-  QMP_EXPECT(s.quad_only && p.quad_only, name);
+  QMP_EXPECT(s.quad_only, name);
+#ifndef QMP_TEST_SURFACE_MESH_ONLY
+  std::size_t f_ph = 0;
+  const QMP::Quad_mesh_statistics p = split_file<Polyhedron>(file, name + " on Polyhedron_3", &f_ph);
+  expect_same_statistics(p, r, name + " split on Polyhedron_3");
+  QMP_EXPECT(p.quad_only, name);
   QMP_EXPECT_EQ(f_sm, f_ph, name << ": same sharp edges on both mesh types");
+#endif
   std::cout << name << " split: " << s.faces << " quads, " << s.valence.percent_ideal << "% ideal, SJ min "
             << s.scaled_jacobian.min << " median " << s.scaled_jacobian.median << ", " << s.polychords.count
             << " polychords (" << s.polychords.self_intersecting << " self-intersecting), " << f_sm

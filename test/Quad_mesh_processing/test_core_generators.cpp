@@ -396,16 +396,16 @@ void test_non_manifold_vertex()
 
 int main()
 {
-  test_grid<SM>();        test_grid<Polyhedron>();
-  for(std::size_t n : { 1, 2, 5 }) { test_cube<SM>(n); test_cube<Polyhedron>(n); }
-  test_torus<SM>(6, 4);   test_torus<Polyhedron>(6, 4);
-  test_torus<SM>(5, 5);   test_torus<Polyhedron>(3, 7);
-  test_genus2<SM>(1);     test_genus2<Polyhedron>(2);
-  test_cylinder<SM>(7, 3); test_cylinder<Polyhedron>(4, 1);
-  test_splits<SM>();      test_splits<Polyhedron>();
+  test_grid<SM>();        QMP_ALSO_ON_POLYHEDRON(test_grid<Polyhedron>());
+  for(std::size_t n : { 1, 2, 5 }) { test_cube<SM>(n); QMP_ALSO_ON_POLYHEDRON(test_cube<Polyhedron>(n)); }
+  test_torus<SM>(6, 4);   QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>(6, 4));
+  test_torus<SM>(5, 5);   QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>(3, 7));
+  test_genus2<SM>(1);     QMP_ALSO_ON_POLYHEDRON(test_genus2<Polyhedron>(2));
+  test_cylinder<SM>(7, 3); QMP_ALSO_ON_POLYHEDRON(test_cylinder<Polyhedron>(4, 1));
+  test_splits<SM>();      QMP_ALSO_ON_POLYHEDRON(test_splits<Polyhedron>());
   test_split_features();
-  test_self_intersecting<SM>(); test_self_intersecting<Polyhedron>();
-  test_bad_inputs<SM>();  test_bad_inputs<Polyhedron>();
+  test_self_intersecting<SM>(); QMP_ALSO_ON_POLYHEDRON(test_self_intersecting<Polyhedron>());
+  test_bad_inputs<SM>();  QMP_ALSO_ON_POLYHEDRON(test_bad_inputs<Polyhedron>());
   test_non_manifold_vertex();
   return qmp_test::report("test_core_generators");
 }

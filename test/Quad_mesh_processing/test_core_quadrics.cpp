@@ -110,8 +110,8 @@ void test_set()
 
 int main()
 {
-  test_cube<SM>(); test_cube<Polyhedron>();
-  test_boundary_constraint<SM>(); test_boundary_constraint<Polyhedron>();
-  test_set<SM>(); test_set<Polyhedron>();
+  test_cube<SM>(); QMP_ALSO_ON_POLYHEDRON(test_cube<Polyhedron>());
+  test_boundary_constraint<SM>(); QMP_ALSO_ON_POLYHEDRON(test_boundary_constraint<Polyhedron>());
+  test_set<SM>(); QMP_ALSO_ON_POLYHEDRON(test_set<Polyhedron>());
   return qmp_test::report("test_core_quadrics");
 }

@@ -168,11 +168,11 @@ void test_hausdorff()
 
 int main()
 {
-  test_trapezoid<SM>(); test_trapezoid<Polyhedron>();
-  test_dart<SM>();      test_dart<Polyhedron>();
+  test_trapezoid<SM>(); QMP_ALSO_ON_POLYHEDRON(test_trapezoid<Polyhedron>());
+  test_dart<SM>();      QMP_ALSO_ON_POLYHEDRON(test_dart<Polyhedron>());
   test_degenerate_quads();
-  test_valences<SM>();  test_valences<Polyhedron>();
-  test_json<SM>();      test_json<Polyhedron>();
-  test_hausdorff<SM>(); test_hausdorff<Polyhedron>();
+  test_valences<SM>();  QMP_ALSO_ON_POLYHEDRON(test_valences<Polyhedron>());
+  test_json<SM>();      QMP_ALSO_ON_POLYHEDRON(test_json<Polyhedron>());
+  test_hausdorff<SM>(); QMP_ALSO_ON_POLYHEDRON(test_hausdorff<Polyhedron>());
   return qmp_test::report("test_core_statistics");
 }

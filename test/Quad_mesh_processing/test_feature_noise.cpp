@@ -86,7 +86,11 @@ static void test_cube_coarse_clean()
 int main()
 {
   test_two_planes_noisy();
+#ifndef QMP_TEST_SANITIZED
+  // the largest cloud of the suite: Release run only (the sanitized build runs the noisy
+  // path on the two planes above; all three took 230 s there against 17.6 s in Release)
   test_cube_noisy();
+#endif
   test_cube_coarse_clean();
   return report();
 }

@@ -127,10 +127,10 @@ void test_scrambled_grid()
 int main()
 {
   test_grid_roundtrip<SM>();
-  test_grid_roundtrip<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_grid_roundtrip<Polyhedron>());
   test_feature_kept<SM>();
-  test_feature_kept<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_feature_kept<Polyhedron>());
   test_scrambled_grid<SM>();
-  test_scrambled_grid<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_scrambled_grid<Polyhedron>());
   return report("test_improve_valences");
 }

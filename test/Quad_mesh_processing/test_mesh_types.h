@@ -25,6 +25,28 @@ typedef Kernel::Point_3 Point_3;
 typedef CGAL::Surface_mesh<Point_3> SM;
 typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
 
+/// Every test runs on both mesh types; a build with QMP_TEST_SURFACE_MESH_ONLY defined (the
+/// ASan + UBSan build of scripts/test.sh, CMake option QMP_TESTS_SURFACE_MESH_ONLY) skips the
+/// Polyhedron_3 runs: fewer instantiations make the sanitized build faster (the core suite
+/// compiles in 205 s instead of 259 s at -O0), and the Release run covers Polyhedron_3. Wrap a statement that instantiates a test on
+/// Polyhedron_3 in QMP_ALSO_ON_POLYHEDRON(...).
+#ifdef QMP_TEST_SURFACE_MESH_ONLY
+#define QMP_ALSO_ON_POLYHEDRON(...) ((void)0)
+#else
+#define QMP_ALSO_ON_POLYHEDRON(...) __VA_ARGS__
+#endif
+
+/// The share of `n` randomized attempts that runs on Surface_mesh: half of them, or all of
+/// them when the Polyhedron_3 runs are skipped (the rest runs on Polyhedron_3).
+inline std::size_t surface_mesh_share(std::size_t n)
+{
+#ifdef QMP_TEST_SURFACE_MESH_ONLY
+  return n;
+#else
+  return n / 2;
+#endif
+}
+
 template <class Mesh> const char* mesh_name();
 template <> inline const char* mesh_name<SM>() { return "Surface_mesh"; }
 template <> inline const char* mesh_name<Polyhedron>() { return "Polyhedron_3"; }

@@ -729,10 +729,10 @@ void test_polychord()
 int main()
 {
   test_collapse_diagonal<SM>();
-  test_collapse_diagonal<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_collapse_diagonal<Polyhedron>());
   test_doublets<SM>();
-  test_doublets<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_doublets<Polyhedron>());
   test_polychord<SM>();
-  test_polychord<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_polychord<Polyhedron>());
   return report("test_operators_exact");
 }

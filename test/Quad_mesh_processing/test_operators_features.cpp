@@ -519,20 +519,20 @@ void test_user_placement()
 int main()
 {
   test_qem_on_a_plane<SM>();
-  test_qem_on_a_plane<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_qem_on_a_plane<Polyhedron>());
   test_qem_on_a_cube<SM>();
-  test_qem_on_a_cube<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_qem_on_a_cube<Polyhedron>());
   test_qem_quadric_updates<SM>();
-  test_qem_quadric_updates<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_qem_quadric_updates<Polyhedron>());
   test_user_placement<SM>();
-  test_user_placement<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_user_placement<Polyhedron>());
   test_polychord_crossing_a_feature_line<SM>();
-  test_polychord_crossing_a_feature_line<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_polychord_crossing_a_feature_line<Polyhedron>());
   test_merge_quad_edge_crossing_a_feature_line<SM>();
-  test_merge_quad_edge_crossing_a_feature_line<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_merge_quad_edge_crossing_a_feature_line<Polyhedron>());
   test_refused_crossings<SM>();
-  test_refused_crossings<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_refused_crossings<Polyhedron>());
   test_self_intersecting_polychord<SM>();
-  test_self_intersecting_polychord<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_self_intersecting_polychord<Polyhedron>());
   return report("test_operators_features");
 }

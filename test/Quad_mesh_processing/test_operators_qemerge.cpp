@@ -379,11 +379,11 @@ int main(int argc, char** argv)
 {
   const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 20000;
   test_exact<SM>();
-  test_exact<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_exact<Polyhedron>());
   test_refusals<SM>();
-  test_refusals<Polyhedron>();
-  run<SM>(attempts / 2, 4242u);
-  run<Polyhedron>(attempts - attempts / 2, 4242u);
+  QMP_ALSO_ON_POLYHEDRON(test_refusals<Polyhedron>());
+  run<SM>(surface_mesh_share(attempts), 4242u);
+  QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(attempts - surface_mesh_share(attempts), 4242u));
   print_stats(attempts);
   return report("test_operators_qemerge");
 }

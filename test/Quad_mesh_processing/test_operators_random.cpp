@@ -268,8 +268,8 @@ int main(int argc, char** argv)
 {
   const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 20000;
   const std::size_t large_divisor = argc > 2 ? (std::max)(std::size_t(20), std::size_t(std::strtoul(argv[2], nullptr, 10))) : 200;
-  run<SM>(attempts / 2, 12345u, large_divisor);
-  run<Polyhedron>(attempts - attempts / 2, 12345u, large_divisor);
+  run<SM>(surface_mesh_share(attempts), 12345u, large_divisor);
+  QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(attempts - surface_mesh_share(attempts), 12345u, large_divisor));
 
   print_operator_stats(attempts, 26, [] {
     std::cout << "polychord collapses applied: closed " << closed_collapsed() << ", open " << open_collapsed()

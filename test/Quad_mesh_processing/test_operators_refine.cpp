@@ -494,13 +494,13 @@ int main(int argc, char** argv)
 {
   const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 20000;
   test_split_exact<SM>();
-  test_split_exact<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_split_exact<Polyhedron>());
   test_pillow_exact<SM>();
-  test_pillow_exact<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_pillow_exact<Polyhedron>());
   test_refusals<SM>();
-  test_refusals<Polyhedron>();
-  run<SM>(attempts / 2, 777u);
-  run<Polyhedron>(attempts - attempts / 2, 777u);
+  QMP_ALSO_ON_POLYHEDRON(test_refusals<Polyhedron>());
+  run<SM>(surface_mesh_share(attempts), 777u);
+  QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(attempts - surface_mesh_share(attempts), 777u));
   print_stats(attempts);
   return report("test_operators_refine");
 }

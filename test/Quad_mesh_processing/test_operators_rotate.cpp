@@ -244,11 +244,11 @@ int main(int argc, char** argv)
 {
   const std::size_t attempts = argc > 1 ? std::size_t(std::strtoul(argv[1], nullptr, 10)) : 3000;
   test_exact<SM>();
-  test_exact<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(test_exact<Polyhedron>());
   test_refusals<SM>();
-  test_refusals<Polyhedron>();
-  run<SM>(attempts / 2, 1717u);
-  run<Polyhedron>(attempts - attempts / 2, 1717u);
+  QMP_ALSO_ON_POLYHEDRON(test_refusals<Polyhedron>());
+  run<SM>(surface_mesh_share(attempts), 1717u);
+  QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(attempts - surface_mesh_share(attempts), 1717u));
   print_operator_stats(attempts, 20);
   // the random walk reaches every refusal reason that the constructed cases do not isolate
   // (e.g. topology_change: the new diagonal is already an edge)

@@ -385,6 +385,6 @@ int main()
 {
   test_alignment_term();
   run_all<SM>();
-  run_all<Polyhedron>();
+  QMP_ALSO_ON_POLYHEDRON(run_all<Polyhedron>());
   return report("test_qcoarsen");
 }

@@ -105,7 +105,7 @@ int main(int argc, char** argv)
   run<SM>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.025 : inf);
   if(all)
   {
-    run<Polyhedron>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.025 : inf);
+    QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.025 : inf));
     run<SM>(dir + "fandisk.off", true, divisor, quarter ? 82. : 60., quarter ? 0.005 : inf);
   }
   return report("test_qcoarsen_data");

@@ -192,11 +192,11 @@ void test_determinism_and_cancel()
 
 int main()
 {
-  test_cube<SM>(); test_cube<Polyhedron>();
-  test_torus<SM>(); test_torus<Polyhedron>();
-  test_grid_and_genus2<SM>(); test_grid_and_genus2<Polyhedron>();
-  test_irregular<SM>(); test_irregular<Polyhedron>();
-  test_features<SM>(); test_features<Polyhedron>();
-  test_determinism_and_cancel<SM>(); test_determinism_and_cancel<Polyhedron>();
+  test_cube<SM>(); QMP_ALSO_ON_POLYHEDRON(test_cube<Polyhedron>());
+  test_torus<SM>(); QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>());
+  test_grid_and_genus2<SM>(); QMP_ALSO_ON_POLYHEDRON(test_grid_and_genus2<Polyhedron>());
+  test_irregular<SM>(); QMP_ALSO_ON_POLYHEDRON(test_irregular<Polyhedron>());
+  test_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_features<Polyhedron>());
+  test_determinism_and_cancel<SM>(); QMP_ALSO_ON_POLYHEDRON(test_determinism_and_cancel<Polyhedron>());
   return qmp_test::report("test_qms");
 }

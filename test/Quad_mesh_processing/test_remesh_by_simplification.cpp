@@ -66,8 +66,12 @@ void test_bad_input()
 
 int main()
 {
+#ifndef QMP_TEST_SANITIZED
+  // Release run only (the three runs took 318 s at -O0 with the sanitizers): the sanitized
+  // build remeshes with qCoarsen, and test_qms runs QMS under the sanitizers
   test_torus<SM>(QMP::Simplification_method::QMS, "QMS");
-  test_torus<Polyhedron>(QMP::Simplification_method::QMS, "QMS");
+  QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>(QMP::Simplification_method::QMS, "QMS"));
+#endif
   test_torus<SM>(QMP::Simplification_method::QCOARSEN, "qCoarsen");
   test_bad_input();
   return qmp_test::report("test_remesh_by_simplification");

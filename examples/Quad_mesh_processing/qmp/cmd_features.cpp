@@ -28,7 +28,7 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
+namespace qmp_cmd_features {
 
 const char* const synopsis =
   "features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S] [--spline-tol T] "
@@ -191,4 +191,4 @@ int run(int argc, char** argv)
 
 qmp::Register_command reg{{"features", synopsis, &run}};
 
-} // namespace
+} // namespace qmp_cmd_features

@@ -14,7 +14,7 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
+namespace qmp_cmd_hausdorff {
 
 const char* const synopsis = "hausdorff A B [--json] [--samples N] [--seed S]";
 
@@ -52,4 +52,4 @@ int run(int argc, char** argv)
 
 qmp::Register_command reg{ { "hausdorff", synopsis, &run } };
 
-} // namespace
+} // namespace qmp_cmd_hausdorff

@@ -22,7 +22,7 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
+namespace qmp_cmd_remesh {
 
 const char* const synopsis =
   "remesh    [IN OUT --faces N] [--method subdivide] [--simplifier qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--smoothing K] [--json]";
@@ -125,4 +125,4 @@ int run(int argc, char** argv)
 
 qmp::Register_command reg{ { "remesh", synopsis, &run } };
 
-} // namespace
+} // namespace qmp_cmd_remesh

@@ -25,7 +25,7 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
+namespace qmp_cmd_simplify {
 
 const char* const synopsis =
   "simplify  IN OUT --faces N [--method qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--max-error E] [--smoothing K] [--json]";
@@ -141,4 +141,4 @@ int run(int argc, char** argv)
 
 qmp::Register_command reg{ { "simplify", synopsis, &run } };
 
-} // namespace
+} // namespace qmp_cmd_simplify

@@ -14,7 +14,7 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
+namespace qmp_cmd_split {
 
 const char* const synopsis = "split     IN OUT [--json]";
 
@@ -51,4 +51,4 @@ int run(int argc, char** argv)
 
 qmp::Register_command reg{ { "split", synopsis, &run } };
 
-} // namespace
+} // namespace qmp_cmd_split

@@ -13,7 +13,7 @@
 
 namespace QMP = CGAL::Quad_mesh_processing;
 
-namespace {
+namespace qmp_cmd_stats {
 
 const char* const synopsis = "stats     IN [--json]";
 
@@ -43,4 +43,4 @@ int run(int argc, char** argv)
 
 qmp::Register_command reg{ { "stats", synopsis, &run } };
 
-} // namespace
+} // namespace qmp_cmd_stats

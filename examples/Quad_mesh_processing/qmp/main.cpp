@@ -183,7 +183,7 @@ void Progress::done()
 
 } // namespace qmp
 
-namespace {
+namespace qmp_main {
 
 void print_usage(std::ostream& os)
 {
@@ -194,13 +194,13 @@ void print_usage(std::ostream& os)
   os << "\nExit status: 0 success, 1 bad input, 2 usage error. --json prints a report on stdout.\n";
 }
 
-} // namespace
+} // namespace qmp_main
 
 int main(int argc, char** argv)
 {
-  if(argc < 2) { print_usage(std::cerr); return 2; }
+  if(argc < 2) { qmp_main::print_usage(std::cerr); return 2; }
   const std::string name = argv[1];
-  if(name == "--help" || name == "-h" || name == "help") { print_usage(std::cout); return 0; }
+  if(name == "--help" || name == "-h" || name == "help") { qmp_main::print_usage(std::cout); return 0; }
   for(const auto& c : qmp::registry())
   {
     if(c.name != name) continue;
@@ -212,6 +212,6 @@ int main(int argc, char** argv)
     catch(const std::exception& e) { std::cerr << "qmp " << name << ": error: " << e.what() << "\n"; return 1; }
   }
   std::cerr << "qmp: unknown command '" << name << "'\n";
-  print_usage(std::cerr);
+  qmp_main::print_usage(std::cerr);
   return 2;
 }
