@@ -2,11 +2,14 @@
 //
 // smooth_quad_mesh(): quality improves, vertices stay on the reference surface
 // and curves, corners and constrained vertices stay, no quad is ever inverted.
+// improve_quad_shapes(): a quad with a corner close to 180 degrees is repaired by
+// moving single vertices; constrained and border vertices stay.
 
 #include "test_mesh_types.h"
 
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
@@ -148,10 +151,81 @@ void test_sphere_never_inverts()
   std::cout << what << ": SJ min " << before << " -> " << QMP::compute_statistics(m).scaled_jacobian.min << std::endl;
 }
 
+// An interior vertex of a planar 8x8 grid moved from (3, 3) to (3.45, 3.45): the quad
+// [3, 4]^2 gets a corner of scaled Jacobian 0.198 there.
+template <class Mesh>
+void make_dart_grid(Mesh& m, typename boost::graph_traits<Mesh>::vertex_descriptor& moved)
+{
+  QMP::make_quad_grid(8, 8, m, 8., 8.);
+  auto vpm = get(CGAL::vertex_point, m);
+  for(auto v : vertices(m))
+    if(get(vpm, v) == Point_3(3., 3., 0.)) { moved = v; put(vpm, v, Point_3(3.45, 3.45, 0.)); }
+}
+
+template <class Mesh>
+void test_worst_quads()
+{
+  const std::string what = std::string("improve_quad_shapes, ") + mesh_name<Mesh>();
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  {
+    Mesh m;
+    vertex_descriptor moved;
+    make_dart_grid(m, moved);
+    auto vpm = get(CGAL::vertex_point, m);
+    const auto before = QMP::compute_statistics(m);
+    QMP_EXPECT_NEAR(before.scaled_jacobian.min, 0.1 / 0.505, 1e-12, what << ": the constructed dart");
+    std::vector<Point_3> border;
+    for(auto v : vertices(m)) if(QMP::internal::is_boundary_vertex(v, m)) border.push_back(get(vpm, v));
+    const std::size_t moves = QMP::improve_quad_shapes(m, static_cast<const QMP::Reference_surface<Kernel>*>(nullptr));
+    const auto after = QMP::compute_statistics(m);
+    QMP_EXPECT(moves > 0, what << ": moves");
+    QMP_EXPECT(after.scaled_jacobian.min > 0.9, what << ": SJ min " << before.scaled_jacobian.min << " -> " << after.scaled_jacobian.min);
+    QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": valid");
+    QMP_EXPECT_EQ(count_faces(m), 64u, what);
+    QMP_EXPECT_EQ(count_vertices(m), 81u, what);
+    std::size_t k = 0;
+    for(auto v : vertices(m))
+    {
+      QMP_EXPECT(get(vpm, v).z() == 0., what << ": stays in the plane");
+      if(QMP::internal::is_boundary_vertex(v, m)) QMP_EXPECT(get(vpm, v) == border[k++], what << ": a border vertex moved");
+    }
+    std::cout << what << ": SJ min " << before.scaled_jacobian.min << " -> " << after.scaled_jacobian.min << " in " << moves
+              << " moves" << std::endl;
+  }
+  {
+    // the dart vertex constrained: it stays, its neighbours move, and no quad gets worse
+    Mesh m;
+    vertex_descriptor moved;
+    make_dart_grid(m, moved);
+    auto vpm = get(CGAL::vertex_point, m);
+    std::map<vertex_descriptor, bool> fixed;
+    for(auto v : vertices(m)) fixed[v] = (v == moved);
+    const double before = QMP::compute_statistics(m).scaled_jacobian.min;
+    QMP::improve_quad_shapes(m, static_cast<const QMP::Reference_surface<Kernel>*>(nullptr),
+                             CGAL::parameters::vertex_is_constrained_map(boost::make_assoc_property_map(fixed)));
+    QMP_EXPECT(get(vpm, moved) == Point_3(3.45, 3.45, 0.), what << ": the constrained vertex stays");
+    const double after = QMP::compute_statistics(m).scaled_jacobian.min;
+    QMP_EXPECT(after > before, what << ": constrained dart, SJ min " << before << " -> " << after);
+  }
+  {
+    // threshold 0: nothing is below it, the mesh is unchanged
+    Mesh m;
+    vertex_descriptor moved;
+    make_dart_grid(m, moved);
+    const Soup s0 = to_soup(m);
+    const std::size_t moves = QMP::improve_quad_shapes(m, static_cast<const QMP::Reference_surface<Kernel>*>(nullptr),
+                                                       QMP::parameters::quality_threshold(0.));
+    QMP_EXPECT_EQ(moves, 0u, what << ": threshold 0");
+    const Soup s1 = to_soup(m);
+    QMP_EXPECT(s0.points == s1.points && s0.faces == s1.faces, what << ": threshold 0 leaves the mesh unchanged");
+  }
+}
+
 int main()
 {
-  test_plane<SM>(); test_plane<Polyhedron>();
-  test_cube_features<SM>(); test_cube_features<Polyhedron>();
-  test_sphere_never_inverts<SM>(); test_sphere_never_inverts<Polyhedron>();
+  test_worst_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_worst_quads<Polyhedron>());
+  test_plane<SM>(); QMP_ALSO_ON_POLYHEDRON(test_plane<Polyhedron>());
+  test_cube_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_cube_features<Polyhedron>());
+  test_sphere_never_inverts<SM>(); QMP_ALSO_ON_POLYHEDRON(test_sphere_never_inverts<Polyhedron>());
   return qmp_test::report("test_core_smoothing");
 }

@@ -55,6 +55,7 @@ struct Simplification_report
   std::size_t evaluations = 0;        ///< candidate cost evaluations
   std::size_t requeued = 0;           ///< popped candidates whose cost had grown since their evaluation (pushed back with the new cost)
   std::size_t smoothing_moves = 0;    ///< accepted vertex moves of the final smoothing
+  std::size_t shape_moves = 0;        ///< vertex moves of `improve_quad_shapes()` after the final smoothing
   double max_vertex_error = 0.;       ///< largest distance, relative to `d_B`, of a merged vertex to the input when it was placed
   double bbox_diagonal = 0.;          ///< `d_B` of the input
   double time_attributes = 0.;        ///< seconds spent in the default attributes, the quadrics and the reference surface
@@ -84,7 +85,7 @@ inline std::ostream& operator<<(std::ostream& os, const Simplification_report& r
   os << " error_bound=" << r.error_bound_refusals << " quality=" << r.quality_refusals << "\n"
      << "edge rotations " << r.edge_rotations << " (refused " << r.rotation_refusals << ", quality " << r.rotation_quality_refusals << ")\n"
      << "pops " << r.queue_pops << " (stale " << r.stale_pops << ", requeued " << r.requeued << "), evaluations " << r.evaluations << "\n"
-     << "max vertex error " << r.max_vertex_error << " d_B, smoothing moves " << r.smoothing_moves << "\n"
+     << "max vertex error " << r.max_vertex_error << " d_B, smoothing moves " << r.smoothing_moves << ", shape moves " << r.shape_moves << "\n"
      << "time: attributes " << r.time_attributes << " s, simplification " << r.time_simplification
      << " s, smoothing " << r.time_smoothing << " s, total " << r.time_total << " s\n"
      << "stop: " << (r.stop_reason == Simplification_report::target_reached ? "target reached"

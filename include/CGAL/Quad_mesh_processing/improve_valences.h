@@ -8,6 +8,7 @@
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -17,37 +18,6 @@
 
 namespace CGAL {
 namespace Quad_mesh_processing {
-
-namespace internal {
-
-// Change of the valences of the four vertices that a rotation of edge(h) in direction `dir`
-// touches (the ends of the edge lose one edge, the ends of the new diagonal gain one):
-// `fewer` is the decrease of the number of vertices off their ideal valence (4 inside,
-// 3 on the boundary), `closer` the decrease of the sum of squared deviations.
-template <typename PolygonMesh>
-void rotation_valence_change(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir,
-                             const PolygonMesh& pm, int& fewer, int& closer)
-{
-  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
-  const auto g = opposite(h, pm);
-  const bool ccw = dir == Rotation_direction::counterclockwise;
-  const vertex_descriptor lose[2] = { target(h, pm), source(h, pm) };
-  const vertex_descriptor gain[2] = { ccw ? target(next(h, pm), pm) : target(next(next(h, pm), pm), pm),
-                                      ccw ? target(next(g, pm), pm) : target(next(next(g, pm), pm), pm) };
-  fewer = 0;
-  closer = 0;
-  for(int side = 0; side < 2; ++side)
-    for(int i = 0; i < 2; ++i)
-    {
-      const vertex_descriptor x = side == 0 ? lose[i] : gain[i];
-      const int d = int(vertex_valence(x, pm)) - (is_boundary_vertex(x, pm) ? 3 : 4);
-      const int d2 = d + (side == 0 ? -1 : 1);
-      fewer += (d != 0 ? 1 : 0) - (d2 != 0 ? 1 : 0);
-      closer += d * d - d2 * d2;
-    }
-}
-
-} // namespace internal
 
 /*!
  * \ingroup PkgQuadMeshProcessingRef
@@ -96,6 +66,9 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
   auto op_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
       choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
 
+  auto valence = [&pmesh](typename GTr::vertex_descriptor v) { return internal::vertex_valence(v, pmesh); };
+  auto on_border = [&pmesh](typename GTr::vertex_descriptor v) { return internal::is_boundary_vertex(v, pmesh); };
+
   // rotations keep the edge descriptors, so one list serves every sweep
   std::vector<typename GTr::edge_descriptor> es(edges(pmesh).begin(), edges(pmesh).end());
   std::size_t total = 0;
@@ -107,9 +80,10 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
       const auto h = halfedge(e, pmesh);
       if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, e)) continue;
       int f1, c1, f2, c2;
-      internal::rotation_valence_change(h, Rotation_direction::counterclockwise, pmesh, f1, c1);
-      internal::rotation_valence_change(h, Rotation_direction::clockwise, pmesh, f2, c2);
-      const bool ok1 = f1 >= 0 && c1 >= 0 && (f1 > 0 || c1 > 0), ok2 = f2 >= 0 && c2 >= 0 && (f2 > 0 || c2 > 0);
+      internal::Operators::rotation_valence_change(h, Rotation_direction::counterclockwise, pmesh, valence, on_border, f1, c1);
+      internal::Operators::rotation_valence_change(h, Rotation_direction::clockwise, pmesh, valence, on_border, f2, c2);
+      const bool ok1 = internal::Operators::is_valence_improvement(f1, c1),
+                 ok2 = internal::Operators::is_valence_improvement(f2, c2);
       if(!ok1 && !ok2) continue;
       const bool second_first = !ok1 || (ok2 && 4 * f2 + c2 > 4 * f1 + c1);
       const Rotation_direction order[2] = { second_first ? Rotation_direction::clockwise : Rotation_direction::counterclockwise,

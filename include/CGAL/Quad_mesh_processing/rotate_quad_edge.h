@@ -253,6 +253,42 @@ void apply_rotate_quad_edge(const Edge_rotation_plan<PolygonMesh, typename boost
   if(plan.end_moves[1]) put(vpm, a, plan.end_position[1]);
 }
 
+// Change of the valences of the four vertices that a rotation of edge(h) in direction `dir`
+// touches (the ends of the edge lose one edge, the ends of the new diagonal gain one):
+// `fewer` is the decrease of the number of vertices off their ideal valence (4 inside, 3 on
+// the boundary), `closer` the decrease of the sum of squared deviations from it. `valence(v)`
+// and `on_border(v)` give the current valence and border flag of a vertex (the Pareto rule
+// of `improve_valences_by_edge_rotations()` and of the rotations of qCoarsen).
+template <typename PolygonMesh, typename Valence, typename OnBorder>
+void rotation_valence_change(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir,
+                             const PolygonMesh& pm, const Valence& valence, const OnBorder& on_border,
+                             int& fewer, int& closer)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  const auto g = opposite(h, pm);
+  const bool ccw = dir == Rotation_direction::counterclockwise;
+  const vertex_descriptor lose[2] = { target(h, pm), source(h, pm) };
+  const vertex_descriptor gain[2] = { ccw ? target(next(h, pm), pm) : target(next(next(h, pm), pm), pm),
+                                      ccw ? target(next(g, pm), pm) : target(next(next(g, pm), pm), pm) };
+  fewer = 0;
+  closer = 0;
+  for(int side = 0; side < 2; ++side)
+    for(int i = 0; i < 2; ++i)
+    {
+      const vertex_descriptor x = side == 0 ? lose[i] : gain[i];
+      const int d = int(valence(x)) - (on_border(x) ? 3 : 4);
+      const int d2 = d + (side == 0 ? -1 : 1);
+      fewer += (d != 0 ? 1 : 0) - (d2 != 0 ? 1 : 0);
+      closer += d * d - d2 * d2;
+    }
+}
+
+// true when (fewer, closer) of rotation_valence_change() is a strict Pareto improvement
+inline bool is_valence_improvement(int fewer, int closer)
+{
+  return fewer >= 0 && closer >= 0 && (fewer > 0 || closer > 0);
+}
+
 } // namespace Operators
 } // namespace internal
 

@@ -14,6 +14,7 @@
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/polychords.h>
 #include <CGAL/Quad_mesh_processing/simplification_parameters.h>
+#include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -75,7 +76,8 @@ struct Quad_simplification_report
   std::size_t diagonal_collapses = 0;    ///< applied quad vertex merges
   std::size_t polychord_rounds = 0, quad_rounds = 0; ///< passes of the two states of figure 4.8
   std::map<Operation_status, std::size_t> refusals; ///< refused candidates by reason
-  std::size_t smoothing_moves = 0;
+  std::size_t smoothing_moves = 0;       ///< accepted vertex moves of the a-posteriori smoothing
+  std::size_t shape_moves = 0;           ///< vertex moves of `improve_quad_shapes()` after the smoothing
   bool cancelled = false;                ///< the visitor stopped the simplification
   double seconds = 0.;                   ///< wall-clock time of the whole call
 };
@@ -587,8 +589,11 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   }
 
   if(!report.cancelled && smoothing > 0)
+  {
     report.smoothing_moves = smooth_quad_mesh(pmesh, &reference,
         parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(smoothing));
+    report.shape_moves = improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+  }
   report.final_faces = face_count(pmesh);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   visitor.on_finished(report);

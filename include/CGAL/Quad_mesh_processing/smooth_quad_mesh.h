@@ -55,6 +55,22 @@ std::size_t feature_degree(typename boost::graph_traits<Mesh>::vertex_descriptor
   return d;
 }
 
+// true when every quad of `ring` passes the exact corner test of the operators against its
+// reference normal (`normals`, taken before the move) with v moved to q; v is put back
+template <typename Mesh, typename VPM, typename GT>
+bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, const typename boost::property_traits<VPM>::value_type& q,
+                   const std::vector<typename boost::graph_traits<Mesh>::face_descriptor>& ring,
+                   const std::vector<std::array<double, 3>>& normals, const Mesh& m, VPM vpm, const GT& gt)
+{
+  const auto old = get(vpm, v);
+  put(vpm, v, q);
+  bool ok = true;
+  for(std::size_t i = 0; i < ring.size() && ok; ++i)
+    ok = Operators::is_valid_new_quad(Operators::quad_points(ring[i], m, vpm), normals[i], gt);
+  put(vpm, v, old);
+  return ok;
+}
+
 } // namespace internal
 
 /*!
@@ -124,13 +140,7 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
   std::vector<face_descriptor> ring;
   std::vector<std::array<double, 3>> ring_normals;
   auto ring_valid = [&](vertex_descriptor v, const Point& q) {
-    const Point old = get(vpm, v);
-    put(vpm, v, q);
-    bool ok = true;
-    for(std::size_t i = 0; i < ring.size() && ok; ++i)
-      ok = internal::Operators::is_valid_new_quad(internal::Operators::quad_points(ring[i], pmesh, vpm), ring_normals[i], gt);
-    put(vpm, v, old);
-    return ok;
+    return internal::ring_valid_at(v, q, ring, ring_normals, pmesh, vpm, gt);
   };
 
   std::size_t moves = 0;

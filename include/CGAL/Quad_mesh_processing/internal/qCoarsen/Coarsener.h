@@ -16,6 +16,7 @@
 #include <CGAL/Quad_mesh_processing/curvature_attributes.h>
 #include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 
 #include <CGAL/Random.h>
@@ -275,6 +276,8 @@ public:
           pm_, ref_.get(),
           parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
               .number_of_iterations(s_.smoothing_iterations));
+      report_.shape_moves = improve_quad_shapes(
+          pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
       report_.time_smoothing = seconds_since(t2);
     }
     report_.faces_after = nfaces_;
@@ -694,30 +697,18 @@ public:
 
   // ---------------------------------------------------------------- edge rotations
   // Valence change of the rotation of edge(h) to the diagonal (hex[s], hex[s+3]) of
-  // Operators::Edge_rotation_plan, from the cached valences: the ends lose one edge, the
-  // ends of the new diagonal gain one. Accepted when it is a Pareto improvement of
-  // (number of non-ideal vertices, sum of squared deviations from the ideal valence)
-  // among these four vertices; gain = 4 * (fewer non-ideal) + (smaller squared sum).
+  // Operators::Edge_rotation_plan (s = 1: counterclockwise), from the cached valences, with
+  // the Pareto rule of improve_valences_by_edge_rotations(); gain = 4 * (fewer non-ideal
+  // vertices) + (smaller sum of squared deviations).
   bool rotation_gain(halfedge_descriptor h, int s, int& gain) const
   {
-    const halfedge_descriptor h2 = opposite(h, pm_);
-    const vertex_descriptor lose[2] = { target(h, pm_), source(h, pm_) };
-    const vertex_descriptor win[2] = { s == 1 ? target(next(h, pm_), pm_) : target(next(next(h, pm_), pm_), pm_),
-                                       s == 1 ? target(next(h2, pm_), pm_) : target(next(next(h2, pm_), pm_), pm_) };
-    int dn = 0, de = 0;
-    for(int i = 0; i < 2; ++i)
-    {
-      for(int side = 0; side < 2; ++side)
-      {
-        const vertex_descriptor x = side == 0 ? lose[i] : win[i];
-        const int d = int(val(x)) - ideal(is_border_v(x));
-        const int d2 = d + (side == 0 ? -1 : 1);
-        dn += (d2 != 0 ? 1 : 0) - (d != 0 ? 1 : 0);
-        de += d2 * d2 - d * d;
-      }
-    }
-    if(!(dn <= 0 && de <= 0 && (dn < 0 || de < 0))) return false;
-    gain = -(4 * dn + de);
+    int fewer = 0, closer = 0;
+    Operators::rotation_valence_change(
+        h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_,
+        [this](vertex_descriptor v) { return val(v); }, [this](vertex_descriptor v) { return is_border_v(v); }, fewer,
+        closer);
+    if(!Operators::is_valence_improvement(fewer, closer)) return false;
+    gain = 4 * fewer + closer;
     return true;
   }
 
