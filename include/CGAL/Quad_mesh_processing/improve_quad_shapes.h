@@ -120,29 +120,32 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
     for(vertex_descriptor v : vs)
     {
       if(halfedge(v, pmesh) == GT::null_halfedge() || get(vcm, v)) continue;
+      // combinatorial tests and the current quality first: most vertices stop here
       ring.clear();
-      ring_normals.clear();
       bool free = true;
-      double mean_edge = 0.;
-      std::size_t n_edges = 0;
+      double q0 = 1.;
       for(auto h : CGAL::halfedges_around_target(v, pmesh))
       {
         if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, edge(h, pmesh))) { free = false; break; }
         if(internal::Operators::degree_of_face(face(h, pmesh), pmesh) != 4) { free = false; break; }
+        ring.push_back(face(h, pmesh));
+        q0 = (std::min)(q0, scaled_jacobian(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm)));
+      }
+      if(!free || ring.size() < 3 || !(q0 < threshold)) continue;
+      ring_normals.clear();
+      double mean_edge = 0.;
+      for(auto h : CGAL::halfedges_around_target(v, pmesh))
+      {
         V3 n;
         if(!internal::Operators::quad_reference_normal(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm), n))
         { free = false; break; }
-        ring.push_back(face(h, pmesh));
         ring_normals.push_back(n);
         const V3 a = to_a(get(vpm, source(h, pmesh))), b = to_a(get(vpm, v));
         mean_edge += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-        ++n_edges;
       }
-      if(!free || ring.size() < 3) continue;
+      if(!free) continue;
       const Point p0 = get(vpm, v);
-      const double q0 = ring_quality(v, p0);
-      if(!(q0 < threshold)) continue;
-      mean_edge /= double(n_edges);
+      mean_edge /= double(ring.size());
       // tangent frame from the (unit) reference normals of the ring
       V3 n{ { 0., 0., 0. } };
       for(const V3& rn : ring_normals)
