@@ -13,6 +13,8 @@
 
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace QMP = CGAL::Quad_mesh_processing;
@@ -47,6 +49,117 @@ void test_torus(QMP::Simplification_method method, const char* mname)
             << s.valence.percent_ideal << "% ideal, SJ min " << s.scaled_jacobian.min << ", Hausdorff " << h.relative << " d_B" << std::endl;
 }
 
+// A CAD-like input: the cube [0,1]^3 with 24 x 24 quads per side, triangulated, its 12 edges
+// marked as features (288 feature edges, 6,912 triangles). The remesh to 600 quads (10 x 10
+// per side) must keep the feature graph (8 corners at the cube's corners, every feature
+// vertex on a cube edge, every cube edge covered), be quad-only, of genus 0, within 5 % of the
+// target, without inverted quads, close to the cube.
+template <class Mesh>
+QMP::Quad_mesh_statistics test_cube_features(double factor, bool use_default, const char* label)
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("remesh triangulated cube with features (") + label + "), " + mesh_name<Mesh>();
+  Mesh input;
+  QMP::make_quad_cube(24, input);
+  CGAL::Polygon_mesh_processing::triangulate_faces(input);
+  auto vpm = get(CGAL::vertex_point, input);
+  auto on_cube_edge = [](const auto& p) {
+    int extreme = 0;
+    for(int k = 0; k < 3; ++k)
+      if(CGAL::to_double(p[k]) == 0. || CGAL::to_double(p[k]) == 1.) ++extreme;
+    return extreme >= 2;
+  };
+  std::unordered_map<typename GTr::edge_descriptor, bool> in_features;
+  std::size_t nin = 0;
+  for(auto e : edges(input))
+  {
+    const bool f = on_cube_edge(get(vpm, source(e, input))) && on_cube_edge(get(vpm, target(e, input))) &&
+                   // both ends on the same cube edge: two coordinates extreme and equal at both ends
+                   [&] {
+                     int same = 0;
+                     for(int k = 0; k < 3; ++k)
+                     {
+                       const double a = CGAL::to_double(get(vpm, source(e, input))[k]), b = CGAL::to_double(get(vpm, target(e, input))[k]);
+                       if(a == b && (a == 0. || a == 1.)) ++same;
+                     }
+                     return same >= 2;
+                   }();
+    in_features[e] = f;
+    nin += f ? 1 : 0;
+  }
+  QMP_EXPECT_EQ(nin, std::size_t(12 * 24), what << ": input feature edges");
+  Mesh out;
+  std::unordered_map<typename GTr::edge_descriptor, bool> of;
+  QMP::Remeshing_report r;
+  if(use_default)
+    r = QMP::remesh_by_simplification(input, out, 600, boost::make_assoc_property_map(of),
+                                      CGAL::parameters::edge_is_constrained_map(boost::make_assoc_property_map(in_features)));
+  else
+    r = QMP::remesh_by_simplification(input, out, 600, boost::make_assoc_property_map(of),
+                                      QMP::parameters::isotropic_preprocessing_factor(
+                                          factor, CGAL::parameters::edge_is_constrained_map(boost::make_assoc_property_map(in_features))));
+  const QMP::Mesh_validity v = QMP::check_mesh_validity(out);
+  QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+  QMP_EXPECT_EQ(v.euler_characteristic, 2L, what);
+  QMP_EXPECT((factor > 0.) == (r.preprocessed_faces > 0), what << ": pre-remeshing ran iff the factor is positive");
+  // the feature graph: 8 corners of feature valence 3 at the cube's corners, 12 chains,
+  // every feature vertex on a cube edge
+  auto opm = get(CGAL::vertex_point, out);
+  std::size_t corners = 0, off_edge = 0, bad_valence = 0, nfeat = 0;
+  for(auto vd : vertices(out))
+  {
+    std::size_t fv = 0;
+    for(auto h : CGAL::halfedges_around_target(vd, out))
+      if(of[edge(h, out)]) ++fv;
+    if(fv == 0) continue;
+    const auto p = get(opm, vd);
+    double dmin = 1.; // distance to the nearest cube edge
+    for(int a = 0; a < 3; ++a)
+      for(int b = a + 1; b < 3; ++b)
+      {
+        const double x = CGAL::to_double(p[a]), y = CGAL::to_double(p[b]);
+        dmin = (std::min)(dmin, std::hypot((std::min)(std::abs(x), std::abs(x - 1.)), (std::min)(std::abs(y), std::abs(y - 1.))));
+      }
+    if(dmin > 1e-9) ++off_edge;
+    if(fv == 3) ++corners;
+    else if(fv != 2) ++bad_valence;
+  }
+  for(auto e : edges(out)) nfeat += of[e] ? 1 : 0;
+  QMP_EXPECT_EQ(corners, std::size_t(8), what << ": feature corners");
+  QMP_EXPECT_EQ(bad_valence, std::size_t(0), what << ": feature vertices of valence other than 2 and 3");
+  QMP_EXPECT_EQ(off_edge, std::size_t(0), what << ": feature vertices off the cube edges");
+  QMP_EXPECT(nfeat >= 12, what << ": " << nfeat << " feature edges");
+  // without the pre-remeshing the feature curves keep too many vertices and the base mesh
+  // stays far above 150 quads (measured: 506 on Surface_mesh, 449 to 456 on Polyhedron_3)
+  if(factor > 0.)
+    QMP_EXPECT(r.final_faces >= 570 && r.final_faces <= 630, what << ": " << r.final_faces << " quads for 600");
+  const auto s = QMP::compute_statistics(out);
+  QMP_EXPECT(s.scaled_jacobian.min > 0., what << ": SJ min " << s.scaled_jacobian.min);
+  const QMP::Hausdorff_error h = QMP::hausdorff_error(input, out, 20000);
+  QMP_EXPECT(h.relative < 0.02, what << ": Hausdorff " << h.relative << " d_B");
+  std::cout << what << ": " << r.preprocessed_faces << " triangles -> " << r.split_faces << " -> " << r.simplified_faces
+            << " -> " << r.final_faces << " quads, " << nfeat << " feature edges, " << s.valence.percent_ideal
+            << "% ideal, SJ min " << s.scaled_jacobian.min << " median " << s.scaled_jacobian.median << ", Hausdorff "
+            << h.relative << " d_B" << std::endl;
+  return s;
+}
+
+template <class Mesh>
+void test_cube_preprocessing()
+{
+  // 288 feature edges of total length 12 against 12 / (2 sqrt(6 / 600)) = 60 base edges: on by default
+  QMP_EXPECT(QMP::default_isotropic_preprocessing(
+                 [] { Mesh m; QMP::make_quad_cube(24, m); return m; }(), 600,
+                 CGAL::Constant_property_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool>(false)) == 0.,
+             "no feature edges: no pre-remeshing by default");
+  const auto with = test_cube_features<Mesh>(QMP::default_isotropic_preprocessing_factor, true, "default pre-remeshing");
+  const auto without = test_cube_features<Mesh>(0., false, "no pre-remeshing");
+  // the 288 feature edges of the input, split to 576, are more than a 150-quad base can take
+  QMP_EXPECT(with.scaled_jacobian.median > without.scaled_jacobian.median,
+             "pre-remeshing: SJ median " << with.scaled_jacobian.median << " against " << without.scaled_jacobian.median);
+  QMP_EXPECT(with.scaled_jacobian.median > 0.8, "pre-remeshing: SJ median " << with.scaled_jacobian.median);
+}
+
 void test_bad_input()
 {
   SM empty, out;
@@ -62,6 +175,14 @@ void test_bad_input()
   try { QMP::remesh_by_simplification(in, nonempty, 100, boost::make_assoc_property_map(of)); }
   catch(const QMP::Bad_input_error&) { thrown = true; }
   QMP_EXPECT(thrown, "non-empty output");
+  for(double bad : { -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    SM empty_out;
+    thrown = false;
+    try { QMP::remesh_by_simplification(in, empty_out, 100, boost::make_assoc_property_map(of), QMP::parameters::isotropic_preprocessing_factor(bad)); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    QMP_EXPECT(thrown, "isotropic_preprocessing_factor " << bad);
+  }
 }
 
 int main()
@@ -73,6 +194,8 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>(QMP::Simplification_method::QMS, "QMS"));
 #endif
   test_torus<SM>(QMP::Simplification_method::QCOARSEN, "qCoarsen");
+  test_cube_preprocessing<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_cube_preprocessing<Polyhedron>());
   test_bad_input();
   return qmp_test::report("test_remesh_by_simplification");
 }

@@ -3,7 +3,7 @@
 // Copyright (c) 2026 The Quad_mesh_processing authors.
 //
 // qmp remesh IN OUT --faces N [--method subdivide] [--simplifier qms|qcoarsen]
-//                            [--features auto[:DEG]|none|FILE] [--smoothing K] [--json]
+//                            [--features auto[:DEG]|none|FILE] [--smoothing K] [--preprocess F] [--json]
 // qmp remesh            (no argument: the default model, fandisk, to about 5,000 quads)
 // Quad-only remeshing of any polygon mesh by simplification and subdivision
 // (seed section 4.5, remesh_by_simplification()).
@@ -15,6 +15,7 @@
 #include <CGAL/Quad_mesh_processing/remesh_by_simplification.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -25,7 +26,7 @@ namespace QMP = CGAL::Quad_mesh_processing;
 namespace qmp_cmd_remesh {
 
 const char* const synopsis =
-  "remesh    [IN OUT --faces N] [--method subdivide] [--simplifier qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--smoothing K] [--json]";
+  "remesh    [IN OUT --faces N] [--method subdivide] [--simplifier qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--smoothing K] [--preprocess F] [--json]";
 
 #ifdef QMP_DEFAULT_DATA_DIR
 const char* const default_model = QMP_DEFAULT_DATA_DIR "/meshes/fandisk.off";
@@ -35,7 +36,7 @@ const char* const default_model = "";
 
 int run(int argc, char** argv)
 {
-  qmp::Args args(argc, argv, { "--faces", "--method", "--simplifier", "--features", "--smoothing" }, { "--json" });
+  qmp::Args args(argc, argv, { "--faces", "--method", "--simplifier", "--features", "--smoothing", "--preprocess" }, { "--json" });
   args.require_positional(0, 2, synopsis);
   const bool default_run = args.positional().empty();
   if(!default_run && args.positional().size() != 2)
@@ -62,6 +63,11 @@ int run(int argc, char** argv)
   qmp::Feature_map ecm = input.add_property_map<qmp::Mesh::Edge_index, bool>("e:qmp_feature", false).first;
   const std::size_t nfeatures = qmp::mark_features(input, args.get("--features", "auto"), ecm);
   const QMP::Quad_mesh_statistics before = QMP::compute_statistics(input);
+  // isotropic pre-remeshing at F times the final edge length; default: on when the feature
+  // curves are too densely sampled for the base mesh
+  const double preprocess = args.get_double(
+      "--preprocess", QMP::default_isotropic_preprocessing(input, std::size_t(faces), ecm));
+  if(!(preprocess >= 0.) || !std::isfinite(preprocess)) throw qmp::Usage_error("--preprocess must be a number >= 0");
 
   qmp::Mesh mesh;
   qmp::Feature_map out_ecm = mesh.add_property_map<qmp::Mesh::Edge_index, bool>("e:qmp_feature", false).first;
@@ -70,7 +76,8 @@ int run(int argc, char** argv)
       input, mesh, std::size_t(faces), out_ecm,
       QMP::parameters::simplification_method(
           simplifier == "qms" ? QMP::Simplification_method::QMS : QMP::Simplification_method::QCOARSEN,
-          CGAL::parameters::edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing))));
+          QMP::parameters::isotropic_preprocessing_factor(
+              preprocess, CGAL::parameters::edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)))));
   const double t_total = timer.seconds();
   std::size_t out_features = 0;
   for(auto e : edges(mesh)) out_features += get(out_ecm, e) ? 1 : 0;
@@ -98,12 +105,14 @@ int run(int argc, char** argv)
        << ",\n  \"input_file\": " << qmp::json_string(in) << ",\n  \"output_file\": " << qmp::json_string(out)
        << ",\n  \"target_faces\": " << faces << ",\n  \"feature_edges\": { \"input\": " << nfeatures
        << ", \"output\": " << out_features << " }"
+       << ",\n  \"preprocessing\": { \"factor\": " << json_number(preprocess) << ", \"edge_length\": "
+       << json_number(r.preprocessing_edge_length) << ", \"faces\": " << r.preprocessed_faces << " }"
        << ",\n  \"faces\": { \"split\": " << r.split_faces << ", \"simplified\": " << r.simplified_faces
        << ", \"final\": " << r.final_faces << " }"
        << ",\n  \"operations\": { \"polychord_collapses\": " << r.polychord_collapses
        << ", \"diagonal_collapses\": " << r.diagonal_collapses << ", \"quad_edge_merges\": " << r.quad_edge_merges
        << ", \"edge_rotations\": " << r.edge_rotations << " }"
-       << ",\n  \"time_seconds\": { \"split\": " << json_number(r.time_split) << ", \"simplify\": " << json_number(r.time_simplify)
+       << ",\n  \"time_seconds\": { \"preprocess\": " << json_number(r.time_preprocess) << ", \"split\": " << json_number(r.time_split) << ", \"simplify\": " << json_number(r.time_simplify)
        << ", \"subdivide\": " << json_number(r.time_subdivide) << ", \"smooth\": " << json_number(r.time_smooth)
        << ", \"total\": " << json_number(t_total) << ", \"hausdorff\": " << json_number(t_h) << " }"
        << ",\n  \"hausdorff\": { \"relative\": " << json_number(h.relative) << ", \"symmetric\": " << json_number(h.symmetric)

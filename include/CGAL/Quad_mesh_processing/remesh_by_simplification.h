@@ -14,16 +14,27 @@
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <unordered_map>
 
 namespace CGAL {
 namespace Quad_mesh_processing {
+
+/// \ingroup PkgQuadMeshProcessingRef
+/// The default `isotropic_preprocessing_factor` of `remesh_by_simplification()` when the input has
+/// feature edges (measured on CGAL's `fandisk.off`, see the user manual).
+constexpr double default_isotropic_preprocessing_factor = 2.6;
 
 /// \ingroup PkgQuadMeshProcessingRef
 /// The simplification algorithm of `remesh_by_simplification()`.
@@ -32,6 +43,7 @@ enum class Simplification_method { QMS, QCOARSEN };
 namespace internal_np {
 using namespace CGAL::internal_np;
 enum simplification_method_t { simplification_method };
+enum isotropic_preprocessing_factor_t { isotropic_preprocessing_factor };
 } // namespace internal_np
 
 namespace parameters {
@@ -44,6 +56,17 @@ simplification_method(Simplification_method m, const NP& np = CGAL::parameters::
 {
   return CGAL::Named_function_parameters<Simplification_method, internal_np::simplification_method_t, NP>(m, np);
 }
+/// \ingroup PkgQuadMeshProcessingRef
+/// the edge length of the isotropic pre-remeshing of `remesh_by_simplification()`, as a multiple of
+/// the final edge length `sqrt(area / target_faces)` (`double`; 0 disables it). Default:
+/// `default_isotropic_preprocessing_factor` when the feature curves of the input have more than 1.5
+/// times the edges the base mesh can keep (see `remesh_by_simplification()`), 0 otherwise.
+template <typename NP = CGAL::parameters::Default_named_parameters>
+CGAL::Named_function_parameters<double, internal_np::isotropic_preprocessing_factor_t, NP>
+isotropic_preprocessing_factor(double f, const NP& np = CGAL::parameters::default_values())
+{
+  return CGAL::Named_function_parameters<double, internal_np::isotropic_preprocessing_factor_t, NP>(f, np);
+}
 } // namespace parameters
 
 /*!
@@ -53,6 +76,8 @@ simplification_method(Simplification_method m, const NP& np = CGAL::parameters::
  */
 struct Remeshing_report
 {
+  std::size_t preprocessed_faces = 0; ///< faces after the isotropic pre-remeshing (0 when it did not run)
+  double preprocessing_edge_length = 0.; ///< its target edge length (0 when it did not run)
   std::size_t split_faces = 0;       ///< quads after the first linear split
   std::size_t simplified_faces = 0;  ///< quads after the simplification (target / 4)
   std::size_t final_faces = 0;       ///< quads of the result
@@ -60,14 +85,127 @@ struct Remeshing_report
   std::size_t diagonal_collapses = 0;  ///< applied by QMS or qCoarsen
   std::size_t quad_edge_merges = 0;    ///< applied by qCoarsen
   std::size_t edge_rotations = 0;      ///< applied by `improve_valences_by_edge_rotations()` on the simplified mesh
+  double time_preprocess = 0.;       ///< seconds of the isotropic pre-remeshing
   double time_split = 0., time_simplify = 0., time_subdivide = 0., time_smooth = 0.; ///< seconds
 };
+
+namespace internal {
+
+// Whether the feature curves of `pm` have more than 1.5 times the edges the base mesh of
+// remesh_by_simplification() can keep: its edges are about 2 sqrt(area / target_faces) long,
+// and the linear split doubles every feature edge. The area is that of a fan triangulation
+// of each face.
+template <typename PolygonMesh, typename ECM>
+bool feature_curves_too_dense(const PolygonMesh& pm, ECM ecm, std::size_t target_faces)
+{
+  auto vpm = get(CGAL::vertex_point, pm);
+  auto to_a = [&](typename boost::graph_traits<PolygonMesh>::vertex_descriptor v) {
+    const auto& p = get(vpm, v);
+    return std::array<double, 3>{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
+  };
+  std::size_t count = 0;
+  double length = 0.;
+  for(auto e : edges(pm))
+    if(get(ecm, e))
+    {
+      const auto a = to_a(source(e, pm)), b = to_a(target(e, pm));
+      length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      ++count;
+    }
+  if(count == 0) return false;
+  double area = 0.;
+  for(auto f : faces(pm))
+  {
+    const auto h0 = halfedge(f, pm);
+    const auto o = to_a(source(h0, pm));
+    for(auto h = next(h0, pm); target(h, pm) != source(h0, pm); h = next(h, pm))
+    {
+      const auto a = to_a(source(h, pm)), b = to_a(target(h, pm));
+      const double u[3] = { a[0] - o[0], a[1] - o[1], a[2] - o[2] }, w[3] = { b[0] - o[0], b[1] - o[1], b[2] - o[2] };
+      const double c[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+      area += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    }
+  }
+  if(!(area > 0.) || target_faces == 0) return false;
+  const double base_edges = length / (2. * std::sqrt(area / double(target_faces)));
+  return double(count) > 1.5 * base_edges;
+}
+
+// The isotropic pre-remeshing of remesh_by_simplification(): the copy of the input is
+// triangulated and remeshed by PMP::isotropic_remeshing() at `factor` times the final edge
+// length. Feature edges are split and collapsed along their curves and their vertices slide
+// along them (protect_constraints(false), relax_constraints(true)); feature corners (feature
+// valence other than 0 and 2) and border vertices where the border turns by more than 30
+// degrees or a feature ends do not move.
+template <typename PolygonMesh, typename FeatureMap, typename Report>
+void isotropic_preprocessing(PolygonMesh& pm, FeatureMap features, double factor, std::size_t target_faces, Report& report)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GetGeomTraits<PolygonMesh>::type Traits;
+  typedef typename Traits::Vector_3 Vector;
+  PMP::triangulate_faces(pm);
+  // triangulate_faces() marks nothing: the diagonals it adds are not features
+  const double area = CGAL::to_double(PMP::area(pm));
+  const double length = factor * std::sqrt(area / double((std::max)(std::size_t(1), target_faces)));
+  if(!(length > 0.) || !std::isfinite(length)) return;
+  std::unordered_map<vertex_descriptor, bool> corner;
+  auto vpm = get(CGAL::vertex_point, pm);
+  for(vertex_descriptor v : vertices(pm))
+  {
+    std::size_t fv = 0;
+    typename GTr::halfedge_descriptor in_border = GTr::null_halfedge(), out_border = GTr::null_halfedge();
+    for(auto h : CGAL::halfedges_around_target(v, pm))
+    {
+      if(get(features, edge(h, pm))) ++fv;
+      if(is_border(h, pm)) in_border = h;
+      if(is_border(opposite(h, pm), pm)) out_border = opposite(h, pm);
+    }
+    bool c = fv != 0 && fv != 2;
+    if(in_border != GTr::null_halfedge() && out_border != GTr::null_halfedge())
+    {
+      if(fv > 0) c = true;
+      const Vector a = get(vpm, v) - get(vpm, source(in_border, pm));
+      const Vector b = get(vpm, target(out_border, pm)) - get(vpm, v);
+      const double la = std::sqrt(CGAL::to_double(a * a)), lb = std::sqrt(CGAL::to_double(b * b));
+      if(la > 0. && lb > 0. && CGAL::to_double(a * b) < std::cos(CGAL_PI / 6.) * la * lb) c = true;
+    }
+    corner[v] = c;
+  }
+  auto vcm = boost::make_assoc_property_map(corner);
+  PMP::isotropic_remeshing(faces(pm), length, pm,
+                           CGAL::parameters::edge_is_constrained_map(features).vertex_is_constrained_map(vcm)
+                               .protect_constraints(false).relax_constraints(true).number_of_iterations(5));
+  report.preprocessed_faces = static_cast<std::size_t>(std::distance(faces(pm).begin(), faces(pm).end()));
+  report.preprocessing_edge_length = length;
+}
+
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * the default `isotropic_preprocessing_factor` of `remesh_by_simplification()` for
+ * `input` with the feature edges `ecm` and `target_faces` quads:
+ * `default_isotropic_preprocessing_factor` when the feature edges are more than
+ * 1.5 times the feature length divided by the base edge length
+ * `2 sqrt(area / target_faces)`, otherwise 0.
+ *
+ * \tparam PolygonMesh a model of `FaceGraph`
+ * \tparam EdgeIsConstrainedMap a readable property map from edges to `bool`
+ */
+template <typename PolygonMesh, typename EdgeIsConstrainedMap>
+double default_isotropic_preprocessing(const PolygonMesh& input, std::size_t target_faces, EdgeIsConstrainedMap ecm)
+{
+  return internal::feature_curves_too_dense(input, ecm, target_faces) ? default_isotropic_preprocessing_factor : 0.;
+}
 
 /*!
  * \ingroup PkgQuadMeshProcessingRef
  *
  * simplification-based quad remeshing (seed section 4.5): `input`, any polygon
- * mesh, is copied into `output`, made quad-only by `linear_quad_split()`,
+ * mesh, is copied into `output`, optionally remeshed isotropically (below), made quad-only by `linear_quad_split()`,
  * simplified with QMS (`simplify_quad_mesh()`) or `qcoarsen()` to a quarter of
  * `target_faces`, its valences are improved by edge rotations
  * (`improve_valences_by_edge_rotations()`, which keeps the face count and the
@@ -76,6 +214,25 @@ struct Remeshing_report
  * for vertices on features or on the boundary, onto the input's feature curves
  * and boundary. The result has about `target_faces` quads (four times the
  * simplified count; the simplification stops at or just above a quarter).
+ *
+ * <b>Isotropic pre-remeshing</b> (not in the seed). The linear split keeps every
+ * feature edge of the input, and the deletion operators shorten a feature curve
+ * only where a collapse crosses it without inverting a quad; on CAD tessellations,
+ * whose feature curves are as finely sampled as the triangles are thin, the curves
+ * then keep far more vertices than the base mesh can afford (fandisk to 5,000
+ * quads: 954 feature edges on a 1,587-quad base where about 320 are needed), which
+ * leaves fans of needle quads. When `isotropic_preprocessing_factor` is positive,
+ * the copy is first triangulated and remeshed with
+ * `CGAL::Polygon_mesh_processing::isotropic_remeshing()` at that multiple of the
+ * final edge length `sqrt(area / target_faces)`: feature edges are split and
+ * collapsed along their curves and their vertices relax along them, feature
+ * corners and sharp border corners stay. The factor 2.6 gives a linear split of
+ * about `target_faces` quads; 0 is the seed's pipeline. By default it runs only
+ * when the input's feature edges are more than 1.5 times the number the base mesh
+ * can keep (the feature length divided by the base edge length
+ * `2 sqrt(area / target_faces)`): elsewhere it costs accuracy (elephant without
+ * features to 5,000 quads: Hausdorff 0.023 -> 0.043 `d_B`; fandisk to 20,000
+ * quads: 0.0034 -> 0.0049 `d_B`).
  *
  * Feature edges of `input` (`edge_is_constrained_map`) are carried through
  * every phase: the splits keep both halves marked, the operators keep the
@@ -92,6 +249,7 @@ struct Remeshing_report
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges of `input`} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{simplification_method} \cgalParamDefault{`Simplification_method::QMS`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes of the last phase} \cgalParamDefault{10} \cgalParamNEnd
+ *   \cgalParamNBegin{isotropic_preprocessing_factor} \cgalParamDescription{`Quad_mesh_processing::parameters::isotropic_preprocessing_factor()`} \cgalParamDefault{2.6 when the feature curves are too densely sampled, else 0} \cgalParamNEnd
  * \cgalNamedParamsEnd
  * \throws Bad_input_error if `input` is empty, has a non-finite coordinate or a degenerate face.
  */
@@ -119,6 +277,10 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   if(!v.combinatorially_valid || v.faces_with_repeated_vertices > 0)
     throw Bad_input_error(Bad_input_error::DEGENERATE, "remesh_by_simplification: " + v.first_problem());
 
+  const double factor = choose_parameter(get_parameter(np, internal_np::isotropic_preprocessing_factor),
+                                         default_isotropic_preprocessing(input, target_faces, ecm));
+  if(!(factor >= 0.) || !std::isfinite(factor))
+    throw Bad_input_error(Bad_input_error::OTHER, "remesh_by_simplification: isotropic_preprocessing_factor must be finite and >= 0");
   Remeshing_report report;
   const Reference_surface<Traits> reference(input, parameters::edge_is_constrained_map(ecm));
 
@@ -130,6 +292,12 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   for(auto e : edges(output)) put(output_features, e, false);
   for(auto e : edges(input))
     if(get(ecm, e)) put(output_features, edge(h2h.at(halfedge(e, input)), output), true);
+  if(factor > 0.)
+  {
+    internal::isotropic_preprocessing(output, output_features, factor, target_faces, report);
+    report.time_preprocess = secs(t, now());
+    t = now();
+  }
   linear_quad_split(output, parameters::edge_is_constrained_map(output_features));
   report.split_faces = static_cast<std::size_t>(std::distance(faces(output).begin(), faces(output).end()));
   auto t2 = now();
