@@ -45,6 +45,7 @@
 #include <iostream>
 #include <memory>
 #include <algorithm>
+#include <array>
 #include <random>
 #include <sstream>
 #include <string>
@@ -273,10 +274,35 @@ int main(int argc, char** argv)
   for(const auto& pl : truth)
     for(std::size_t i = 1; i < pl.size(); ++i) truth_length += std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
 
+  // Uniform sample on the faces, reproducible from the seed alone. (CGAL 5.5's
+  // PMP::sample_triangle_mesh() with random_seed() picks the faces from the seed but the
+  // points inside them from a time-seeded generator: two runs gave different samples,
+  // average spacing 0.004579 and 0.004575 at 100k points, and so different extractions.)
   std::vector<Point> clean;
-  PMP::sample_triangle_mesh(mesh, std::back_inserter(clean),
-                            CGAL::parameters::number_of_points_on_faces(npoints).do_sample_vertices(false)
-                              .do_sample_edges(false).random_seed(seed));
+  {
+    std::mt19937 gen(seed);
+    auto uniform = [&gen] { return double(gen()) / 4294967296.0; }; // [0, 1), the same on every platform
+    std::vector<std::array<Point, 3>> tris;
+    std::vector<double> cdf;
+    for(auto f : faces(mesh))
+    {
+      const auto h = halfedge(f, mesh);
+      const std::array<Point, 3> t = { { mesh.point(source(h, mesh)), mesh.point(target(h, mesh)),
+                                         mesh.point(target(next(h, mesh), mesh)) } };
+      tris.push_back(t);
+      cdf.push_back((cdf.empty() ? 0. : cdf.back()) + std::sqrt(CGAL::to_double(CGAL::squared_area(t[0], t[1], t[2]))));
+    }
+    clean.reserve(npoints);
+    for(std::size_t i = 0; i < npoints && !cdf.empty(); ++i)
+    {
+      const double r = uniform() * cdf.back();
+      const std::size_t k = (std::min)(std::size_t(std::upper_bound(cdf.begin(), cdf.end(), r) - cdf.begin()), cdf.size() - 1);
+      double u = uniform(), v = uniform();
+      if(u + v > 1.) { u = 1. - u; v = 1. - v; }
+      const auto& t = tris[k];
+      clean.push_back(t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]));
+    }
+  }
   const double spacing = QMP::Feature_curve_extractor<K>::estimate_average_spacing(clean);
 
   std::printf("# model %s: %zu vertices, d_B %.6g; truth: %zu polylines (length %.4g d_B), %zu corners (angle %.0f deg)\n",
