@@ -145,8 +145,10 @@ void isotropic_preprocessing(PolygonMesh& pm, FeatureMap features, double factor
   typedef typename GTr::vertex_descriptor vertex_descriptor;
   typedef typename GetGeomTraits<PolygonMesh>::type Traits;
   typedef typename Traits::Vector_3 Vector;
-  PMP::triangulate_faces(pm);
-  // triangulate_faces() marks nothing: the diagonals it adds are not features
+  // triangulate_faces() marks nothing: the diagonals it adds are not features. A face it
+  // cannot triangulate leaves the mesh polygonal: the pre-remeshing is skipped (the linear
+  // split takes any polygon), and the report says so (preprocessed_faces stays 0).
+  if(!PMP::triangulate_faces(pm)) return;
   const double area = CGAL::to_double(PMP::area(pm));
   const double length = factor * std::sqrt(area / double((std::max)(std::size_t(1), target_faces)));
   if(!(length > 0.) || !std::isfinite(length)) return;
