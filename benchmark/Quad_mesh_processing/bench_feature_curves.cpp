@@ -32,6 +32,7 @@
 
 #include <CGAL/Quad_mesh_processing/extract_feature_curves.h>
 #include <CGAL/Quad_mesh_processing/feature_curve_accuracy.h>
+#include <CGAL/Quad_mesh_processing/internal/Seeded_default_random.h>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -45,7 +46,6 @@
 #include <iostream>
 #include <memory>
 #include <algorithm>
-#include <array>
 #include <random>
 #include <sstream>
 #include <string>
@@ -274,34 +274,14 @@ int main(int argc, char** argv)
   for(const auto& pl : truth)
     for(std::size_t i = 1; i < pl.size(); ++i) truth_length += std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
 
-  // Uniform sample on the faces, reproducible from the seed alone. (CGAL 5.5's
-  // PMP::sample_triangle_mesh() with random_seed() picks the faces from the seed but the
-  // points inside them from a time-seeded generator: two runs gave different samples,
-  // average spacing 0.004579 and 0.004575 at 100k points, and so different extractions.)
   std::vector<Point> clean;
   {
-    std::mt19937 gen(seed);
-    auto uniform = [&gen] { return double(gen()) / 4294967296.0; }; // [0, 1), the same on every platform
-    std::vector<std::array<Point, 3>> tris;
-    std::vector<double> cdf;
-    for(auto f : faces(mesh))
-    {
-      const auto h = halfedge(f, mesh);
-      const std::array<Point, 3> t = { { mesh.point(source(h, mesh)), mesh.point(target(h, mesh)),
-                                         mesh.point(target(next(h, mesh), mesh)) } };
-      tris.push_back(t);
-      cdf.push_back((cdf.empty() ? 0. : cdf.back()) + std::sqrt(CGAL::to_double(CGAL::squared_area(t[0], t[1], t[2]))));
-    }
-    clean.reserve(npoints);
-    for(std::size_t i = 0; i < npoints && !cdf.empty(); ++i)
-    {
-      const double r = uniform() * cdf.back();
-      const std::size_t k = (std::min)(std::size_t(std::upper_bound(cdf.begin(), cdf.end(), r) - cdf.begin()), cdf.size() - 1);
-      double u = uniform(), v = uniform();
-      if(u + v > 1.) { u = 1. - u; v = 1. - v; }
-      const auto& t = tris[k];
-      clean.push_back(t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]));
-    }
+    // CGAL 5.5 draws the points inside the faces from the time-seeded default generator:
+    // seeded too, two runs sample the same points
+    const QMP::internal::Seeded_default_random seeded(seed);
+    PMP::sample_triangle_mesh(mesh, std::back_inserter(clean),
+                              CGAL::parameters::number_of_points_on_faces(npoints).do_sample_vertices(false)
+                                .do_sample_edges(false).random_seed(seed));
   }
   const double spacing = QMP::Feature_curve_extractor<K>::estimate_average_spacing(clean);
 

@@ -130,7 +130,8 @@ QMP::Quad_mesh_statistics test_cube_features(double factor, bool use_default, co
   QMP_EXPECT_EQ(off_edge, std::size_t(0), what << ": feature vertices off the cube edges");
   QMP_EXPECT(nfeat >= 12, what << ": " << nfeat << " feature edges");
   // without the pre-remeshing the feature curves keep too many vertices and the base mesh
-  // stays far above 150 quads (measured: 506 on Surface_mesh, 449 to 456 on Polyhedron_3)
+  // stays far above 150 quads (measured: 506 on Surface_mesh, 449 to 487 on Polyhedron_3, whose
+  // result varies between runs)
   if(factor > 0.)
     QMP_EXPECT(r.final_faces >= 570 && r.final_faces <= 630, what << ": " << r.final_faces << " quads for 600");
   const auto s = QMP::compute_statistics(out);

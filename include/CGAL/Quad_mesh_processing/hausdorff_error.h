@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_mesh_processing/Bad_input_error.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
+#include <CGAL/Quad_mesh_processing/internal/Seeded_default_random.h>
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -100,6 +101,7 @@ Hausdorff_error hausdorff_error(const PolygonMeshA& a, const PolygonMeshB& b,
   r.bbox_diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                               CGAL::square(box.zmax() - box.zmin()));
   const std::size_t n = (std::max)(samples_per_mesh, std::size_t(1));
+  const internal::Seeded_default_random seeded(random_seed); // the points inside the faces too
   r.a_to_b = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
       ta, tb, parameters::number_of_points_on_faces(n).random_seed(random_seed));
   r.b_to_a = PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(

@@ -6,6 +6,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_IMPROVE_QUAD_SHAPES_H
 
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
@@ -30,12 +31,7 @@ enum quality_threshold_t { quality_threshold };
 namespace parameters {
 using namespace CGAL::parameters;
 /// the scaled Jacobian below which `improve_quad_shapes()` moves the vertices of a quad (`double`).
-template <typename NP = CGAL::parameters::Default_named_parameters>
-CGAL::Named_function_parameters<double, internal_np::quality_threshold_t, NP>
-quality_threshold(double t, const NP& np = CGAL::parameters::default_values())
-{
-  return CGAL::Named_function_parameters<double, internal_np::quality_threshold_t, NP>(t, np);
-}
+CGAL_QMP_NAMED_PARAMETER(quality_threshold)
 } // namespace parameters
 
 /*!

@@ -23,7 +23,6 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
@@ -50,23 +49,13 @@ namespace parameters {
 using namespace CGAL::parameters;
 /// \ingroup PkgQuadMeshProcessingRef
 /// the simplification algorithm of `remesh_by_simplification()`. Default: `Simplification_method::QMS`.
-template <typename NP = CGAL::parameters::Default_named_parameters>
-CGAL::Named_function_parameters<Simplification_method, internal_np::simplification_method_t, NP>
-simplification_method(Simplification_method m, const NP& np = CGAL::parameters::default_values())
-{
-  return CGAL::Named_function_parameters<Simplification_method, internal_np::simplification_method_t, NP>(m, np);
-}
+CGAL_QMP_NAMED_PARAMETER(simplification_method)
 /// \ingroup PkgQuadMeshProcessingRef
 /// the edge length of the isotropic pre-remeshing of `remesh_by_simplification()`, as a multiple of
 /// the final edge length `sqrt(area / target_faces)` (`double`; 0 disables it). Default:
 /// `default_isotropic_preprocessing_factor` when the feature curves of the input have more than 1.5
 /// times the edges the base mesh can keep (see `remesh_by_simplification()`), 0 otherwise.
-template <typename NP = CGAL::parameters::Default_named_parameters>
-CGAL::Named_function_parameters<double, internal_np::isotropic_preprocessing_factor_t, NP>
-isotropic_preprocessing_factor(double f, const NP& np = CGAL::parameters::default_values())
-{
-  return CGAL::Named_function_parameters<double, internal_np::isotropic_preprocessing_factor_t, NP>(f, np);
-}
+CGAL_QMP_NAMED_PARAMETER(isotropic_preprocessing_factor)
 } // namespace parameters
 
 /*!
@@ -99,34 +88,23 @@ template <typename PolygonMesh, typename ECM>
 bool feature_curves_too_dense(const PolygonMesh& pm, ECM ecm, std::size_t target_faces)
 {
   auto vpm = get(CGAL::vertex_point, pm);
-  auto to_a = [&](typename boost::graph_traits<PolygonMesh>::vertex_descriptor v) {
-    const auto& p = get(vpm, v);
-    return std::array<double, 3>{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
-  };
   std::size_t count = 0;
   double length = 0.;
   for(auto e : edges(pm))
     if(get(ecm, e))
     {
-      const auto a = to_a(source(e, pm)), b = to_a(target(e, pm));
-      length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      length += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(vpm, source(e, pm)), get(vpm, target(e, pm)))));
       ++count;
     }
-  if(count == 0) return false;
+  if(count == 0 || target_faces == 0) return false;
   double area = 0.;
   for(auto f : faces(pm))
   {
     const auto h0 = halfedge(f, pm);
-    const auto o = to_a(source(h0, pm));
     for(auto h = next(h0, pm); target(h, pm) != source(h0, pm); h = next(h, pm))
-    {
-      const auto a = to_a(source(h, pm)), b = to_a(target(h, pm));
-      const double u[3] = { a[0] - o[0], a[1] - o[1], a[2] - o[2] }, w[3] = { b[0] - o[0], b[1] - o[1], b[2] - o[2] };
-      const double c[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
-      area += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    }
+      area += std::sqrt(CGAL::to_double(CGAL::squared_area(get(vpm, source(h0, pm)), get(vpm, source(h, pm)), get(vpm, target(h, pm)))));
   }
-  if(!(area > 0.) || target_faces == 0) return false;
+  if(!(area > 0.)) return false;
   const double base_edges = length / (2. * std::sqrt(area / double(target_faces)));
   return double(count) > 1.5 * base_edges;
 }
