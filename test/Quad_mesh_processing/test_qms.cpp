@@ -6,11 +6,16 @@
 #include "test_mesh_types.h"
 
 #include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+
 #include <unordered_map>
+#include <vector>
 
 namespace QMP = CGAL::Quad_mesh_processing;
 using namespace qmp_test;
@@ -173,6 +178,30 @@ void test_determinism_and_cancel()
   QMP::simplify_quad_mesh(b, QMP::parameters::target_face_count(std::size_t(80)));
   const Soup sa = to_soup(a), sb = to_soup(b);
   QMP_EXPECT(sa.faces == sb.faces && sa.points == sb.points, "two runs give the same mesh, " << name);
+
+  // The same input at other addresses gives the same mesh (Polyhedron_3 descriptors compare and
+  // hash by address; two runs in one process may allocate alike). A triangulated, split cube
+  // has ties between merges and polychords through the changed regions; its second copy is
+  // built into the memory freed by removing every other face of a third one. Before the fix
+  // the two copies gave different meshes on Polyhedron_3.
+  {
+    auto make = [](Mesh& m) {
+      QMP::make_quad_cube(4, m);
+      CGAL::Polygon_mesh_processing::triangulate_faces(m);
+      QMP::linear_quad_split(m);
+    };
+    Mesh first, holes, second;
+    make(first);
+    make(holes);
+    const std::vector<typename boost::graph_traits<Mesh>::face_descriptor> fs(faces(holes).begin(), faces(holes).end());
+    for(std::size_t i = 0; i < fs.size(); i += 2) CGAL::Euler::remove_face(halfedge(fs[i], holes), holes);
+    make(second);
+    for(Mesh* m : { &first, &second }) QMP::simplify_quad_mesh(*m, QMP::parameters::target_face_count(count_faces(*m) / 16));
+    const Soup s1 = to_soup(first), s2 = to_soup(second);
+    QMP_EXPECT(s1.faces == s2.faces && s1.points == s2.points,
+               "a copy at other addresses gives the same mesh (" << count_faces(first) << " and " << count_faces(second)
+                                                                   << " quads), " << name);
+  }
 
   Mesh c;
   QMP::make_quad_cube(5, c);

@@ -16,6 +16,7 @@
 #include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
+#include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Surface_mesh.h>
@@ -258,8 +259,11 @@ struct Changed_vertex_collector
  *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
- * The result is deterministic: candidates are ordered by score, ties by
- * their position in the iteration order of the mesh.
+ * The result is deterministic, also with descriptors that compare and hash
+ * by address (`Polyhedron_3`): candidates are ordered by score, ties by
+ * their position in the iteration order of the mesh or, for faces created
+ * during the run, by the order in which they are reached from the changed
+ * vertices.
  *
  * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`).
  */
@@ -508,8 +512,10 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
         face_id.erase(it);
       }
     };
-    // the faces around the vertices the last operation changed
-    auto around_changed = [&](std::unordered_set<face_descriptor>& out) {
+    // the faces around the vertices the last operation changed; they are scored in this
+    // set's order, which gives the queue ids of new faces (ties) and the order of the local
+    // polychords, so it must not depend on addresses
+    auto around_changed = [&](internal::Descriptor_set<face_descriptor>& out) {
       for(vertex_descriptor v : changed)
         for(auto g : CGAL::halfedges_around_target(v, pmesh))
           if(!is_border(g, pmesh)) out.insert(face(g, pmesh));
@@ -539,7 +545,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       forget(region);
       if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; break; }
       if(reached()) { stop = true; break; }
-      std::unordered_set<face_descriptor> rescore;
+      internal::Descriptor_set<face_descriptor> rescore;
       around_changed(rescore);
       for(face_descriptor g : rescore) enqueue(g);
       if(improving) continue;

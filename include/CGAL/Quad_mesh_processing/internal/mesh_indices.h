@@ -13,11 +13,66 @@
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
+#include <type_traits>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
 namespace Quad_mesh_processing {
 namespace internal {
+
+// Orders of descriptors that drive decisions must not depend on where the elements live in
+// memory. Descriptors that are indices (those of Surface_mesh convert to their index, and
+// compare and hash by it) give such orders; the handles of Polyhedron_3 compare and hash by
+// address, so that a sorted range or the iteration order of an unordered container of them
+// changes from run to run (address randomization, allocation history).
+template <class Descriptor>
+struct Is_index_descriptor : std::is_convertible<Descriptor, std::size_t> {};
+
+// Removes the repeated descriptors of `v` in an order that does not depend on addresses:
+// sorted by index for index descriptors, in the order of first occurrence otherwise.
+template <class Descriptor>
+void remove_repeated_descriptors(std::vector<Descriptor>& v)
+{
+  if constexpr(Is_index_descriptor<Descriptor>::value)
+  {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return;
+  }
+  std::unordered_set<Descriptor> seen;
+  v.erase(std::remove_if(v.begin(), v.end(), [&seen](const Descriptor& d) { return !seen.insert(d).second; }), v.end());
+}
+
+// A set of descriptors whose iteration order does not depend on addresses: for index
+// descriptors an unordered set (its order is a function of the indices and of the order of
+// insertion), otherwise the order of first insertion.
+template <class Descriptor, bool = Is_index_descriptor<Descriptor>::value>
+class Descriptor_set : public std::unordered_set<Descriptor>
+{};
+
+template <class Descriptor>
+class Descriptor_set<Descriptor, false>
+{
+public:
+  typedef typename std::vector<Descriptor>::const_iterator const_iterator;
+  typedef const_iterator iterator;
+  bool insert(const Descriptor& d)
+  {
+    if(!members_.insert(d).second) return false;
+    order_.push_back(d);
+    return true;
+  }
+  std::size_t count(const Descriptor& d) const { return members_.count(d); }
+  std::size_t size() const { return order_.size(); }
+  bool empty() const { return order_.empty(); }
+  void clear() { members_.clear(); order_.clear(); }
+  const_iterator begin() const { return order_.begin(); }
+  const_iterator end() const { return order_.end(); }
+private:
+  std::unordered_set<Descriptor> members_;
+  std::vector<Descriptor> order_;
+};
 
 // Minimal union-find on [0, n).
 class Union_find

@@ -10,6 +10,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_INTERNAL_OPERATORS_OPERATOR_HELPERS_H
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -46,7 +47,8 @@ struct Default_operator_visitor
 namespace internal {
 namespace Operators {
 
-// Calls visitor.on_changed_vertex for every vertex of the faces around `cores` (and the cores).
+// Calls visitor.on_changed_vertex for every vertex of the faces around `cores` (and the cores),
+// once each, in an order that does not depend on addresses (remove_repeated_descriptors()).
 template <typename PolygonMesh, typename Visitor>
 void notify_changed(const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& cores,
                     const PolygonMesh& pm, Visitor& visitor)
@@ -61,8 +63,7 @@ void notify_changed(const std::vector<typename boost::graph_traits<PolygonMesh>:
       for(auto g : CGAL::halfedges_around_face(h, pm)) out.push_back(target(g, pm));
     }
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  remove_repeated_descriptors(out);
   for(auto v : out) visitor.on_changed_vertex(v);
 }
 
