@@ -12,6 +12,8 @@
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
 #include <map>
+#include <string>
+#include <utility>
 #include <random>
 #include <vector>
 #include <unordered_map>
@@ -124,6 +126,66 @@ void test_scrambled_grid()
             << " % ideal" << std::endl;
 }
 
+// Two irregular pairs that no single rotation improves: a rotated edge of a regular grid,
+// then a neutral rotation that moves one of its irregular vertices by one edge. The sweep of
+// rotation pairs (a neutral rotation, then an improving one next to it) must restore the
+// regular grid; the greedy sweep alone, by the precondition checked here, applies nothing.
+template <class Mesh>
+void test_rotation_pairs()
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("rotation pairs on ") + mesh_name<Mesh>();
+  auto valence = [](const Mesh& m) { return [&m](typename GTr::vertex_descriptor v) { return QMP::internal::vertex_valence(v, m); }; };
+  auto on_border = [](const Mesh& m) { return [&m](typename GTr::vertex_descriptor v) { return QMP::internal::is_boundary_vertex(v, m); }; };
+  const QMP::Rotation_direction dirs[2] = { QMP::Rotation_direction::counterclockwise, QMP::Rotation_direction::clockwise };
+  auto improving_rotation_exists = [&](const Mesh& m) {
+    for(auto e : edges(m))
+    {
+      if(is_border(e, m)) continue;
+      for(auto d : dirs)
+      {
+        int f, c;
+        QMP::internal::Operators::rotation_valence_change(halfedge(e, m), d, m, valence(m), on_border(m), f, c);
+        if(QMP::internal::Operators::is_valence_improvement(f, c)) return true;
+      }
+    }
+    return false;
+  };
+  std::size_t cases = 0, restored = 0;
+  // every neutral second rotation at the four irregular vertices of the first one
+  for(std::size_t k = 0; k < 64 && cases < 8; ++k)
+  {
+    Mesh m;
+    QMP::make_quad_grid(8, 8, m);
+    const auto before = valences(m);
+    const auto h = interior_halfedge_near(m, 0.5, 0.5);
+    QMP_EXPECT(bool(QMP::rotate_quad_edge(h, QMP::Rotation_direction::counterclockwise, m)), what << ": setup rotation refused");
+    std::vector<std::pair<typename GTr::halfedge_descriptor, QMP::Rotation_direction>> neutral;
+    for(auto e : edges(m))
+    {
+      if(is_border(e, m) || e == edge(h, m)) continue;
+      for(auto d : dirs)
+      {
+        int f, c;
+        QMP::internal::Operators::rotation_valence_change(halfedge(e, m), d, m, valence(m), on_border(m), f, c);
+        if(f == 0 && c == 0) neutral.emplace_back(halfedge(e, m), d);
+      }
+    }
+    if(k >= neutral.size()) break;
+    if(!QMP::rotate_quad_edge(neutral[k].first, neutral[k].second, m)) continue;
+    if(improving_rotation_exists(m)) continue; // a single rotation suffices: not a pair case
+    ++cases;
+    const std::size_t n = QMP::improve_valences_by_edge_rotations(m);
+    QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": invalid mesh");
+    QMP_EXPECT(QMP::compute_statistics(m).scaled_jacobian.min > 0., what << ": inverted quad");
+    QMP_EXPECT(n >= 2, what << ": " << n << " rotations");
+    if(valences(m) == before) ++restored;
+  }
+  QMP_EXPECT(cases >= 2, what << ": only " << cases << " configurations without an improving single rotation");
+  QMP_EXPECT_EQ(restored, cases, what << ": configurations restored to the regular grid");
+  std::cout << what << ": " << restored << " of " << cases << " restored" << std::endl;
+}
+
 int main()
 {
   test_grid_roundtrip<SM>();
@@ -132,5 +194,7 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_feature_kept<Polyhedron>());
   test_scrambled_grid<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_scrambled_grid<Polyhedron>());
+  test_rotation_pairs<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_rotation_pairs<Polyhedron>());
   return report("test_improve_valences");
 }

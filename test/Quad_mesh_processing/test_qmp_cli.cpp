@@ -231,6 +231,7 @@ int main()
       // the vertices are projected onto the cube and feature vertices onto its edges: flat faces, exact result
       QMP_EXPECT(j.num("hausdorff.relative") < 1e-6, what << ": Hausdorff " << j.str("hausdorff.relative"));
       QMP_EXPECT(j.has("time_seconds.simplify") && j.has("time_seconds.smooth") && j.has("operations.diagonal_collapses"), what);
+      QMP_EXPECT_EQ(j.num("smoothing.error_weight"), 50., what << ": the default error weight");
       check_stats_json(res, what);
     }
     expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res);
@@ -239,6 +240,8 @@ int main()
     expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 2");
     expect_usage_error("remesh " + g_data + "/meshes/cube.off --faces 96");
     expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --simplifier foo");
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --error-weight -1");
+    expect_usage_error("remesh " + g_data + "/meshes/cube.off " + res + " --faces 96 --error-weight x");
     expect_bad_input("remesh " + tmp("nm_edge.off") + " " + res + " --faces 96", "non-manifold");
     expect_bad_input("remesh " + tmp("empty.off") + " " + res + " --faces 96", "empty");
     std::remove(res.c_str());

@@ -13,7 +13,11 @@
 
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string>
+#include <vector>
 #include <limits>
 #include <unordered_map>
 
@@ -102,6 +106,7 @@ QMP::Quad_mesh_statistics test_cube_features(double factor, bool use_default, co
   QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
   QMP_EXPECT_EQ(v.euler_characteristic, 2L, what);
   QMP_EXPECT((factor > 0.) == (r.preprocessed_faces > 0), what << ": pre-remeshing ran iff the factor is positive");
+  QMP_EXPECT((factor > 0.) == (r.paired_quads > 0), what << ": " << r.paired_quads << " triangle pairs");
   // the feature graph: 8 corners of feature valence 3 at the cube's corners, 12 chains,
   // every feature vertex on a cube edge
   auto opm = get(CGAL::vertex_point, out);
@@ -130,8 +135,7 @@ QMP::Quad_mesh_statistics test_cube_features(double factor, bool use_default, co
   QMP_EXPECT_EQ(off_edge, std::size_t(0), what << ": feature vertices off the cube edges");
   QMP_EXPECT(nfeat >= 12, what << ": " << nfeat << " feature edges");
   // without the pre-remeshing the feature curves keep too many vertices and the base mesh
-  // stays far above 150 quads (measured: 506 on Surface_mesh, 449 to 487 on Polyhedron_3, whose
-  // result varies between runs)
+  // stays far above 150 quads (measured: 506 on Surface_mesh, 431 on Polyhedron_3)
   if(factor > 0.)
     QMP_EXPECT(r.final_faces >= 570 && r.final_faces <= 630, what << ": " << r.final_faces << " quads for 600");
   const auto s = QMP::compute_statistics(out);
@@ -143,6 +147,78 @@ QMP::Quad_mesh_statistics test_cube_features(double factor, bool use_default, co
             << "% ideal, SJ min " << s.scaled_jacobian.min << " median " << s.scaled_jacobian.median << ", Hausdorff "
             << h.relative << " d_B" << std::endl;
   return s;
+}
+
+// The triangle pairing of the pre-remeshing on a triangulated grid: the quads it forms are best
+// (scaled Jacobian 1) across the diagonals of the grid cells, so it joins exactly those; a
+// feature diagonal is never crossed and the quality bound is honoured.
+template <class Mesh>
+void test_pair_triangles()
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("pair_triangles, ") + mesh_name<Mesh>();
+  auto make = [] {
+    Mesh m;
+    QMP::make_quad_grid(8, 6, m);
+    CGAL::Polygon_mesh_processing::triangulate_faces(m);
+    return m;
+  };
+  auto count = [](const Mesh& m, std::size_t degree) {
+    std::size_t n = 0;
+    for(auto f : faces(m)) n += CGAL::degree(f, m) == degree ? 1 : 0;
+    return n;
+  };
+  auto vpm_x = [](const Mesh& m, typename GTr::vertex_descriptor v) { return CGAL::to_double(get(CGAL::vertex_point, m, v).x()); };
+  auto is_diagonal = [&](const Mesh& m, typename GTr::edge_descriptor e) {
+    const auto p = get(CGAL::vertex_point, m, source(e, m)), q = get(CGAL::vertex_point, m, target(e, m));
+    return p.x() != q.x() && p.y() != q.y();
+  };
+  {
+    Mesh m = make();
+    std::unordered_map<typename GTr::edge_descriptor, bool> features;
+    for(auto e : edges(m)) features[e] = false;
+    const std::size_t joined = QMP::internal::pair_triangles(m, boost::make_assoc_property_map(features), 0.3);
+    QMP_EXPECT_EQ(joined, std::size_t(48), what << ": joins");
+    QMP_EXPECT_EQ(count(m, 4), std::size_t(48), what << ": quads");
+    QMP_EXPECT_EQ(count(m, 3), std::size_t(0), what << ": triangles left");
+    QMP_EXPECT(CGAL::is_valid_polygon_mesh(m), what << ": valid");
+    std::size_t diagonals = 0;
+    for(auto e : edges(m)) diagonals += is_diagonal(m, e) ? 1 : 0;
+    QMP_EXPECT_EQ(diagonals, std::size_t(0), what << ": every cell diagonal removed");
+    std::vector<double> sj;
+    QMP::scaled_jacobians(m, std::back_inserter(sj));
+    QMP_EXPECT(*std::min_element(sj.begin(), sj.end()) > 0.999, what << ": the quads are the grid cells");
+  }
+  {
+    // the diagonals of the cells in the column 3/8 <= x <= 4/8 are features
+    Mesh m = make();
+    std::unordered_map<typename GTr::edge_descriptor, bool> features;
+    std::size_t nf = 0;
+    for(auto e : edges(m))
+    {
+      const double a = vpm_x(m, source(e, m)), b = vpm_x(m, target(e, m));
+      features[e] = is_diagonal(m, e) && (std::min)(a, b) > 0.37 && (std::max)(a, b) < 0.51;
+      nf += features[e] ? 1 : 0;
+    }
+    QMP_EXPECT_EQ(nf, std::size_t(6), what << ": feature diagonals");
+    const std::size_t joined = QMP::internal::pair_triangles(m, boost::make_assoc_property_map(features), 0.3);
+    // the 12 triangles beside the feature diagonals pair across grid edges where they can
+    // (trapezoids, scaled Jacobian 0.71): measured 47 joins and 2 triangles left on both mesh types
+    QMP_EXPECT_EQ(joined, std::size_t(47), what << ": joins with features");
+    QMP_EXPECT_EQ(count(m, 3), std::size_t(2), what << ": triangles left");
+    QMP_EXPECT_EQ(2 * joined + count(m, 3), std::size_t(96), what << ": every triangle joined once at most");
+    std::size_t kept = 0;
+    for(auto e : edges(m)) kept += features[e] && is_diagonal(m, e) ? 1 : 0;
+    QMP_EXPECT_EQ(kept, std::size_t(6), what << ": feature diagonals kept");
+  }
+  {
+    Mesh m = make();
+    std::unordered_map<typename GTr::edge_descriptor, bool> features;
+    for(auto e : edges(m)) features[e] = false;
+    QMP_EXPECT_EQ(QMP::internal::pair_triangles(m, boost::make_assoc_property_map(features), 1.5), std::size_t(0),
+                  what << ": no quad reaches a scaled Jacobian of 1.5");
+    QMP_EXPECT_EQ(count(m, 3), std::size_t(96), what << ": unchanged");
+  }
 }
 
 template <class Mesh>
@@ -186,6 +262,55 @@ void test_bad_input()
   }
 }
 
+// The error-weighted final smoothing on an elongated ellipsoid (the curvature grows 9 times
+// towards its tips): the weights move vertices towards the quads that cut the surface most,
+// so the error is lower than with the seed's unweighted smoothing; bad weights throw before
+// the output is touched.
+template <class Mesh>
+void test_error_weighted_smoothing()
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("error-weighted smoothing, ") + mesh_name<Mesh>();
+  Mesh input;
+  QMP::make_quad_cube(12, input);
+  auto vpm = get(CGAL::vertex_point, input);
+  for(auto v : vertices(input))
+  {
+    const auto p = get(vpm, v);
+    const double x = CGAL::to_double(p.x()) - 0.5, y = CGAL::to_double(p.y()) - 0.5, z = CGAL::to_double(p.z()) - 0.5;
+    const double l = std::sqrt(x * x + y * y + z * z);
+    put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(3. * x / l, y / l, z / l));
+  }
+  CGAL::Polygon_mesh_processing::triangulate_faces(input);
+  double error[2];
+  for(int k = 0; k < 2; ++k)
+  {
+    const double weight = k == 0 ? 0. : QMP::default_smoothing_error_weight;
+    Mesh out;
+    std::unordered_map<typename GTr::edge_descriptor, bool> of;
+    const QMP::Remeshing_report r = QMP::remesh_by_simplification(
+        input, out, 400, boost::make_assoc_property_map(of), QMP::parameters::smoothing_error_weight(weight));
+    const QMP::Mesh_validity v = QMP::check_mesh_validity(out);
+    QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+    QMP_EXPECT_EQ(v.euler_characteristic, 2L, what);
+    QMP_EXPECT(QMP::compute_statistics(out).scaled_jacobian.min > 0., what << ": weight " << weight << ": inverted quad");
+    QMP_EXPECT(r.final_faces >= 380 && r.final_faces <= 420, what << ": " << r.final_faces << " quads for 400");
+    error[k] = QMP::hausdorff_error(input, out, 20000).relative;
+  }
+  QMP_EXPECT(error[1] < error[0], what << ": Hausdorff " << error[1] << " with the weights against " << error[0] << " without");
+  std::cout << what << ": Hausdorff " << error[0] << " -> " << error[1] << " d_B" << std::endl;
+  for(const double bad : { -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    Mesh out;
+    std::unordered_map<typename GTr::edge_descriptor, bool> of;
+    bool thrown = false;
+    try { QMP::remesh_by_simplification(input, out, 400, boost::make_assoc_property_map(of), QMP::parameters::smoothing_error_weight(bad)); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    QMP_EXPECT(thrown, what << ": smoothing_error_weight " << bad << " accepted");
+    QMP_EXPECT(CGAL::is_empty(out), what << ": output touched by a refused call");
+  }
+}
+
 int main()
 {
 #ifndef QMP_TEST_SANITIZED
@@ -195,6 +320,10 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>(QMP::Simplification_method::QMS, "QMS"));
 #endif
   test_torus<SM>(QMP::Simplification_method::QCOARSEN, "qCoarsen");
+  test_pair_triangles<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_pair_triangles<Polyhedron>());
+  test_error_weighted_smoothing<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_error_weighted_smoothing<Polyhedron>());
   test_cube_preprocessing<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_cube_preprocessing<Polyhedron>());
   test_bad_input();

@@ -3,7 +3,7 @@
 // Copyright (c) 2026 The Quad_mesh_processing authors.
 //
 // qmp remesh IN OUT --faces N [--method subdivide] [--simplifier qms|qcoarsen]
-//                            [--features auto[:DEG]|none|FILE] [--smoothing K] [--preprocess F] [--json]
+//                            [--features auto[:DEG]|none|FILE] [--smoothing K] [--preprocess F] [--error-weight G] [--json]
 // qmp remesh            (no argument: the default model, fandisk, to about 5,000 quads)
 // Quad-only remeshing of any polygon mesh by simplification and subdivision
 // (seed section 4.5, remesh_by_simplification()).
@@ -26,7 +26,7 @@ namespace QMP = CGAL::Quad_mesh_processing;
 namespace qmp_cmd_remesh {
 
 const char* const synopsis =
-  "remesh    [IN OUT --faces N] [--method subdivide] [--simplifier qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--smoothing K] [--preprocess F] [--json]";
+  "remesh    [IN OUT --faces N] [--method subdivide] [--simplifier qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--smoothing K] [--preprocess F] [--error-weight G] [--json]";
 
 #ifdef QMP_DEFAULT_DATA_DIR
 const char* const default_model = QMP_DEFAULT_DATA_DIR "/meshes/fandisk.off";
@@ -36,7 +36,7 @@ const char* const default_model = "";
 
 int run(int argc, char** argv)
 {
-  qmp::Args args(argc, argv, { "--faces", "--method", "--simplifier", "--features", "--smoothing", "--preprocess" }, { "--json" });
+  qmp::Args args(argc, argv, { "--faces", "--method", "--simplifier", "--features", "--smoothing", "--preprocess", "--error-weight" }, { "--json" });
   args.require_positional(0, 2, synopsis);
   const bool default_run = args.positional().empty();
   if(!default_run && args.positional().size() != 2)
@@ -68,6 +68,8 @@ int run(int argc, char** argv)
   const double preprocess = args.get_double(
       "--preprocess", QMP::default_isotropic_preprocessing(input, std::size_t(faces), ecm));
   if(!(preprocess >= 0.) || !std::isfinite(preprocess)) throw qmp::Usage_error("--preprocess must be a number >= 0");
+  const double error_weight = args.get_double("--error-weight", QMP::default_smoothing_error_weight);
+  if(!(error_weight >= 0.) || !std::isfinite(error_weight)) throw qmp::Usage_error("--error-weight must be a number >= 0");
 
   qmp::Mesh mesh;
   qmp::Feature_map out_ecm = mesh.add_property_map<qmp::Mesh::Edge_index, bool>("e:qmp_feature", false).first;
@@ -77,7 +79,8 @@ int run(int argc, char** argv)
       QMP::parameters::simplification_method(
           simplifier == "qms" ? QMP::Simplification_method::QMS : QMP::Simplification_method::QCOARSEN,
           QMP::parameters::isotropic_preprocessing_factor(
-              preprocess, CGAL::parameters::edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)))));
+              preprocess, QMP::parameters::smoothing_error_weight(
+                              error_weight, CGAL::parameters::edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing))))));
   const double t_total = timer.seconds();
   std::size_t out_features = 0;
   for(auto e : edges(mesh)) out_features += get(out_ecm, e) ? 1 : 0;
@@ -106,7 +109,9 @@ int run(int argc, char** argv)
        << ",\n  \"target_faces\": " << faces << ",\n  \"feature_edges\": { \"input\": " << nfeatures
        << ", \"output\": " << out_features << " }"
        << ",\n  \"preprocessing\": { \"factor\": " << json_number(preprocess) << ", \"edge_length\": "
-       << json_number(r.preprocessing_edge_length) << ", \"faces\": " << r.preprocessed_faces << " }"
+       << json_number(r.preprocessing_edge_length) << ", \"faces\": " << r.preprocessed_faces
+       << ", \"paired_quads\": " << r.paired_quads << " }"
+       << ",\n  \"smoothing\": { \"passes\": " << smoothing << ", \"error_weight\": " << json_number(error_weight) << " }"
        << ",\n  \"faces\": { \"split\": " << r.split_faces << ", \"simplified\": " << r.simplified_faces
        << ", \"final\": " << r.final_faces << " }"
        << ",\n  \"operations\": { \"polychord_collapses\": " << r.polychord_collapses

@@ -11,9 +11,11 @@
 #include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -33,11 +35,22 @@ namespace Quad_mesh_processing {
  * operator: a refused rotation (inversion, degenerate result, existing
  * diagonal) leaves the mesh unchanged, and the next candidate is tried.
  *
- * The sweeps stop when one applies nothing or after `number_of_iterations`
- * sweeps. Every applied rotation decreases the sum, over the mesh, of the
- * number of irregular vertices and of the squared deviations (two non-negative
- * integers, neither grows and one shrinks), so the process terminates. It
- * typically cancels pairs of valence-3 and valence-5 vertices one edge apart.
+ * When a sweep applies nothing, a sweep of rotation pairs follows: a rotation
+ * that changes neither figure (it moves a valence-3 or valence-5 vertex by one
+ * edge) is applied, and kept only if an edge at a corner of its two new quads
+ * then has an improving rotation, which is applied too; otherwise it is
+ * rotated back and the vertices of the two quads get their positions back. This
+ * cancels pairs of irregular vertices two edges apart, which no single rotation
+ * can (fandisk remeshed to 5,000 quads: 251 -> 209 irregular vertices).
+ *
+ * The sweeps stop when neither kind applies anything or after
+ * `number_of_iterations` sweeps. Every applied rotation or pair decreases the
+ * sum, over the mesh, of the number of irregular vertices and of the squared
+ * deviations (two non-negative integers, neither grows and one shrinks), so
+ * the process terminates. The one exception is a neutral rotation whose
+ * reversal is refused by the operator: it stays (it changes no valence) and
+ * counts as one rotation; the sweep limit bounds those. The process typically
+ * cancels pairs of valence-3 and valence-5 vertices one or two edges apart.
  * The rotation moves the free ends of the rotated edge to the centroid of
  * their neighbours (see `rotate_quad_edge()`); no other vertex moves.
  * Deterministic: edges are visited in the order of `edges(pmesh)`.
@@ -50,7 +63,8 @@ namespace Quad_mesh_processing {
  *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
- * \returns the number of applied rotations.
+ * \returns the number of applied rotations (two for a pair; a neutral rotation
+ *          that was rotated back is not counted).
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
@@ -68,6 +82,59 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
 
   auto valence = [&pmesh](typename GTr::vertex_descriptor v) { return internal::vertex_valence(v, pmesh); };
   auto on_border = [&pmesh](typename GTr::vertex_descriptor v) { return internal::is_boundary_vertex(v, pmesh); };
+
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+  const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
+  auto rotatable = [&](typename GTr::edge_descriptor e) {
+    const auto h = halfedge(e, pmesh);
+    return !is_border(h, pmesh) && !is_border(opposite(h, pmesh), pmesh) && !get(ecm, e);
+  };
+  // an improving rotation of an edge, other than edge(h), at a corner of the two quads of h, applied
+  std::vector<vertex_descriptor> corners;
+  auto improve_near = [&](halfedge_descriptor h) {
+    corners.clear();
+    for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
+      for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh)) corners.push_back(x);
+    for(const vertex_descriptor x : corners)
+      for(const halfedge_descriptor g : CGAL::halfedges_around_target(x, pmesh))
+      {
+        if(edge(g, pmesh) == edge(h, pmesh) || !rotatable(edge(g, pmesh))) continue;
+        for(const Rotation_direction dir : directions)
+        {
+          int f, c;
+          internal::Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
+          if(internal::Operators::is_valence_improvement(f, c) && rotate_quad_edge(g, dir, pmesh, op_np)) return true;
+        }
+      }
+    return false;
+  };
+  // the sweep of rotation pairs (a neutral rotation, then an improving one next to it)
+  auto pair_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit) {
+    std::size_t applied = 0;
+    std::vector<std::pair<vertex_descriptor, Point>> saved;
+    for(const auto e : edges_to_visit)
+    {
+      if(!rotatable(e)) continue;
+      const halfedge_descriptor h = halfedge(e, pmesh);
+      for(int k = 0; k < 2; ++k)
+      {
+        int f, c;
+        internal::Operators::rotation_valence_change(h, directions[k], pmesh, valence, on_border, f, c);
+        if(f != 0 || c != 0) continue;
+        saved.clear();
+        for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
+          for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh)) saved.emplace_back(x, get(vpm, x));
+        if(!rotate_quad_edge(h, directions[k], pmesh, op_np)) continue;
+        if(improve_near(h)) { applied += 2; break; }
+        // rotating edge(h) back restores the connectivity, the saved points the geometry
+        if(!rotate_quad_edge(h, directions[1 - k], pmesh, op_np)) { ++applied; break; }
+        for(const auto& xp : saved) put(vpm, xp.first, xp.second);
+      }
+    }
+    return applied;
+  };
 
   // rotations keep the edge descriptors, so one list serves every sweep
   std::vector<typename GTr::edge_descriptor> es(edges(pmesh).begin(), edges(pmesh).end());
@@ -95,6 +162,7 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
         if(rotate_quad_edge(h, order[k], pmesh, op_np)) { ++applied; break; }
       }
     }
+    if(applied == 0) applied = pair_sweep(es);
     total += applied;
     if(applied == 0) break;
   }

@@ -13,19 +13,26 @@
 #include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
+#include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Quad_mesh_processing {
@@ -33,7 +40,12 @@ namespace Quad_mesh_processing {
 /// \ingroup PkgQuadMeshProcessingRef
 /// The default `isotropic_preprocessing_factor` of `remesh_by_simplification()` when the input has
 /// feature edges (measured on CGAL's `fandisk.off`, see the user manual).
-constexpr double default_isotropic_preprocessing_factor = 2.6;
+constexpr double default_isotropic_preprocessing_factor = 3.3;
+
+/// \ingroup PkgQuadMeshProcessingRef
+/// The default `smoothing_error_weight` of `remesh_by_simplification()` (fandisk to 5,000 quads:
+/// Hausdorff 0.0142 `d_B` unweighted, 0.0101 at 2, 0.0072 at 10, 0.0050 at 50, 0.0054 at 100).
+constexpr double default_smoothing_error_weight = 50.;
 
 /// \ingroup PkgQuadMeshProcessingRef
 /// The simplification algorithm of `remesh_by_simplification()`.
@@ -43,6 +55,7 @@ namespace internal_np {
 using namespace CGAL::internal_np;
 enum simplification_method_t { simplification_method };
 enum isotropic_preprocessing_factor_t { isotropic_preprocessing_factor };
+enum smoothing_error_weight_t { smoothing_error_weight };
 } // namespace internal_np
 
 namespace parameters {
@@ -56,6 +69,13 @@ CGAL_QMP_NAMED_PARAMETER(simplification_method)
 /// `default_isotropic_preprocessing_factor` when the feature curves of the input have more than 1.5
 /// times the edges the base mesh can keep (see `remesh_by_simplification()`), 0 otherwise.
 CGAL_QMP_NAMED_PARAMETER(isotropic_preprocessing_factor)
+/// \ingroup PkgQuadMeshProcessingRef
+/// the gain `g` of the error-weighted final smoothing of `remesh_by_simplification()` (`double`,
+/// finite and `>= 0`): before each smoothing pass, a quad whose corner average lies at distance
+/// `e` from the input gets the weight `1 + g e / e_max` in the centroidal smoothing, so that the
+/// vertices gather where the quads cut the surface most. 0 gives the unweighted smoothing of the
+/// seed. Default: `default_smoothing_error_weight`.
+CGAL_QMP_NAMED_PARAMETER(smoothing_error_weight)
 } // namespace parameters
 
 /*!
@@ -65,8 +85,9 @@ CGAL_QMP_NAMED_PARAMETER(isotropic_preprocessing_factor)
  */
 struct Remeshing_report
 {
-  std::size_t preprocessed_faces = 0; ///< faces after the isotropic pre-remeshing (0 when it did not run)
+  std::size_t preprocessed_faces = 0; ///< faces (triangles and paired quads) after the isotropic pre-remeshing (0 when it did not run)
   double preprocessing_edge_length = 0.; ///< its target edge length (0 when it did not run)
+  std::size_t paired_quads = 0;      ///< quads made of two triangles of the pre-remeshed mesh (see `remesh_by_simplification()`)
   std::size_t split_faces = 0;       ///< quads after the first linear split
   std::size_t simplified_faces = 0;  ///< quads after the simplification (target / 4)
   std::size_t final_faces = 0;       ///< quads of the result
@@ -109,12 +130,70 @@ bool feature_curves_too_dense(const PolygonMesh& pm, ECM ecm, std::size_t target
   return double(count) > 1.5 * base_edges;
 }
 
+// The triangle pairing that ends the isotropic pre-remeshing (not in the seed). The linear
+// split of a triangle makes a valence-3 vertex at its centre and keeps the valence-6 vertices of
+// an isotropic mesh, and the simplification does not remove all of them (fandisk to 5,000
+// quads: 359 irregular vertices in the result). Two triangles across an edge that is neither a
+// feature nor a border edge are joined into a quad when its scaled Jacobian is at least
+// `min_quality` and both ends of the edge keep a valence of at least 3 (2 on the border), best
+// quads first, ties in the order of `edges(pm)`; each triangle joins at most once. Unmatched
+// triangles stay, and the linear split makes three quads of each. Returns the number of joins.
+template <typename PolygonMesh, typename FeatureMap>
+std::size_t pair_triangles(PolygonMesh& pm, FeatureMap features, double min_quality)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  auto vpm = get(CGAL::vertex_point, pm);
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+  auto keeps_valence = [&pm](vertex_descriptor v) {
+    return vertex_valence(v, pm) >= (is_boundary_vertex(v, pm) ? 3u : 4u);
+  };
+  std::vector<std::pair<double, halfedge_descriptor>> candidates;
+  for(auto e : edges(pm))
+  {
+    const halfedge_descriptor h = halfedge(e, pm), o = opposite(h, pm);
+    if(get(features, e) || is_border(h, pm) || is_border(o, pm)) continue;
+    if(face_degree(h, pm) != 3 || face_degree(o, pm) != 3) continue;
+    if(target(next(h, pm), pm) == target(next(o, pm), pm)) continue;
+    if(!keeps_valence(source(h, pm)) || !keeps_valence(target(h, pm))) continue;
+    // face(h) is (s, t, x) and face(o) is (t, s, y): the joined quad is (s, y, t, x)
+    const std::array<Point, 4> q = { { get(vpm, source(h, pm)), get(vpm, target(next(o, pm), pm)),
+                                       get(vpm, target(h, pm)), get(vpm, target(next(h, pm), pm)) } };
+    const double sj = scaled_jacobian(q);
+    if(sj >= min_quality) candidates.emplace_back(sj, h);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const std::pair<double, halfedge_descriptor>& a, const std::pair<double, halfedge_descriptor>& b) {
+                     return a.first > b.first;
+                   });
+  Descriptor_set<face_descriptor> used;
+  std::size_t joined = 0;
+  for(const auto& c : candidates)
+  {
+    const halfedge_descriptor h = c.second;
+    const face_descriptor f = face(h, pm), g = face(opposite(h, pm), pm);
+    if(used.count(f) || used.count(g)) continue;
+    // an earlier join may have lowered the valence of an end of this edge
+    if(!keeps_valence(source(h, pm)) || !keeps_valence(target(h, pm))) continue;
+    used.insert(f);
+    used.insert(g);
+    CGAL::Euler::join_face(h, pm);
+    ++joined;
+  }
+  return joined;
+}
+
 // The isotropic pre-remeshing of remesh_by_simplification(): the copy of the input is
 // triangulated and remeshed by PMP::isotropic_remeshing() at `factor` times the final edge
-// length. Feature edges are split and collapsed along their curves and their vertices slide
-// along them (protect_constraints(false), relax_constraints(true)); feature corners (feature
+// length. Feature edges are split and collapsed along their curves (protect_constraints(false));
+// their vertices do not relax (relax_constraints(false)): CGAL's relaxation along the
+// constrained polylines took them off the input's curves (fandisk to 5,000 quads: 117 of 211
+// feature vertices more than 0.002 d_B away, up to 0.031 d_B; none without it). Feature corners (feature
 // valence other than 0 and 2) and border vertices where the border turns by more than 30
-// degrees or a feature ends do not move.
+// degrees or a feature ends do not move. The triangles are then paired into quads
+// (pair_triangles()).
 template <typename PolygonMesh, typename FeatureMap, typename Report>
 void isotropic_preprocessing(PolygonMesh& pm, FeatureMap features, double factor, std::size_t target_faces, Report& report)
 {
@@ -156,9 +235,51 @@ void isotropic_preprocessing(PolygonMesh& pm, FeatureMap features, double factor
   auto vcm = boost::make_assoc_property_map(corner);
   PMP::isotropic_remeshing(faces(pm), length, pm,
                            CGAL::parameters::edge_is_constrained_map(features).vertex_is_constrained_map(vcm)
-                               .protect_constraints(false).relax_constraints(true).number_of_iterations(5));
+                               .protect_constraints(false).relax_constraints(false).number_of_iterations(5));
+  report.paired_quads = pair_triangles(pm, features, 0.3);
   report.preprocessed_faces = static_cast<std::size_t>(std::distance(faces(pm).begin(), faces(pm).end()));
   report.preprocessing_edge_length = length;
+}
+
+// The error-weighted final smoothing of remesh_by_simplification() (not in the seed; the
+// weighting is the importance-weighted centroidal smoothing of seed 4.3.3.1 with the chordal
+// error as the importance): `iterations` passes of smooth_quad_mesh(), each with the face
+// weights 1 + gain e_f / max e, where e_f is the distance from the average of the corners of
+// face f to the reference surface, measured before the pass.
+template <typename PolygonMesh, typename Kernel, typename FeatureMap>
+void error_weighted_smoothing(PolygonMesh& pm, const Reference_surface<Kernel>& reference, FeatureMap features,
+                              unsigned int iterations, double gain)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  typedef typename Kernel::Point_3 Point;
+  auto vpm = get(CGAL::vertex_point, pm);
+  std::unordered_map<face_descriptor, double> weight;
+  for(unsigned int it = 0; it < iterations; ++it)
+  {
+    double emax = 0.;
+    for(const face_descriptor f : faces(pm))
+    {
+      double c[3] = { 0., 0., 0. };
+      std::size_t n = 0;
+      for(const auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
+      {
+        const auto& p = get(vpm, v);
+        c[0] += CGAL::to_double(p.x());
+        c[1] += CGAL::to_double(p.y());
+        c[2] += CGAL::to_double(p.z());
+        ++n;
+      }
+      const Point q(c[0] / double(n), c[1] / double(n), c[2] / double(n));
+      const double e = std::sqrt(CGAL::to_double(CGAL::squared_distance(q, reference.project(q))));
+      weight[f] = e;
+      emax = (std::max)(emax, e);
+    }
+    // values only: the order of the map does not matter
+    for(auto& fw : weight) fw.second = 1. + (emax > 0. ? gain * fw.second / emax : 0.);
+    smooth_quad_mesh(pm, &reference,
+                     parameters::face_weight_map(boost::make_assoc_property_map(weight),
+                                                 parameters::edge_is_constrained_map(features).number_of_iterations(1u)));
+  }
 }
 
 } // namespace internal
@@ -195,6 +316,15 @@ double default_isotropic_preprocessing(const PolygonMesh& input, std::size_t tar
  * and boundary. The result has about `target_faces` quads (four times the
  * simplified count; the simplification stops at or just above a quarter).
  *
+ * <b>Error-weighted smoothing</b> (not in the seed). The final smoothing is the
+ * importance-weighted centroidal smoothing of seed section 4.3.3.1 with the
+ * chordal error as the importance: before each of its `number_of_iterations`
+ * passes, a quad whose corner average lies at distance `e` from `input` gets the
+ * weight `1 + g e / e_max` (`g`: `smoothing_error_weight`, default 50), so that
+ * vertices move towards the quads that cut the surface most, such as the ones
+ * spanning a small fillet. fandisk to 5,000 quads: Hausdorff 0.0142 `d_B` without
+ * the weights, 0.0050 with them, median scaled Jacobian 0.951 -> 0.942.
+ *
  * <b>Isotropic pre-remeshing</b> (not in the seed). The linear split keeps every
  * feature edge of the input, and the deletion operators shorten a feature curve
  * only where a collapse crosses it without inverting a quad; on CAD tessellations,
@@ -205,9 +335,14 @@ double default_isotropic_preprocessing(const PolygonMesh& input, std::size_t tar
  * the copy is first triangulated and remeshed with
  * `CGAL::Polygon_mesh_processing::isotropic_remeshing()` at that multiple of the
  * final edge length `sqrt(area / target_faces)`: feature edges are split and
- * collapsed along their curves and their vertices relax along them, feature
- * corners and sharp border corners stay. The factor 2.6 gives a linear split of
- * about `target_faces` quads; 0 is the seed's pipeline. By default it runs only
+ * collapsed along their curves (their vertices stay on the input's polylines),
+ * feature corners and sharp border corners stay. The triangles are then paired greedily
+ * into quads across non-feature edges, best quads first (scaled Jacobian at least
+ * 0.3; `Remeshing_report::paired_quads`): the linear split of a triangle leaves a
+ * valence-3 vertex at its centre, which the simplification does not always remove,
+ * while a paired quad splits into regular vertices (fandisk to 5,000 quads: 95.5 %
+ * ideal vertices instead of 92.8 %). The factor 3.3 gives, after the pairing, a
+ * linear split of about `0.57 target_faces` quads; 0 is the seed's pipeline. By default it runs only
  * when the input's feature edges are more than 1.5 times the number the base mesh
  * can keep (the feature length divided by the base edge length
  * `2 sqrt(area / target_faces)`): elsewhere it costs accuracy (elephant without
@@ -229,9 +364,12 @@ double default_isotropic_preprocessing(const PolygonMesh& input, std::size_t tar
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges of `input`} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{simplification_method} \cgalParamDefault{`Simplification_method::QMS`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes of the last phase} \cgalParamDefault{10} \cgalParamNEnd
- *   \cgalParamNBegin{isotropic_preprocessing_factor} \cgalParamDescription{`Quad_mesh_processing::parameters::isotropic_preprocessing_factor()`} \cgalParamDefault{2.6 when the feature curves are too densely sampled, else 0} \cgalParamNEnd
+ *   \cgalParamNBegin{smoothing_error_weight} \cgalParamDescription{`Quad_mesh_processing::parameters::smoothing_error_weight()`} \cgalParamDefault{`default_smoothing_error_weight` (50)} \cgalParamNEnd
+ *   \cgalParamNBegin{isotropic_preprocessing_factor} \cgalParamDescription{`Quad_mesh_processing::parameters::isotropic_preprocessing_factor()`} \cgalParamDefault{`default_isotropic_preprocessing_factor` (3.3) when the feature curves are too densely sampled, else 0} \cgalParamNEnd
  * \cgalNamedParamsEnd
- * \throws Bad_input_error if `input` is empty, has a non-finite coordinate or a degenerate face.
+ * \throws Bad_input_error if `input` is empty, has a non-finite coordinate or a degenerate face,
+ *         if `output` is not empty, or if `isotropic_preprocessing_factor` or
+ *         `smoothing_error_weight` is negative or not finite.
  */
 template <typename PolygonMesh, typename OutputFeatureMap, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh& output, std::size_t target_faces,
@@ -261,6 +399,9 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
                                          default_isotropic_preprocessing(input, target_faces, ecm));
   if(!(factor >= 0.) || !std::isfinite(factor))
     throw Bad_input_error(Bad_input_error::OTHER, "remesh_by_simplification: isotropic_preprocessing_factor must be finite and >= 0");
+  const double error_weight = choose_parameter(get_parameter(np, internal_np::smoothing_error_weight), default_smoothing_error_weight);
+  if(!(error_weight >= 0.) || !std::isfinite(error_weight))
+    throw Bad_input_error(Bad_input_error::OTHER, "remesh_by_simplification: smoothing_error_weight must be finite and >= 0");
   Remeshing_report report;
   const Reference_surface<Traits> reference(input, parameters::edge_is_constrained_map(ecm));
 
@@ -310,7 +451,10 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   linear_quad_split(output, parameters::edge_is_constrained_map(output_features));
   auto t4 = now();
   report.time_subdivide = secs(t3, t4);
-  smooth_quad_mesh(output, &reference, parameters::edge_is_constrained_map(output_features).number_of_iterations(iterations));
+  if(error_weight > 0.)
+    internal::error_weighted_smoothing(output, reference, output_features, iterations, error_weight);
+  else
+    smooth_quad_mesh(output, &reference, parameters::edge_is_constrained_map(output_features).number_of_iterations(iterations));
   report.final_faces = static_cast<std::size_t>(std::distance(faces(output).begin(), faces(output).end()));
   report.time_smooth = secs(t4, now());
   return report;
