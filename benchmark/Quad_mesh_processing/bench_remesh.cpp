@@ -58,8 +58,7 @@ int main(int argc, char** argv)
     Mesh quads;
     auto out_ecm = quads.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
     auto t0 = std::chrono::steady_clock::now();
-    const QMP::Remeshing_report r =
-        QMP::remesh_by_simplification(input, quads, target, out_ecm, CGAL::parameters::edge_is_constrained_map(ecm));
+    QMP::remesh_by_simplification(input, quads, target, out_ecm, CGAL::parameters::edge_is_constrained_map(ecm));
     const double t_ours = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     quads.remove_property_map(out_ecm);
     quads.collect_garbage();
@@ -70,7 +69,6 @@ int main(int argc, char** argv)
                 valid ? "" : " INVALID", s.faces, s.vertices, s.valence.percent_ideal,
                 s.scaled_jacobian.median, std::size_t(s.scaled_jacobian.inverted_fraction * double(s.faces) + 0.5),
                 h_ours, t_ours);
-    (void)r;
 
     // CGAL's isotropic remeshing to about as many vertices (the triangles are not quads: the
     // valence column counts ideal valence 6, the scaled-Jacobian columns do not apply)

@@ -144,8 +144,8 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
     std::size_t applied = 0;
     for(const auto e : es)
     {
+      if(!rotatable(e)) continue;
       const auto h = halfedge(e, pmesh);
-      if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, e)) continue;
       int f1, c1, f2, c2;
       internal::Operators::rotation_valence_change(h, Rotation_direction::counterclockwise, pmesh, valence, on_border, f1, c1);
       internal::Operators::rotation_valence_change(h, Rotation_direction::clockwise, pmesh, valence, on_border, f2, c2);

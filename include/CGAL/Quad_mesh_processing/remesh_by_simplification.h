@@ -14,16 +14,19 @@
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 #include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -168,17 +171,17 @@ std::size_t pair_triangles(PolygonMesh& pm, FeatureMap features, double min_qual
                    [](const std::pair<double, halfedge_descriptor>& a, const std::pair<double, halfedge_descriptor>& b) {
                      return a.first > b.first;
                    });
-  Descriptor_set<face_descriptor> used;
+  auto used = get(CGAL::dynamic_face_property_t<bool>(), pm); // false for every face
   std::size_t joined = 0;
   for(const auto& c : candidates)
   {
     const halfedge_descriptor h = c.second;
     const face_descriptor f = face(h, pm), g = face(opposite(h, pm), pm);
-    if(used.count(f) || used.count(g)) continue;
+    if(get(used, f) || get(used, g)) continue;
     // an earlier join may have lowered the valence of an end of this edge
     if(!keeps_valence(source(h, pm)) || !keeps_valence(target(h, pm))) continue;
-    used.insert(f);
-    used.insert(g);
+    put(used, f, true);
+    put(used, g, true);
     CGAL::Euler::join_face(h, pm);
     ++joined;
   }
@@ -244,41 +247,27 @@ void isotropic_preprocessing(PolygonMesh& pm, FeatureMap features, double factor
 // The error-weighted final smoothing of remesh_by_simplification() (not in the seed; the
 // weighting is the importance-weighted centroidal smoothing of seed 4.3.3.1 with the chordal
 // error as the importance): `iterations` passes of smooth_quad_mesh(), each with the face
-// weights 1 + gain e_f / max e, where e_f is the distance from the average of the corners of
-// face f to the reference surface, measured before the pass.
+// weights 1 + gain e_f / max e, where e_f is the distance from the centroid of the corners of
+// quad f to the reference surface, measured before the pass.
 template <typename PolygonMesh, typename Kernel, typename FeatureMap>
 void error_weighted_smoothing(PolygonMesh& pm, const Reference_surface<Kernel>& reference, FeatureMap features,
                               unsigned int iterations, double gain)
 {
-  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
-  typedef typename Kernel::Point_3 Point;
   auto vpm = get(CGAL::vertex_point, pm);
-  std::unordered_map<face_descriptor, double> weight;
+  auto weight = get(CGAL::dynamic_face_property_t<double>(), pm);
   for(unsigned int it = 0; it < iterations; ++it)
   {
     double emax = 0.;
-    for(const face_descriptor f : faces(pm))
+    for(const auto f : faces(pm))
     {
-      double c[3] = { 0., 0., 0. };
-      std::size_t n = 0;
-      for(const auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
-      {
-        const auto& p = get(vpm, v);
-        c[0] += CGAL::to_double(p.x());
-        c[1] += CGAL::to_double(p.y());
-        c[2] += CGAL::to_double(p.z());
-        ++n;
-      }
-      const Point q(c[0] / double(n), c[1] / double(n), c[2] / double(n));
-      const double e = std::sqrt(CGAL::to_double(CGAL::squared_distance(q, reference.project(q))));
-      weight[f] = e;
+      const auto q = Operators::quad_points(f, pm, vpm);
+      const double e = std::sqrt(reference.squared_distance(CGAL::centroid(q[0], q[1], q[2], q[3])));
+      put(weight, f, e);
       emax = (std::max)(emax, e);
     }
-    // values only: the order of the map does not matter
-    for(auto& fw : weight) fw.second = 1. + (emax > 0. ? gain * fw.second / emax : 0.);
+    for(const auto f : faces(pm)) put(weight, f, 1. + (emax > 0. ? gain * get(weight, f) / emax : 0.));
     smooth_quad_mesh(pm, &reference,
-                     parameters::face_weight_map(boost::make_assoc_property_map(weight),
-                                                 parameters::edge_is_constrained_map(features).number_of_iterations(1u)));
+                     parameters::face_weight_map(weight, parameters::edge_is_constrained_map(features).number_of_iterations(1u)));
   }
 }
 
