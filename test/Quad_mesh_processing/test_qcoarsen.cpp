@@ -10,9 +10,13 @@
 #include <CGAL/Quad_mesh_processing/Bad_input_error.h>
 #include <CGAL/Quad_mesh_processing/curvature_attributes.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <functional>
 #include <map>
@@ -224,6 +228,41 @@ void test_feature_cube()
   std::cout << what << ": feature edges " << e0 << " -> " << e1 << ", corners " << g1.first << ", curves " << g1.second << std::endl;
 }
 
+// The quality guard of the quMerge (with the quad merged from a removed doublet) and of
+// the qeMerge: the linear split of a triangulated n x n cube (worst scaled Jacobian 0.6,
+// sharp edges as features) simplified to 1/4 keeps every quad at or above 0.3. Without the
+// qeMerge guard and the merged doublet quads, n = 4 gave 0.284 and n = 6 gave 0.211.
+template <class Mesh>
+void test_feature_quality()
+{
+  for(std::size_t n : { std::size_t(4), std::size_t(6) })
+  {
+    const std::string what = "split triangulated cube " + std::to_string(n) + ", " + mesh_name<Mesh>();
+    Mesh m;
+    QMP::make_quad_cube(n, m, double(n));
+    CGAL::Polygon_mesh_processing::triangulate_faces(m);
+    auto ecm = get(CGAL::dynamic_edge_property_t<bool>(), m);
+    for(auto e : edges(m)) put(ecm, e, false);
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30., ecm);
+    QMP::linear_quad_split(m, CGAL::parameters::edge_is_constrained_map(ecm));
+    const double before = QMP::compute_statistics(m).scaled_jacobian.min;
+    QMP_EXPECT_NEAR(before, 0.6, 1e-9, what << ": worst scaled Jacobian of the split");
+    std::size_t e0 = 0, e1 = 0;
+    const auto g0 = feature_graph(m, ecm, e0);
+    const std::size_t target = count_faces(m) / 4;
+    QMP::Simplification_report r;
+    const auto s = run_checked(m, what, target,
+                               QMP::parameters::target_face_count(target, CGAL::parameters::edge_is_constrained_map(ecm)), &r);
+    // n = 4 stops at 176 faces (target 144) when no candidate is left
+    QMP_EXPECT(r.faces_after <= 2 * target, what << ": at least half of the faces removed, " << r.faces_after << " left");
+    QMP_EXPECT(s.scaled_jacobian.min >= 0.3, what << ": worst scaled Jacobian " << s.scaled_jacobian.min << ", expected >= 0.3");
+    QMP_EXPECT(r.quality_refusals > 0, what << ": the guard refused candidates");
+    const auto g1 = feature_graph(m, ecm, e1);
+    QMP_EXPECT_EQ(g1.first, g0.first, what << ": feature corners");
+    QMP_EXPECT_EQ(g1.second, g0.second, what << ": feature curves");
+  }
+}
+
 template <class Mesh>
 void test_determinism_and_cancel()
 {
@@ -363,6 +402,7 @@ void run_all()
   test_grid<Mesh>();
   test_importance<Mesh>();
   test_feature_cube<Mesh>();
+  test_feature_quality<Mesh>();
   test_determinism_and_cancel<Mesh>();
 }
 

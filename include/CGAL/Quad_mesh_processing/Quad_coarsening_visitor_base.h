@@ -46,7 +46,7 @@ struct Simplification_report
   /// refusals by the operators, indexed by `Operation_status` (index 0, `applied`, stays 0)
   std::array<std::size_t, 8> refusals{ {} };
   std::size_t error_bound_refusals = 0; ///< candidates refused because a new position exceeded `max_relative_error`
-  std::size_t quality_refusals = 0;   ///< quMerge candidates refused by the quality guard (scaled Jacobian, see `qcoarsen()`)
+  std::size_t quality_refusals = 0;   ///< quMerge and qeMerge candidates refused by the quality guard (scaled Jacobian, see `qcoarsen()`)
   std::size_t edge_rotations = 0;     ///< applied `rotate_quad_edge()` (valence-improving rotations, see `qcoarsen()`)
   std::size_t rotation_refusals = 0;  ///< valence-improving rotations refused by `rotate_quad_edge()`
   std::size_t rotation_quality_refusals = 0; ///< valence-improving rotations refused by the quality guard of `qcoarsen()`

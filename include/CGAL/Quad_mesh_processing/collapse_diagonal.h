@@ -33,6 +33,8 @@ struct Diagonal_collapse_plan
   Point position;
   bool feature_ab = false, feature_cb = false, feature_ad = false, feature_cd = false;
   bool doublet_b = false, doublet_d = false; // b (resp. d) is removed as a doublet after the merge
+  // corners of the quad merged from the doublet at b (resp. d); the first one is the merged vertex
+  std::array<typename GTr::vertex_descriptor, 4> merged_b, merged_d;
 };
 
 // Decides whether merging source(h) with target(next(h)) is valid; fills `plan`.
@@ -226,6 +228,8 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   }
   plan.doublet_b = dbl[0].active;
   plan.doublet_d = dbl[1].active;
+  plan.merged_b = dbl[0].merged;
+  plan.merged_d = dbl[1].merged;
 
   plan.h = h;
   plan.a = a; plan.b = b; plan.c = c; plan.d = d;

@@ -85,129 +85,23 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
   return Operation_result();
 }
 
-} // namespace Operators
-} // namespace internal
-
-/*!
- * \ingroup PkgQuadMeshProcessingRef
- *
- * quadrilateral edge merge ("qeMerge", seed section 4.3.1.1): the two quads
- * `face(h) = (a, b, c, d)` and `face(opposite(h)) = (b, a, e, g)` of the edge
- * `(a, b) = (source(h), target(h))` are merged onto that edge: the vertex
- * groups `{d, a, e}` and `{c, b, g}` become one vertex each (`a` and `b` are
- * kept, the others are removed), and the three parallel edges `(d, c)`,
- * `(a, b)`, `(e, g)` become one edge. This turns the quads across the four
- * collapsed edges `(a, d)`, `(a, e)`, `(b, c)`, `(b, g)` into triangles (4, or
- * fewer when an end of the edge is on the boundary). The triangles are then
- * resolved inside the one-ring of each end, as in the seed, by rotating the
- * edge shared by a triangle and the next quad of the one-ring until the two
- * triangles are adjacent and form one quad. For an interior end `x` of
- * valence `k + 2` whose one-ring, from `d` to `e`, is the fan of quads
- * `(x, d, p, q1), (x, q1, s1, q2), ..., (x, q_{k-1}, r, e)`, the result is the
- * fan `(x, p, q1, s1), (x, s1, q2, s2), ..., (x, s_{k-2}, q_{k-1}, r)`: the
- * edges `(x, q_j)` are replaced by `(x, s_j)`, `k` faces become `k - 1`.
- * When this remeshing fails the inversion test and `k >= 3`, the two other
- * ways the triangle can wander are tried, in this order: pivoting at `p`
- * (`(p, q_j, s_j, q_{j+1})` for `j = 1..k-2` and `(x, p, q_{k-1}, r)`) and
- * pivoting at `r` (`(q_j, s_j, q_{j+1}, r)` and `(x, p, q1, r)`); the first
- * combination (over both ends) that passes every test is committed.
- *
- * Face count: `-4` when both ends are interior (the two quads and one quad per
- * resolved pair of triangles), `-3` when one end is a border vertex of valence
- * 3 whose two border edges are `(a, d)` and `(a, e)` (no triangle on that
- * side), `-2` when both ends are such border vertices. Vertex count: `-4`.
- *
- * Feature edges (seed 4.2.4.6): a collapsed edge `(a, d)`, `(a, e)`, `(b, c)`
- * or `(b, g)` may be a feature edge; it is contracted and its curve loses it.
- * This is allowed when the feature graph stays homeomorphic, decided on the two
- * groups only: the feature vertices of a group are at most one vertex, or a
- * path of regular feature vertices (feature valence 2) joined by collapsed
- * feature edges (e.g. a feature line `d, a, e` crossing the merged quads); a
- * corner (feature valence 1 or at least 3) never merges with another feature
- * vertex; a contracted path does not reach the boundary; no feature edge
- * joins two vertices of a group other than a collapsed one; and the feature
- * edges leaving a group have distinct images (no two curves join, no two
- * feature edges become one). The removed one-ring edges `(x, q_j)` must not be
- * feature edges.
- *
- * Placement of each merged group `{d, a, e}` (resp. `{g, b, c}`): a contracted
- * feature path of three vertices goes to its middle vertex `a`, one of two
- * vertices to the midpoint of its collapsed feature edge (the vertex stays on
- * its curve); a group with one feature vertex stays at that vertex (a corner
- * never moves); the other groups go to the position returned by the
- * placement policy (`get_placement`, by default `Centroid_placement`: the
- * centroid of the group, in the order `{d, a, e}`). The one-ring vertices `q_j`
- * that lose their edge to the merged end (on a regular grid, the new quad
- * `(x, p, q1, r)` has a flat angle at `q1`) are relaxed to the centroid of
- * their remaining neighbours, as the seed smooths the one-ring after each
- * deletion (section 4.3.3.1); border and feature vertices do not move.
- *
- * The operation is transactional (validated completely before the mesh is
- * modified, a refusal leaves the mesh unchanged). It is refused with
- * - `invalid_input`: `h` is null, or one side of `edge(h)` is the border or both sides are the same face;
- * - `not_quad`: a face of the affected region is not a quad;
- * - `degenerate`: the six corners are not distinct, an end is an interior vertex of
- *   valence 3, a face of the region would lose a corner or visit a vertex twice, or a
- *   quad would share two edges with another one (doublet);
- * - `boundary`: a merged vertex is on the boundary and the corresponding end is not
- *   a border vertex of valence 3 with border edges `(a, d)` and `(a, e)` (resp. for `b`),
- *   or `(d, c)` or `(e, g)` is a border edge;
- * - `feature_violation`: a removed one-ring edge `(x, q_j)` is constrained, two of the
- *   three merged parallel edges are constrained, or the feature rules above fail;
- * - `topology_change`: the result would be non-manifold, contain a multiple edge or
- *   change the Euler characteristic (Link condition of the merge);
- * - `inversion`: a new or modified quad would fail the exact corner test of
- *   `collapse_diagonal()` against its own reference normal or against the reference
- *   normals of the quads it replaces.
- *
- * The merged parallel edge is constrained if one of `(d, c)`, `(a, b)`, `(e, g)` was.
- * The cost is proportional to the size of the one-rings of the six corners.
- *
- * \tparam PolygonMesh a model of `MutableFaceGraph`
- * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
- *
- * \param h a halfedge of the edge onto which its two quads are merged
- * \param pmesh the quad mesh
- * \param np optional named parameters among the ones listed below
- *
- * \cgalNamedParamsBegin
- *   \cgalParamNBegin{vertex_point_map}
- *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
- *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{geom_traits}
- *     \cgalParamDescription{an instance of a geometric traits class providing `Orientation_3`,
- *                           `Construct_translated_point_3` and `Vector_3`}
- *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{edge_is_constrained_map}
- *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges; collapsed
- *                           feature edges are contracted under the feature rules above}
- *     \cgalParamDefault{no edge is constrained}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{get_placement}
- *     \cgalParamDescription{the placement of a merged vertex group without feature vertex: a model of the
- *                           `VertexPlacement` concept (see `Centroid_placement`) called with the group
- *                           `{d, a, e}` (resp. `{g, b, c}`), e.g. `QEM_placement` (which also sums the quadrics of
- *                           each group into `a`, resp. `b`) or a user functor; the legacy shape
- *                           `placement(std::array<vertex_descriptor, 3>, pmesh, vpm)` is accepted too}
- *     \cgalParamType{a model of `VertexPlacement`}
- *     \cgalParamDefault{`Centroid_placement()` (`Group_centroid_placement` is an alias)}
- *   \cgalParamNEnd
- * \cgalNamedParamsEnd
- *
- * \returns an `Operation_result` that converts to `true` iff the merge was applied.
- */
-template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
-Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
-                                 PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+// merge_quad_edge() with a caller's acceptance test: `accept(plan, pm, vpm)` is
+// called on the plan that passed validation, before it is committed; if it refuses,
+// the call ends with a `degenerate` refusal and `*accept_refused` set (the other
+// remeshings of the one-rings are tried after inversions only: tried after a quality
+// refusal too, they let qcoarsen() twist the 48 x 24 torus of the remeshing test,
+// Hausdorff 0.096 instead of 0.019 d_B).
+template <typename PolygonMesh, typename NamedParameters, typename Accept>
+Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                    PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept,
+                                    bool* accept_refused = nullptr)
 {
-  using namespace internal::Operators;
+  if(accept_refused) *accept_refused = false;
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
   typedef typename GTr::vertex_descriptor vertex_descriptor;
   typedef typename GTr::face_descriptor face_descriptor;
-  typedef Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
+  typedef Operator_parameters<PolygonMesh, NamedParameters> P;
   typedef typename boost::property_traits<typename P::VPM>::value_type Point;
   P prm(pmesh, np);
   const PolygonMesh& pm = pmesh;
@@ -444,6 +338,11 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
     }
 
     r = plan.validate(pm, prm.vpm, prm.gt, "merge_quad_edge");
+    if(r && !accept(static_cast<const Local_rebuild<PolygonMesh, Point>&>(plan), pm, prm.vpm))
+    {
+      if(accept_refused) *accept_refused = true;
+      return refuse(Operation_status::degenerate, "merge_quad_edge: the caller's acceptance test refused the result");
+    }
     if(r)
     {
       Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pm);
@@ -458,6 +357,127 @@ Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::half
     if(r.status() != Operation_status::inversion) break;
   }
   return first_refusal;
+}
+
+} // namespace Operators
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * quadrilateral edge merge ("qeMerge", seed section 4.3.1.1): the two quads
+ * `face(h) = (a, b, c, d)` and `face(opposite(h)) = (b, a, e, g)` of the edge
+ * `(a, b) = (source(h), target(h))` are merged onto that edge: the vertex
+ * groups `{d, a, e}` and `{c, b, g}` become one vertex each (`a` and `b` are
+ * kept, the others are removed), and the three parallel edges `(d, c)`,
+ * `(a, b)`, `(e, g)` become one edge. This turns the quads across the four
+ * collapsed edges `(a, d)`, `(a, e)`, `(b, c)`, `(b, g)` into triangles (4, or
+ * fewer when an end of the edge is on the boundary). The triangles are then
+ * resolved inside the one-ring of each end, as in the seed, by rotating the
+ * edge shared by a triangle and the next quad of the one-ring until the two
+ * triangles are adjacent and form one quad. For an interior end `x` of
+ * valence `k + 2` whose one-ring, from `d` to `e`, is the fan of quads
+ * `(x, d, p, q1), (x, q1, s1, q2), ..., (x, q_{k-1}, r, e)`, the result is the
+ * fan `(x, p, q1, s1), (x, s1, q2, s2), ..., (x, s_{k-2}, q_{k-1}, r)`: the
+ * edges `(x, q_j)` are replaced by `(x, s_j)`, `k` faces become `k - 1`.
+ * When this remeshing fails the inversion test and `k >= 3`, the two other
+ * ways the triangle can wander are tried, in this order: pivoting at `p`
+ * (`(p, q_j, s_j, q_{j+1})` for `j = 1..k-2` and `(x, p, q_{k-1}, r)`) and
+ * pivoting at `r` (`(q_j, s_j, q_{j+1}, r)` and `(x, p, q1, r)`); the first
+ * combination (over both ends) that passes every test is committed.
+ *
+ * Face count: `-4` when both ends are interior (the two quads and one quad per
+ * resolved pair of triangles), `-3` when one end is a border vertex of valence
+ * 3 whose two border edges are `(a, d)` and `(a, e)` (no triangle on that
+ * side), `-2` when both ends are such border vertices. Vertex count: `-4`.
+ *
+ * Feature edges (seed 4.2.4.6): a collapsed edge `(a, d)`, `(a, e)`, `(b, c)`
+ * or `(b, g)` may be a feature edge; it is contracted and its curve loses it.
+ * This is allowed when the feature graph stays homeomorphic, decided on the two
+ * groups only: the feature vertices of a group are at most one vertex, or a
+ * path of regular feature vertices (feature valence 2) joined by collapsed
+ * feature edges (e.g. a feature line `d, a, e` crossing the merged quads); a
+ * corner (feature valence 1 or at least 3) never merges with another feature
+ * vertex; a contracted path does not reach the boundary; no feature edge
+ * joins two vertices of a group other than a collapsed one; and the feature
+ * edges leaving a group have distinct images (no two curves join, no two
+ * feature edges become one). The removed one-ring edges `(x, q_j)` must not be
+ * feature edges.
+ *
+ * Placement of each merged group `{d, a, e}` (resp. `{g, b, c}`): a contracted
+ * feature path of three vertices goes to its middle vertex `a`, one of two
+ * vertices to the midpoint of its collapsed feature edge (the vertex stays on
+ * its curve); a group with one feature vertex stays at that vertex (a corner
+ * never moves); the other groups go to the position returned by the
+ * placement policy (`get_placement`, by default `Centroid_placement`: the
+ * centroid of the group, in the order `{d, a, e}`). The one-ring vertices `q_j`
+ * that lose their edge to the merged end (on a regular grid, the new quad
+ * `(x, p, q1, r)` has a flat angle at `q1`) are relaxed to the centroid of
+ * their remaining neighbours, as the seed smooths the one-ring after each
+ * deletion (section 4.3.3.1); border and feature vertices do not move.
+ *
+ * The operation is transactional (validated completely before the mesh is
+ * modified, a refusal leaves the mesh unchanged). It is refused with
+ * - `invalid_input`: `h` is null, or one side of `edge(h)` is the border or both sides are the same face;
+ * - `not_quad`: a face of the affected region is not a quad;
+ * - `degenerate`: the six corners are not distinct, an end is an interior vertex of
+ *   valence 3, a face of the region would lose a corner or visit a vertex twice, or a
+ *   quad would share two edges with another one (doublet);
+ * - `boundary`: a merged vertex is on the boundary and the corresponding end is not
+ *   a border vertex of valence 3 with border edges `(a, d)` and `(a, e)` (resp. for `b`),
+ *   or `(d, c)` or `(e, g)` is a border edge;
+ * - `feature_violation`: a removed one-ring edge `(x, q_j)` is constrained, two of the
+ *   three merged parallel edges are constrained, or the feature rules above fail;
+ * - `topology_change`: the result would be non-manifold, contain a multiple edge or
+ *   change the Euler characteristic (Link condition of the merge);
+ * - `inversion`: a new or modified quad would fail the exact corner test of
+ *   `collapse_diagonal()` against its own reference normal or against the reference
+ *   normals of the quads it replaces.
+ *
+ * The merged parallel edge is constrained if one of `(d, c)`, `(a, b)`, `(e, g)` was.
+ * The cost is proportional to the size of the one-rings of the six corners.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph`
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param h a halfedge of the edge onto which its two quads are merged
+ * \param pmesh the quad mesh
+ * \param np optional named parameters among the ones listed below
+ *
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{vertex_point_map}
+ *     \cgalParamDescription{a property map associating points to the vertices of `pmesh`}
+ *     \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamDescription{an instance of a geometric traits class providing `Orientation_3`,
+ *                           `Construct_translated_point_3` and `Vector_3`}
+ *     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map}
+ *     \cgalParamDescription{a read-write property map with `bool` values marking the feature edges; collapsed
+ *                           feature edges are contracted under the feature rules above}
+ *     \cgalParamDefault{no edge is constrained}
+ *   \cgalParamNEnd
+ *   \cgalParamNBegin{get_placement}
+ *     \cgalParamDescription{the placement of a merged vertex group without feature vertex: a model of the
+ *                           `VertexPlacement` concept (see `Centroid_placement`) called with the group
+ *                           `{d, a, e}` (resp. `{g, b, c}`), e.g. `QEM_placement` (which also sums the quadrics of
+ *                           each group into `a`, resp. `b`) or a user functor; the legacy shape
+ *                           `placement(std::array<vertex_descriptor, 3>, pmesh, vpm)` is accepted too}
+ *     \cgalParamType{a model of `VertexPlacement`}
+ *     \cgalParamDefault{`Centroid_placement()` (`Group_centroid_placement` is an alias)}
+ *   \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * \returns an `Operation_result` that converts to `true` iff the merge was applied.
+ */
+
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                 PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  return internal::Operators::merge_quad_edge_if(h, pmesh, np, [](const auto&, const auto&, const auto&) { return true; });
 }
 
 } // namespace Quad_mesh_processing

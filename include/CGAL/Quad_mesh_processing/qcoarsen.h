@@ -135,8 +135,13 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * diagonal's length); when the operator refuses that point because a quad would
  * invert, the midpoint of the diagonal, then either end, are tried (not in the seed).
  * <b>Quality guard</b> (not in the seed): a quMerge is also refused when the worst scaled
- * Jacobian of the quads around the merged vertex would fall below
- * `min(0.3, its value before)` (counted in `Simplification_report::quality_refusals`).
+ * Jacobian of the quads around the merged vertex (with the quad merged from a removed
+ * doublet) would fall below `min(0.3, the worst of the quads they replace)`; a qeMerge
+ * likewise, over its new quads and the quads whose corners it moves. Both are counted in
+ * `Simplification_report::quality_refusals`. On the linear split of fandisk with its sharp
+ * edges, simplified to 1/4, the guard of the qeMerge and the merged doublet quads raise the
+ * minimum scaled Jacobian from 0 (269 quads below 0.05, flat corners between two feature
+ * edges) to 0.28 and the median from 0.81 to 0.85, for 0.7 points fewer ideal vertices.
  * qeMerge uses the operator's placement (group centroids).
  * The quadrics of merged vertices are summed and never recomputed after smoothing.
  *

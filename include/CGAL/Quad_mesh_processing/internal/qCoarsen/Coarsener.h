@@ -836,7 +836,8 @@ public:
 
   // Quality guard of the quMerge (not in the seed): the worst scaled Jacobian of the quads
   // around the merged vertex must not fall below min(quality_bound, its value before).
-  // Quads through a removed doublet vertex are left out (they are merged).
+  // The two quads through a removed doublet vertex count before; the quad merged from them
+  // counts after (without it, fandisk at 1/4 kept 374 merges that left a quad below 0.01).
   bool quality_ok(const Operators::Diagonal_collapse_plan<PolygonMesh, Point>& plan)
   {
     const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
@@ -857,10 +858,67 @@ public:
           q[i] = P(w);
           qn[i] = (w == plan.a || w == plan.c) ? pos : q[i];
         }
-        if(skip) continue;
+        before = (std::min)(before, scaled_jacobian(q));
+        if(!skip) after = (std::min)(after, scaled_jacobian(qn));
+      }
+    // the quads merged from the doublets (their two quads are counted above, before)
+    for(int i = 0; i < 2; ++i)
+    {
+      if(!(i == 0 ? plan.doublet_b : plan.doublet_d)) continue;
+      const auto& m = i == 0 ? plan.merged_b : plan.merged_d;
+      const std::array<Vec, 4> q = { pos, P(m[1]), P(m[2]), P(m[3]) };
+      after = (std::min)(after, scaled_jacobian(q));
+    }
+    return after >= (std::min)(quality_bound_, before);
+  }
+
+  // The same guard for the qeMerge: the worst scaled Jacobian of the new quads and of the
+  // outside quads whose corners move must not fall below min(quality_bound, the worst of the
+  // quads they replace or change). Without it, merges along feature curves leave quads with
+  // two consecutive feature edges and a flat corner between them (fandisk at 1/4: 269 quads
+  // below 0.05).
+  template <typename Plan>
+  bool qe_quality_ok(const Plan& plan) const
+  {
+    auto to_vec = [](const auto& p) {
+      return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
+    };
+    double before = 1., after = 1.;
+    for(face_descriptor f : plan.region)
+    {
+      std::array<Vec, 4> q;
+      std::size_t i = 0;
+      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) q[i++] = P(target(k, pm_));
+      before = (std::min)(before, scaled_jacobian(q));
+    }
+    for(const auto& Q : plan.quads)
+    {
+      std::array<Vec, 4> q;
+      for(std::size_t i = 0; i < 4; ++i) q[i] = to_vec(plan.pos[std::size_t(Q[i])]);
+      after = (std::min)(after, scaled_jacobian(q));
+    }
+    for(std::size_t i = 0; i < plan.vd.size(); ++i)
+    {
+      if(!plan.moved[i] || plan.is_new(int(i)) || plan.removed[i]) continue;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(plan.vd[i], pm_))
+      {
+        if(is_border(h, pm_)) continue;
+        const face_descriptor g = face(h, pm_);
+        if(std::find(plan.region.begin(), plan.region.end(), g) != plan.region.end()) continue;
+        std::array<Vec, 4> q, qn;
+        std::size_t j = 0;
+        for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm_), pm_))
+        {
+          const vertex_descriptor w = target(k, pm_);
+          q[j] = P(w);
+          const auto it = plan.ids.find(w);
+          qn[j] = it != plan.ids.end() ? to_vec(plan.pos[std::size_t(it->second)]) : q[j];
+          ++j;
+        }
         before = (std::min)(before, scaled_jacobian(q));
         after = (std::min)(after, scaled_jacobian(qn));
       }
+    }
     return after >= (std::min)(quality_bound_, before);
   }
 
@@ -947,18 +1005,31 @@ public:
     const double ib = (get(imp_, b) + get(imp_, c) + get(imp_, g)) / 3.;
     std::vector<face_descriptor> before;
     faces_around({ a, b, c, d, e, g }, before);
-    const std::size_t n_before = before.size();
-    const Operation_result r =
-        merge_quad_edge(h, pm_, parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
-    if(!r) { refused(true, r); return false; }
+    bool quality_refused = false;
+    std::size_t removed = 0; // faces removed by the committed plan (the last one accepted)
+    const Operation_result r = Operators::merge_quad_edge_if(
+        h, pm_, parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_),
+        [this, &removed](const auto& plan, const PolygonMesh&, const VPM&) {
+          if(!qe_quality_ok(plan)) return false;
+          removed = plan.region.size() - plan.quads.size();
+          return true;
+        },
+        &quality_refused);
+    if(!r)
+    {
+      if(quality_refused) ++report_.quality_refusals;
+      else refused(true, r);
+      return false;
+    }
     invalidate(before); // the removed faces (their descriptors may be recycled: new faces get new versions below)
     quadrics_->set(a, qa);
     quadrics_->set(b, qb);
     put(imp_, a, ia);
     put(imp_, b, ib);
-    std::vector<face_descriptor> after;
-    faces_around({ a, b }, after);
-    nfaces_ -= (n_before - after.size());
+    // the face count from the plan: the remeshed one-rings can hold quads that touch neither
+    // merged vertex (the variants whose triangle wanders), so counting the faces around a and b
+    // after the merge is wrong
+    nfaces_ -= removed;
     ++report_.qe_merges;
     update({ a, b });
     return true;
