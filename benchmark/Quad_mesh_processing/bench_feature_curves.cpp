@@ -212,6 +212,19 @@ static void diagnose_run(const std::vector<Point>& pts, const std::vector<Point>
   std::printf("#   stage 4 (%.1f s): gaps %zu corners %zu splits %zu darts %zu\n", res.stage_seconds[3],
               std::size_t(res.gaps_bridged), std::size_t(res.corners_created), std::size_t(res.edges_split),
               std::size_t(res.darts));
+  {
+    // the completed polylines, sampled every 0.001 d_B (what the spline fit starts from)
+    std::vector<double> dC;
+    for(const auto& pl : x.polylines())
+      for(std::size_t k = 0; k + 1 < pl.size(); ++k)
+      {
+        const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(pl[k], pl[k + 1])));
+        const std::size_t m = (std::max)(std::size_t(1), std::size_t(std::ceil(l / (0.001 * dB))));
+        for(std::size_t j = 0; j < m; ++j)
+          dC.push_back(td(pl[k] + (pl[k + 1] - pl[k]) * (double(j) / double(m))));
+      }
+    print_quantiles("completed polylines", dC, dB);
+  }
   x.fit_curves();
   std::vector<Point> samples;
   for(const auto& pl : res.sampled_curves(0.001 * dB)) samples.insert(samples.end(), pl.begin(), pl.end());
