@@ -85,18 +85,16 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
   return Operation_result();
 }
 
-// merge_quad_edge() with a caller's acceptance test: `accept(plan, pm, vpm)` is
-// called on the plan that passed validation, before it is committed; if it refuses,
-// the call ends with a `degenerate` refusal and `*accept_refused` set (the other
-// remeshings of the one-rings are tried after inversions only: tried after a quality
-// refusal too, they let qcoarsen() twist the 48 x 24 torus of the remeshing test,
-// Hausdorff 0.096 instead of 0.019 d_B).
+// merge_quad_edge() with a caller's acceptance test: `accept(plan)` is called on the
+// Local_rebuild plan that passed validation, before it is committed; if it returns false,
+// the call ends with a `degenerate` refusal (the other remeshings of the one-rings are
+// tried after inversions only: tried after a refusal of qcoarsen()'s quality test too,
+// they twisted the 48 x 24 torus of the remeshing test, Hausdorff 0.096 instead of
+// 0.019 d_B).
 template <typename PolygonMesh, typename NamedParameters, typename Accept>
 Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
-                                    PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept,
-                                    bool* accept_refused = nullptr)
+                                    PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept)
 {
-  if(accept_refused) *accept_refused = false;
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
   typedef typename GTr::vertex_descriptor vertex_descriptor;
@@ -338,11 +336,8 @@ Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::h
     }
 
     r = plan.validate(pm, prm.vpm, prm.gt, "merge_quad_edge");
-    if(r && !accept(static_cast<const Local_rebuild<PolygonMesh, Point>&>(plan), pm, prm.vpm))
-    {
-      if(accept_refused) *accept_refused = true;
+    if(r && !accept(static_cast<const Local_rebuild<PolygonMesh, Point>&>(plan)))
       return refuse(Operation_status::degenerate, "merge_quad_edge: the caller's acceptance test refused the result");
-    }
     if(r)
     {
       Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pm);
@@ -477,7 +472,7 @@ template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Operation_result merge_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
                                  PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  return internal::Operators::merge_quad_edge_if(h, pmesh, np, [](const auto&, const auto&, const auto&) { return true; });
+  return internal::Operators::merge_quad_edge_if(h, pmesh, np, [](const auto&) { return true; });
 }
 
 } // namespace Quad_mesh_processing

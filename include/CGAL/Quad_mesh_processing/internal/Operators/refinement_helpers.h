@@ -97,6 +97,22 @@ struct Local_rebuild
     else edge_flags.emplace(undirected_key(u, v), false);
   }
 
+  // The corners of face g (outside the region) after the operation: moved ones at their
+  // new positions.
+  template <typename VPM>
+  std::array<Point, 4> new_corners(face_descriptor g, const PolygonMesh& pm, const VPM& vpm) const
+  {
+    std::array<Point, 4> q = quad_points<VPM>(g, pm, vpm);
+    int j = 0;
+    for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
+    {
+      auto it = ids.find(source(k, pm));
+      if(it != ids.end()) q[std::size_t(j)] = pos[std::size_t(it->second)];
+      ++j;
+    }
+    return q;
+  }
+
   // Combinatorial and geometric validation. Does not modify the mesh.
   template <typename VPM, typename GT>
   Operation_result validate(const PolygonMesh& pm, const VPM& vpm, const GT& gt, const char* op)
@@ -288,14 +304,7 @@ struct Local_rebuild
         const face_descriptor g = face(h, pm);
         if(degree_of_face(g, pm) != 4)
           return refuse(Operation_status::not_quad, name + ": a face around a moved vertex is not a quad");
-        std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q;
-        int j = 0;
-        for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
-        {
-          auto it = ids.find(source(k, pm));
-          new_q[j] = (it != ids.end()) ? pos[std::size_t(it->second)] : old_q[j];
-          ++j;
-        }
+        const std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q = new_corners(g, pm, vpm);
         std::array<double, 3> n;
         if(!quad_reference_normal(old_q, n) || !is_valid_new_quad(new_q, n, gt))
           return refuse(Operation_status::inversion, name + ": a moved vertex would invert a neighbouring quad");

@@ -288,11 +288,9 @@ public:
   }
 
   // ---------------------------------------------------------------- geometry helpers
-  Vec P(vertex_descriptor v) const
-  {
-    const Point p = get(vpm_, v);
-    return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
-  }
+  static Vec to_vec(const Point& p) { return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } }; }
+  static std::array<Vec, 4> to_vec(const std::array<Point, 4>& q) { return { to_vec(q[0]), to_vec(q[1]), to_vec(q[2]), to_vec(q[3]) }; }
+  Vec P(vertex_descriptor v) const { return to_vec(get(vpm_, v)); }
 
   // cached per vertex: valence * 4 + 2 * (feature vertex) + (border vertex); refreshed for
   // every vertex of the faces around the kept vertices after each operation, which holds
@@ -730,12 +728,6 @@ public:
       const Operation_result r = Operators::check_rotate_quad_edge(
           h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan);
       if(!r) { ++report_.rotation_refusals; continue; }
-      auto to_vec = [](const std::array<Point, 4>& q) {
-        std::array<Vec, 4> r;
-        for(std::size_t i = 0; i < 4; ++i)
-          r[i] = Vec{ { CGAL::to_double(q[i].x()), CGAL::to_double(q[i].y()), CGAL::to_double(q[i].z()) } };
-        return r;
-      };
       double before = 1., after = 1.;
       for(const auto& q : plan.old_quads) before = (std::min)(before, scaled_jacobian(to_vec(q)));
       for(const auto& q : plan.new_quads) after = (std::min)(after, scaled_jacobian(to_vec(q)));
@@ -840,8 +832,7 @@ public:
   // counts after (without it, fandisk at 1/4 kept 374 merges that left a quad below 0.01).
   bool quality_ok(const Operators::Diagonal_collapse_plan<PolygonMesh, Point>& plan)
   {
-    const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
-                     CGAL::to_double(plan.position.z()) } };
+    const Vec pos = to_vec(plan.position);
     const face_descriptor f0 = face(plan.h, pm_);
     double before = 1., after = 1.;
     for(vertex_descriptor x : { plan.a, plan.c })
@@ -880,17 +871,9 @@ public:
   template <typename Plan>
   bool qe_quality_ok(const Plan& plan) const
   {
-    auto to_vec = [](const auto& p) {
-      return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
-    };
     double before = 1., after = 1.;
     for(face_descriptor f : plan.region)
-    {
-      std::array<Vec, 4> q;
-      std::size_t i = 0;
-      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) q[i++] = P(target(k, pm_));
-      before = (std::min)(before, scaled_jacobian(q));
-    }
+      before = (std::min)(before, scaled_jacobian(to_vec(Operators::quad_points(f, pm_, vpm_))));
     for(const auto& Q : plan.quads)
     {
       std::array<Vec, 4> q;
@@ -905,18 +888,8 @@ public:
         if(is_border(h, pm_)) continue;
         const face_descriptor g = face(h, pm_);
         if(std::find(plan.region.begin(), plan.region.end(), g) != plan.region.end()) continue;
-        std::array<Vec, 4> q, qn;
-        std::size_t j = 0;
-        for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm_), pm_))
-        {
-          const vertex_descriptor w = target(k, pm_);
-          q[j] = P(w);
-          const auto it = plan.ids.find(w);
-          qn[j] = it != plan.ids.end() ? to_vec(plan.pos[std::size_t(it->second)]) : q[j];
-          ++j;
-        }
-        before = (std::min)(before, scaled_jacobian(q));
-        after = (std::min)(after, scaled_jacobian(qn));
+        before = (std::min)(before, scaled_jacobian(to_vec(Operators::quad_points(g, pm_, vpm_))));
+        after = (std::min)(after, scaled_jacobian(to_vec(plan.new_corners(g, pm_, vpm_))));
       }
     }
     return after >= (std::min)(quality_bound_, before);
@@ -1006,15 +979,14 @@ public:
     std::vector<face_descriptor> before;
     faces_around({ a, b, c, d, e, g }, before);
     bool quality_refused = false;
-    std::size_t removed = 0; // faces removed by the committed plan (the last one accepted)
+    std::size_t removed = 0; // faces removed by the committed plan
     const Operation_result r = Operators::merge_quad_edge_if(
         h, pm_, parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_),
-        [this, &removed](const auto& plan, const PolygonMesh&, const VPM&) {
-          if(!qe_quality_ok(plan)) return false;
+        [this, &removed, &quality_refused](const auto& plan) {
+          quality_refused = !qe_quality_ok(plan);
           removed = plan.region.size() - plan.quads.size();
-          return true;
-        },
-        &quality_refused);
+          return !quality_refused;
+        });
     if(!r)
     {
       if(quality_refused) ++report_.quality_refusals;
