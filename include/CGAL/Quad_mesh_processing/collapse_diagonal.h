@@ -300,6 +300,28 @@ struct Operator_parameters
   {}
 };
 
+// collapse_diagonal() with a caller's acceptance test: `accept(plan)` is called on the
+// validated plan before the mesh changes; when it returns false, the merge is refused
+// (status degenerate) and the mesh is untouched.
+template <typename PolygonMesh, typename NamedParameters, typename Accept>
+Operation_result collapse_diagonal_if(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                      PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept)
+{
+  typedef Operator_parameters<PolygonMesh, NamedParameters> P;
+  P prm(pmesh, np);
+  Diagonal_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
+  Operation_result r = check_collapse_diagonal(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
+  if(!r) return r;
+  if(!accept(static_cast<const decltype(plan)&>(plan)))
+    return refuse(Operation_status::degenerate, "collapse_diagonal: the caller's acceptance test refused the result");
+  Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pmesh);
+  hooks.before(0, { plan.a, plan.c });
+  const auto v = apply_collapse_diagonal(plan, pmesh, prm.vpm, prm.ecm);
+  hooks.after(0, v);
+  notify_changed(std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>{ v }, pmesh, prm.visitor);
+  return r;
+}
+
 } // namespace Operators
 } // namespace internal
 
@@ -404,17 +426,7 @@ template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Operation_result collapse_diagonal(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
                                    PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  typedef internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
-  P prm(pmesh, np);
-  internal::Operators::Diagonal_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
-  Operation_result r = internal::Operators::check_collapse_diagonal(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
-  if(!r) return r;
-  internal::Operators::Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pmesh);
-  hooks.before(0, { plan.a, plan.c });
-  const auto v = internal::Operators::apply_collapse_diagonal(plan, pmesh, prm.vpm, prm.ecm);
-  hooks.after(0, v);
-  internal::Operators::notify_changed(std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>{ v }, pmesh, prm.visitor);
-  return r;
+  return internal::Operators::collapse_diagonal_if(h, pmesh, np, [](const auto&) { return true; });
 }
 
 } // namespace Quad_mesh_processing

@@ -632,6 +632,53 @@ apply_collapse_polychord(Polychord_collapse_plan<PolygonMesh, Point>& plan, Poly
 } // namespace Operators
 } // namespace internal
 
+namespace internal {
+namespace Operators {
+
+// collapse_polychord() with a caller's acceptance test: `accept(plan)` is called on the
+// validated plan before the mesh changes; when it returns false, the collapse is refused
+// (status degenerate) and the mesh is untouched.
+template <typename PolygonMesh, typename NamedParameters, typename Accept>
+Operation_result collapse_polychord_if(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                       PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept)
+{
+  typedef Operator_parameters<PolygonMesh, NamedParameters> P;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  P prm(pmesh, np);
+  Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
+  plan.relaxation_steps = parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_relaxation_steps), 0u);
+  Operation_result r = check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
+  if(!r) return r;
+  std::vector<typename GTr::vertex_descriptor> cores;
+  if(plan.self_intersecting)
+  {
+    // validate the local rebuild first (the mesh is untouched on refusal)
+    r = rebuild_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm, prm.gt, cores, false);
+    if(!r) return r;
+  }
+  if(!accept(static_cast<const decltype(plan)&>(plan)))
+    return refuse(Operation_status::degenerate, "collapse_polychord: the caller's acceptance test refused the result");
+  Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pmesh);
+  for(std::size_t i = 0; i < plan.groups.size(); ++i) hooks.before(i, plan.groups[i].second);
+  if(plan.self_intersecting)
+    rebuild_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm, prm.gt, cores, true);
+  else
+    cores = apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
+  if(Merge_hooks<typename P::Placement, PolygonMesh>::active)
+  {
+    // match the surviving vertices with their groups (a class keeps one of its members)
+    std::unordered_set<typename GTr::vertex_descriptor> alive(cores.begin(), cores.end());
+    for(std::size_t i = 0; i < plan.groups.size(); ++i)
+      for(auto v : plan.groups[i].second)
+        if(alive.count(v)) { hooks.after(i, v); break; }
+  }
+  notify_changed(cores, pmesh, prm.visitor);
+  return r;
+}
+
+} // namespace Operators
+} // namespace internal
+
 /*!
  * \ingroup PkgQuadMeshProcessingRef
  *
@@ -778,36 +825,7 @@ template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Operation_result collapse_polychord(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
                                     PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  typedef internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
-  typedef boost::graph_traits<PolygonMesh> GTr;
-  P prm(pmesh, np);
-  internal::Operators::Polychord_collapse_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
-  plan.relaxation_steps = parameters::choose_parameter(parameters::get_parameter(np, internal_np::number_of_relaxation_steps), 0u);
-  Operation_result r = internal::Operators::check_collapse_polychord(h, pmesh, prm.vpm, prm.ecm, prm.gt, prm.placement, plan);
-  if(!r) return r;
-  std::vector<typename GTr::vertex_descriptor> cores;
-  if(plan.self_intersecting)
-  {
-    // validate the local rebuild first (the mesh is untouched on refusal)
-    r = internal::Operators::rebuild_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm, prm.gt, cores, false);
-    if(!r) return r;
-  }
-  internal::Operators::Merge_hooks<typename P::Placement, PolygonMesh> hooks(prm.placement, pmesh);
-  for(std::size_t i = 0; i < plan.groups.size(); ++i) hooks.before(i, plan.groups[i].second);
-  if(plan.self_intersecting)
-    internal::Operators::rebuild_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm, prm.gt, cores, true);
-  else
-    cores = internal::Operators::apply_collapse_polychord(plan, pmesh, prm.vpm, prm.ecm);
-  if(internal::Operators::Merge_hooks<typename P::Placement, PolygonMesh>::active)
-  {
-    // match the surviving vertices with their groups (a class keeps one of its members)
-    std::unordered_set<typename GTr::vertex_descriptor> alive(cores.begin(), cores.end());
-    for(std::size_t i = 0; i < plan.groups.size(); ++i)
-      for(auto v : plan.groups[i].second)
-        if(alive.count(v)) { hooks.after(i, v); break; }
-  }
-  internal::Operators::notify_changed(cores, pmesh, prm.visitor);
-  return r;
+  return internal::Operators::collapse_polychord_if(h, pmesh, np, [](const auto&) { return true; });
 }
 
 } // namespace Quad_mesh_processing

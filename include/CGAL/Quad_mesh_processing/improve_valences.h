@@ -8,6 +8,7 @@
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 #include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -53,6 +54,15 @@ namespace Quad_mesh_processing {
  * cancels pairs of valence-3 and valence-5 vertices one or two edges apart.
  * The rotation moves the free ends of the rotated edge to the centroid of
  * their neighbours (see `rotate_quad_edge()`); no other vertex moves.
+ *
+ * <b>Quality guard</b> (not in the seed): a rotation that the operator accepts
+ * is still refused when the worst scaled Jacobian of its two new quads and of
+ * the quads around its moved ends would fall below `min(0.2, the worst of
+ * them before)`: near a straight feature line, the valence rule alone rotates
+ * edges into quads with a flat corner (fandisk remeshed to 5,000 quads: the
+ * base mesh went from no quad below 0.1 to 7, each split into children with a
+ * corner of almost 180 degrees). Rotating an edge back in the pair sweep is not
+ * guarded (it restores the previous quads).
  * Deterministic: edges are visited in the order of `edges(pmesh)`.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
@@ -87,6 +97,12 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
   typedef typename GTr::vertex_descriptor vertex_descriptor;
   typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
   const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
+  // the guarded rotation (the pair sweep rotates back with rotate_quad_edge() itself)
+  auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) {
+    return internal::Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [](const auto& plan) {
+      return internal::Operators::edge_rotation_quality(plan).acceptable(internal::Operators::default_rotation_quality_bound);
+    });
+  };
   auto rotatable = [&](typename GTr::edge_descriptor e) {
     const auto h = halfedge(e, pmesh);
     return !is_border(h, pmesh) && !is_border(opposite(h, pmesh), pmesh) && !get(ecm, e);
@@ -105,7 +121,7 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
         {
           int f, c;
           internal::Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
-          if(internal::Operators::is_valence_improvement(f, c) && rotate_quad_edge(g, dir, pmesh, op_np)) return true;
+          if(internal::Operators::is_valence_improvement(f, c) && rotate(g, dir)) return true;
         }
       }
     return false;
@@ -126,7 +142,7 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
         saved.clear();
         for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
           for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh)) saved.emplace_back(x, get(vpm, x));
-        if(!rotate_quad_edge(h, directions[k], pmesh, op_np)) continue;
+        if(!rotate(h, directions[k])) continue;
         if(improve_near(h)) { applied += 2; break; }
         // rotating edge(h) back restores the connectivity, the saved points the geometry
         if(!rotate_quad_edge(h, directions[1 - k], pmesh, op_np)) { ++applied; break; }
@@ -159,7 +175,7 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
       {
         const bool ok = order[k] == Rotation_direction::counterclockwise ? ok1 : ok2;
         if(!ok) continue;
-        if(rotate_quad_edge(h, order[k], pmesh, op_np)) { ++applied; break; }
+        if(rotate(h, order[k])) { ++applied; break; }
       }
     }
     if(applied == 0) applied = pair_sweep(es);

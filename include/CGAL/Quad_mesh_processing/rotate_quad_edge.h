@@ -292,6 +292,33 @@ inline bool is_valence_improvement(int fewer, int closer)
 } // namespace Operators
 } // namespace internal
 
+namespace internal {
+namespace Operators {
+
+// rotate_quad_edge() with a caller's acceptance test: `accept(plan)` is called on the
+// validated plan before the mesh changes; when it returns false, the rotation is refused
+// (status degenerate) and the mesh is untouched.
+template <typename PolygonMesh, typename NamedParameters, typename Accept>
+Operation_result rotate_quad_edge_if(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                     Rotation_direction dir, PolygonMesh& pmesh, const NamedParameters& np,
+                                     const Accept& accept)
+{
+  typedef Operator_parameters<PolygonMesh, NamedParameters> P;
+  P prm(pmesh, np);
+  Edge_rotation_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
+  Operation_result r = check_rotate_quad_edge(h, dir, pmesh, prm.vpm, prm.ecm, prm.gt, plan);
+  if(!r) return r;
+  if(!accept(static_cast<const decltype(plan)&>(plan)))
+    return refuse(Operation_status::degenerate, "rotate_quad_edge: the caller's acceptance test refused the result");
+  apply_rotate_quad_edge(plan, pmesh, prm.vpm);
+  notify_changed(std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>{ source(h, pmesh), target(h, pmesh) },
+                 pmesh, prm.visitor);
+  return r;
+}
+
+} // namespace Operators
+} // namespace internal
+
 /*!
  * \ingroup PkgQuadMeshProcessingRef
  *
@@ -372,16 +399,7 @@ Operation_result rotate_quad_edge(typename boost::graph_traits<PolygonMesh>::hal
                                   Rotation_direction dir, PolygonMesh& pmesh,
                                   const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  typedef internal::Operators::Operator_parameters<PolygonMesh, CGAL_NP_CLASS> P;
-  P prm(pmesh, np);
-  internal::Operators::Edge_rotation_plan<PolygonMesh, typename boost::property_traits<typename P::VPM>::value_type> plan;
-  Operation_result r = internal::Operators::check_rotate_quad_edge(h, dir, pmesh, prm.vpm, prm.ecm, prm.gt, plan);
-  if(!r) return r;
-  internal::Operators::apply_rotate_quad_edge(plan, pmesh, prm.vpm);
-  internal::Operators::notify_changed(
-      std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>{ source(h, pmesh), target(h, pmesh) },
-      pmesh, prm.visitor);
-  return r;
+  return internal::Operators::rotate_quad_edge_if(h, dir, pmesh, np, [](const auto&) { return true; });
 }
 
 } // namespace Quad_mesh_processing

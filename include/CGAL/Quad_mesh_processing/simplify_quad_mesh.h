@@ -17,6 +17,7 @@
 #include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Surface_mesh.h>
@@ -76,7 +77,8 @@ struct Quad_simplification_report
   std::size_t polychord_collapses = 0;   ///< applied polychord collapses
   std::size_t diagonal_collapses = 0;    ///< applied quad vertex merges
   std::size_t polychord_rounds = 0, quad_rounds = 0; ///< passes of the two states of figure 4.8
-  std::map<Operation_status, std::size_t> refusals; ///< refused candidates by reason
+  std::map<Operation_status, std::size_t> refusals; ///< refused candidates by reason (the operators' validity tests)
+  std::size_t quality_refusals = 0;      ///< valid candidates refused by the quality guard
   std::size_t smoothing_moves = 0;       ///< accepted vertex moves of the a-posteriori smoothing
   std::size_t shape_moves = 0;           ///< vertex moves of `improve_quad_shapes()` after the smoothing
   bool cancelled = false;                ///< the visitor stopped the simplification
@@ -221,6 +223,14 @@ struct Changed_vertex_collector
  * from its ideal valence than all of its members were ("threshold tolerance"
  * of the seed: no valence deterioration). Self-intersecting polychords are
  * never collapsed (the operator refuses them); quad vertex merges unwind them.
+ *
+ * <b>Quality guard</b> (not in the seed): a valid collapse is also refused
+ * when the worst scaled Jacobian of the quads it leaves (the quads that
+ * replace the polychord's neighbours, or the quads around the merged vertex)
+ * would fall below `min(0.3, the worst of the quads they replace)`. An
+ * operation may keep a bad quad bad, but may not make a good region bad: the
+ * valence terms alone prefer merges that leave a quad with a flat corner (one
+ * quad alone on one side of a straight feature line).
  *
  * <b>Stop.</b> When the face count reaches `target_face_count` (a deletion
  * that would go below it is skipped, so the result is at or just above the
@@ -417,6 +427,25 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     return true;
   };
 
+  // The quality guard, as acceptance tests of the operators' validated plans (the flag tells
+  // a refusal by the guard from one by the operator's own tests).
+  auto polychord_guard = [&](bool& refused) {
+    return [&, flag = &refused](const auto& plan) {
+      *flag = !internal::Operators::polychord_collapse_quality(plan, pmesh, vpm).acceptable();
+      return !*flag;
+    };
+  };
+  auto diagonal_guard = [&](bool& refused) {
+    return [&, flag = &refused](const auto& plan) {
+      *flag = !internal::Operators::diagonal_collapse_quality(plan, pmesh, vpm).acceptable();
+      return !*flag;
+    };
+  };
+  auto count_refusal = [&](const Operation_result& r, bool quality_refused) {
+    if(quality_refused) ++report.quality_refusals;
+    else ++report.refusals[r.status()];
+  };
+
   // Collects the vertices of the region an operator changed.
   std::vector<vertex_descriptor> changed;
   Changed_vertex_collector<vertex_descriptor> collector{ &changed };
@@ -447,8 +476,9 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) continue;
       std::unordered_set<face_descriptor> region;
       faces_around(p.faces, pmesh, region);
-      const Operation_result r = collapse_polychord(p.halfedges.front(), pmesh, op_np);
-      if(!r) { ++report.refusals[r.status()]; continue; }
+      bool quality_refused = false;
+      const Operation_result r = internal::Operators::collapse_polychord_if(p.halfedges.front(), pmesh, op_np, polychord_guard(quality_refused));
+      if(!r) { count_refusal(r, quality_refused); continue; }
       touched.insert(region.begin(), region.end());
       ++applied;
       ++report.polychord_collapses;
@@ -538,8 +568,9 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       std::unordered_set<face_descriptor> region;
       faces_around(std::array<face_descriptor, 1>{ { f } }, pmesh, region);
       changed.clear();
-      const Operation_result r = collapse_diagonal(h, pmesh, op_cnp);
-      if(!r) { ++report.refusals[r.status()]; continue; }
+      bool quality_refused = false;
+      const Operation_result r = internal::Operators::collapse_diagonal_if(h, pmesh, op_cnp, diagonal_guard(quality_refused));
+      if(!r) { count_refusal(r, quality_refused); continue; }
       ++merged;
       ++report.diagonal_collapses;
       forget(region);
@@ -575,8 +606,10 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
           std::unordered_set<face_descriptor> pregion;
           faces_around(lp.second.faces, pmesh, pregion);
           changed.clear();
-          const Operation_result pr = collapse_polychord(lp.second.halfedges.front(), pmesh, op_cnp);
-          if(!pr) { ++report.refusals[pr.status()]; continue; }
+          bool quality_refused = false;
+          const Operation_result pr = internal::Operators::collapse_polychord_if(lp.second.halfedges.front(), pmesh, op_cnp,
+                                                                                 polychord_guard(quality_refused));
+          if(!pr) { count_refusal(pr, quality_refused); continue; }
           ++report.polychord_collapses;
           forget(pregion);
           collapsed = true;

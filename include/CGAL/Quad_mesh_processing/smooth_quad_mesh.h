@@ -6,6 +6,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_SMOOTH_QUAD_MESH_H
 
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/statistics.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -56,19 +57,29 @@ std::size_t feature_degree(typename boost::graph_traits<Mesh>::vertex_descriptor
 }
 
 // true when every quad of `ring` passes the exact corner test of the operators against its
-// reference normal (`normals`, taken before the move) with v moved to q; v is put back
+// reference normal (`normals`, taken before the move) with v moved to q, and the worst scaled
+// Jacobian of the ring does not fall below min(quality_bound, its value before the move);
+// v is put back
 template <typename Mesh, typename VPM, typename GT>
 bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, const typename boost::property_traits<VPM>::value_type& q,
                    const std::vector<typename boost::graph_traits<Mesh>::face_descriptor>& ring,
-                   const std::vector<std::array<double, 3>>& normals, const Mesh& m, VPM vpm, const GT& gt)
+                   const std::vector<std::array<double, 3>>& normals, const Mesh& m, VPM vpm, const GT& gt,
+                   double quality_bound)
 {
+  double before = 1., after = 1.;
+  if(quality_bound > 0.)
+    for(const auto f : ring) before = (std::min)(before, scaled_jacobian(Operators::quad_points(f, m, vpm)));
   const auto old = get(vpm, v);
   put(vpm, v, q);
   bool ok = true;
   for(std::size_t i = 0; i < ring.size() && ok; ++i)
-    ok = Operators::is_valid_new_quad(Operators::quad_points(ring[i], m, vpm), normals[i], gt);
+  {
+    const auto p = Operators::quad_points(ring[i], m, vpm);
+    ok = Operators::is_valid_new_quad(p, normals[i], gt);
+    if(ok && quality_bound > 0.) after = (std::min)(after, scaled_jacobian(p));
+  }
   put(vpm, v, old);
-  return ok;
+  return ok && after >= (std::min)(quality_bound, before);
 }
 
 } // namespace internal
@@ -92,8 +103,12 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  * A move is accepted only if every incident quad stays positive in the exact
  * corner test of the operators (each corner triangle positively oriented
  * against the quad's reference normal before the move and against its own
- * normal after it); otherwise half the move is tried, then a quarter, then
- * the vertex stays. Hence smoothing never creates an inverted quad.
+ * normal after it) and the worst scaled Jacobian of the incident quads does not
+ * fall below `min(0.3, its value before the move)` (not in the seed: near
+ * feature curves, the centroidal moves alone flattened corners to almost 180
+ * degrees; fandisk remeshed to 5,000 quads had 11 quads below 0.1, from a base
+ * mesh with none); otherwise half the move is tried, then a quarter, then the
+ * vertex stays. Hence smoothing never creates an inverted quad.
  * Vertices are visited in the order of `vertices(pmesh)` (Gauss-Seidel), so
  * the result is deterministic.
  *
@@ -140,7 +155,7 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
   std::vector<face_descriptor> ring;
   std::vector<std::array<double, 3>> ring_normals;
   auto ring_valid = [&](vertex_descriptor v, const Point& q) {
-    return internal::ring_valid_at(v, q, ring, ring_normals, pmesh, vpm, gt);
+    return internal::ring_valid_at(v, q, ring, ring_normals, pmesh, vpm, gt, internal::Operators::default_quality_bound);
   };
 
   std::size_t moves = 0;

@@ -47,6 +47,12 @@ struct Default_operator_visitor
 namespace internal {
 namespace Operators {
 
+// The bound (scaled Jacobian) of the quality guard of the deletions and of the smoothing
+// (internal/Operators/quality_guard.h), and of the edge rotations (which delete nothing and are
+// applied for the valences only; measured in qCoarsen).
+constexpr double default_quality_bound = 0.3;
+constexpr double default_rotation_quality_bound = 0.2;
+
 // Calls visitor.on_changed_vertex for every vertex of the faces around `cores` (and the cores),
 // once each, in an order that does not depend on addresses (remove_repeated_descriptors()).
 template <typename PolygonMesh, typename Visitor>

@@ -18,6 +18,7 @@
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 
 #include <CGAL/Random.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -289,7 +290,6 @@ public:
 
   // ---------------------------------------------------------------- geometry helpers
   static Vec to_vec(const Point& p) { return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } }; }
-  static std::array<Vec, 4> to_vec(const std::array<Point, 4>& q) { return { to_vec(q[0]), to_vec(q[1]), to_vec(q[2]), to_vec(q[3]) }; }
   Vec P(vertex_descriptor v) const { return to_vec(get(vpm_, v)); }
 
   // cached per vertex: valence * 4 + 2 * (feature vertex) + (border vertex); refreshed for
@@ -728,10 +728,7 @@ public:
       const Operation_result r = Operators::check_rotate_quad_edge(
           h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan);
       if(!r) { ++report_.rotation_refusals; continue; }
-      double before = 1., after = 1.;
-      for(const auto& q : plan.old_quads) before = (std::min)(before, scaled_jacobian(to_vec(q)));
-      for(const auto& q : plan.new_quads) after = (std::min)(after, scaled_jacobian(to_vec(q)));
-      if(after < (std::min)(rotation_quality_, before)) { ++report_.rotation_quality_refusals; continue; }
+      if(!Operators::edge_rotation_quality(plan).acceptable(rotation_quality_)) { ++report_.rotation_quality_refusals; continue; }
       Operators::apply_rotate_quad_edge(plan, pm_, vpm_);
       for(std::size_t i : { std::size_t(0), std::size_t(3), std::size_t(s), std::size_t(s) + 3 }) refresh_info(plan.hex[i]);
       if(touched) touched->insert(touched->end(), plan.hex.begin(), plan.hex.end());
@@ -810,89 +807,22 @@ public:
     }
   }
 
-  // scaled Jacobian of DESIGN section 4 (min over the corners; 0 for a degenerate quad)
-  static double scaled_jacobian(const std::array<Vec, 4>& p)
+  // Quality guard of the quMerge (not in the seed, Operators::diagonal_collapse_quality()):
+  // the quads around the merged vertex, and the quad merged from a removed doublet (without
+  // it, fandisk at 1/4 kept 374 merges that left a quad below 0.01).
+  bool quality_ok(const Operators::Diagonal_collapse_plan<PolygonMesh, Point>& plan) const
   {
-    Vec n = cross(sub(p[2], p[0]), sub(p[3], p[1]));
-    if(!normalize(n)) return 0.;
-    double m = 1.;
-    for(std::size_t i = 0; i < 4; ++i)
-    {
-      const Vec e1 = sub(p[(i + 1) % 4], p[i]), e2 = sub(p[(i + 3) % 4], p[i]);
-      const double l = norm(e1) * norm(e2);
-      if(!(l > 0.)) return 0.;
-      m = (std::min)(m, dot(n, cross(e1, e2)) / l);
-    }
-    return m;
+    return Operators::diagonal_collapse_quality(plan, pm_, vpm_).acceptable(quality_bound_);
   }
 
-  // Quality guard of the quMerge (not in the seed): the worst scaled Jacobian of the quads
-  // around the merged vertex must not fall below min(quality_bound, its value before).
-  // The two quads through a removed doublet vertex count before; the quad merged from them
-  // counts after (without it, fandisk at 1/4 kept 374 merges that left a quad below 0.01).
-  bool quality_ok(const Operators::Diagonal_collapse_plan<PolygonMesh, Point>& plan)
-  {
-    const Vec pos = to_vec(plan.position);
-    const face_descriptor f0 = face(plan.h, pm_);
-    double before = 1., after = 1.;
-    for(vertex_descriptor x : { plan.a, plan.c })
-      for(halfedge_descriptor k : CGAL::halfedges_around_target(x, pm_))
-      {
-        if(is_border(k, pm_) || face(k, pm_) == f0) continue;
-        std::array<Vec, 4> q, qn;
-        bool skip = false;
-        halfedge_descriptor t = k;
-        for(std::size_t i = 0; i < 4; ++i, t = next(t, pm_))
-        {
-          const vertex_descriptor w = target(t, pm_);
-          if((plan.doublet_b && w == plan.b) || (plan.doublet_d && w == plan.d)) skip = true;
-          q[i] = P(w);
-          qn[i] = (w == plan.a || w == plan.c) ? pos : q[i];
-        }
-        before = (std::min)(before, scaled_jacobian(q));
-        if(!skip) after = (std::min)(after, scaled_jacobian(qn));
-      }
-    // the quads merged from the doublets (their two quads are counted above, before)
-    for(int i = 0; i < 2; ++i)
-    {
-      if(!(i == 0 ? plan.doublet_b : plan.doublet_d)) continue;
-      const auto& m = i == 0 ? plan.merged_b : plan.merged_d;
-      const std::array<Vec, 4> q = { pos, P(m[1]), P(m[2]), P(m[3]) };
-      after = (std::min)(after, scaled_jacobian(q));
-    }
-    return after >= (std::min)(quality_bound_, before);
-  }
-
-  // The same guard for the qeMerge: the worst scaled Jacobian of the new quads and of the
-  // outside quads whose corners move must not fall below min(quality_bound, the worst of the
-  // quads they replace or change). Without it, merges along feature curves leave quads with
-  // two consecutive feature edges and a flat corner between them (fandisk at 1/4: 269 quads
-  // below 0.05).
+  // The same guard for the qeMerge (Operators::local_rebuild_quality()): the new quads and
+  // the outside quads whose corners move. Without it, merges along feature curves leave quads
+  // with two consecutive feature edges and a flat corner between them (fandisk at 1/4: 269
+  // quads below 0.05).
   template <typename Plan>
   bool qe_quality_ok(const Plan& plan) const
   {
-    double before = 1., after = 1.;
-    for(face_descriptor f : plan.region)
-      before = (std::min)(before, scaled_jacobian(to_vec(Operators::quad_points(f, pm_, vpm_))));
-    for(const auto& Q : plan.quads)
-    {
-      std::array<Vec, 4> q;
-      for(std::size_t i = 0; i < 4; ++i) q[i] = to_vec(plan.pos[std::size_t(Q[i])]);
-      after = (std::min)(after, scaled_jacobian(q));
-    }
-    for(std::size_t i = 0; i < plan.vd.size(); ++i)
-    {
-      if(!plan.moved[i] || plan.is_new(int(i)) || plan.removed[i]) continue;
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(plan.vd[i], pm_))
-      {
-        if(is_border(h, pm_)) continue;
-        const face_descriptor g = face(h, pm_);
-        if(std::find(plan.region.begin(), plan.region.end(), g) != plan.region.end()) continue;
-        before = (std::min)(before, scaled_jacobian(to_vec(Operators::quad_points(g, pm_, vpm_))));
-        after = (std::min)(after, scaled_jacobian(to_vec(plan.new_corners(g, pm_, vpm_))));
-      }
-    }
-    return after >= (std::min)(quality_bound_, before);
+    return Operators::local_rebuild_quality(plan, pm_, vpm_).acceptable(quality_bound_);
   }
 
   bool check_error(const Vec& p)
@@ -1036,8 +966,8 @@ private:
   Operators::Edge_rotation_plan<PolygonMesh, Point> rot_plan_;
   std::vector<std::array<double, 3>> ring_n_;
   double diag_ = 1.;
-  static constexpr double quality_bound_ = 0.3;
-  static constexpr double rotation_quality_ = 0.2;
+  static constexpr double quality_bound_ = Operators::default_quality_bound;
+  static constexpr double rotation_quality_ = Operators::default_rotation_quality_bound;
   std::array<double, 17> irregular_pow_; // irregular_factor^k for k = -8..8
   std::size_t nfaces_ = 0;
   std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
