@@ -79,6 +79,7 @@ struct Quad_simplification_report
   std::size_t polychord_rounds = 0, quad_rounds = 0; ///< passes of the two states of figure 4.8
   std::map<Operation_status, std::size_t> refusals; ///< refused candidates by reason (the operators' validity tests)
   std::size_t quality_refusals = 0;      ///< valid candidates refused by the quality guard
+  bool quality_guard_released = false;   ///< the guard alone stopped the simplification above the target, and was switched off
   std::size_t smoothing_moves = 0;       ///< accepted vertex moves of the a-posteriori smoothing
   std::size_t shape_moves = 0;           ///< vertex moves of `improve_quad_shapes()` after the smoothing
   bool cancelled = false;                ///< the visitor stopped the simplification
@@ -224,13 +225,21 @@ struct Changed_vertex_collector
  * of the seed: no valence deterioration). Self-intersecting polychords are
  * never collapsed (the operator refuses them); quad vertex merges unwind them.
  *
- * <b>Quality guard</b> (not in the seed): a valid collapse is also refused
- * when the worst scaled Jacobian of the quads it leaves (the quads that
- * replace the polychord's neighbours, or the quads around the merged vertex)
- * would fall below `min(0.3, the worst of the quads they replace)`. An
- * operation may keep a bad quad bad, but may not make a good region bad: the
- * valence terms alone prefer merges that leave a quad with a flat corner (one
- * quad alone on one side of a straight feature line).
+ * <b>Quality guard</b> (not in the seed): a valid collapse that touches a
+ * feature curve or the border (a vertex of the quads it changes is on a
+ * feature or border edge) is also refused when the worst scaled Jacobian of
+ * the quads it leaves (the quads that replace the polychord's neighbours, or
+ * the quads around the merged vertex) would fall below `min(0.3, the worst of
+ * the quads they replace)`. An operation may keep a bad quad bad, but may not
+ * make a good region bad: there, where the operators pin vertices to the
+ * curves, the valence terms alone prefer merges that leave a quad with a flat
+ * corner (one quad alone on one side of a straight feature line). Away from
+ * the constraints the guard is off: at coarse levels on curved surfaces the
+ * scaled Jacobian of good quads falls with their non-planarity, and the guard
+ * then refused the collapses that keep the shape (a torus remeshed to 576
+ * quads: Hausdorff 0.16 `d_B` with the guard everywhere, 0.0097 without). If
+ * the guard alone stops the simplification more than 5 % above
+ * `target_face_count`, it is switched off for the rest of the run (`Quad_simplification_report::quality_guard_released`).
  *
  * <b>Stop.</b> When the face count reaches `target_face_count` (a deletion
  * that would go below it is skipped, so the result is at or just above the
@@ -427,17 +436,21 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     return true;
   };
 
-  // The quality guard, as acceptance tests of the operators' validated plans (the flag tells
-  // a refusal by the guard from one by the operator's own tests).
+  // The quality guard, as acceptance tests of the operators' validated plans, for the deletions
+  // that touch a feature curve or the border (the flag tells a refusal by the guard from one by
+  // the operator's own tests); switched off if it alone stops the simplification above the target.
+  bool guard_on = true;
   auto polychord_guard = [&](bool& refused) {
     return [&, flag = &refused](const auto& plan) {
-      *flag = !internal::Operators::polychord_collapse_quality(plan, pmesh, vpm).acceptable();
+      *flag = guard_on && internal::Operators::touches_constraints(plan, pmesh, ecm) &&
+              !internal::Operators::polychord_collapse_quality(plan, pmesh, vpm).acceptable();
       return !*flag;
     };
   };
   auto diagonal_guard = [&](bool& refused) {
     return [&, flag = &refused](const auto& plan) {
-      *flag = !internal::Operators::diagonal_collapse_quality(plan, pmesh, vpm).acceptable();
+      *flag = guard_on && internal::Operators::touches_constraints(plan, pmesh, ecm) &&
+              !internal::Operators::diagonal_collapse_quality(plan, pmesh, vpm).acceptable();
       return !*flag;
     };
   };
@@ -624,7 +637,18 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       }
     }
     if(stop) break;
-    if(merged == 0) break; // nothing applicable is left
+    if(merged == 0)
+    {
+      // nothing applicable is left: go on without the guard if it refused something and the
+      // mesh is more than 5 % above the target
+      if(guard_on && report.quality_refusals > 0 && target_faces > 0 && double(face_count(pmesh)) > 1.05 * double(target_faces))
+      {
+        guard_on = false;
+        report.quality_guard_released = true;
+        continue;
+      }
+      break;
+    }
   }
 
   if(!report.cancelled && smoothing > 0)

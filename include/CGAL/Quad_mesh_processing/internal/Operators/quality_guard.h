@@ -39,6 +39,38 @@ struct Quality_change
   bool acceptable(double bound = default_quality_bound) const { return after >= (std::min)(bound, before); }
 };
 
+// Whether a planned deletion touches a feature curve or the border: a vertex of the quads
+// around the merged pair (quad vertex merge), or any vertex the plan met (polychord collapse),
+// is on a feature edge or on the border.
+template <typename PolygonMesh, typename ECM>
+bool is_constrained_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm, const ECM& ecm)
+{
+  for(auto h : CGAL::halfedges_around_target(v, pm))
+    if(get(ecm, edge(h, pm)) || is_border(h, pm) || is_border(opposite(h, pm), pm)) return true;
+  return false;
+}
+
+template <typename PolygonMesh, typename ECM, typename Point>
+bool touches_constraints(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const ECM& ecm)
+{
+  for(auto x : { plan.a, plan.c })
+    for(auto k : CGAL::halfedges_around_target(x, pm))
+    {
+      if(is_border(k, pm)) return true;
+      for(auto w : CGAL::vertices_around_face(k, pm))
+        if(is_constrained_vertex(w, pm, ecm)) return true;
+    }
+  return false;
+}
+
+template <typename PolygonMesh, typename ECM, typename Point>
+bool touches_constraints(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const ECM& ecm)
+{
+  for(auto v : plan.local)
+    if(is_constrained_vertex(v, pm, ecm)) return true;
+  return false;
+}
+
 // The quads around the merged pair of a planned quad vertex merge (without the merged quad):
 // before with their corners, after with the merged vertex at the planned position; the two quads
 // through a removed doublet count before, the quad merged from them counts after.
