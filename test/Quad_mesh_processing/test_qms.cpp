@@ -219,6 +219,58 @@ void test_determinism_and_cancel()
   QMP_EXPECT(thrown, "a triangle mesh is refused, " << name);
 }
 
+// The quality guard (feature_quality_guard): off by default; on, no quad at a feature vertex
+// falls below min(0.3, the worst quad of the input) = 0.3 (without smoothing, whose own guard
+// keeps the bound too), unless the guard was released.
+template <class Mesh>
+void test_feature_guard()
+{
+  const std::string what = std::string("QMS feature quality guard, ") + mesh_name<Mesh>();
+  for(int on = 0; on < 2; ++on)
+  {
+    // the linear split of the triangulated 6 x 6 cube (1,296 quads, worst scaled Jacobian
+    // 0.707), its 12 edges marked
+    Mesh m;
+    QMP::make_quad_cube(6, m, 6.);
+    CGAL::Polygon_mesh_processing::triangulate_faces(m);
+    QMP::linear_quad_split(m);
+    std::unordered_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> fm;
+    auto vpm = get(CGAL::vertex_point, m);
+    for(auto e : edges(m))
+    {
+      const Point_3 p = get(vpm, source(e, m)), q = get(vpm, target(e, m));
+      int same = 0; // coordinates extreme and equal at both ends: two on a cube edge
+      for(int i = 0; i < 3; ++i) same += (p[i] == q[i] && (p[i] == 0. || p[i] == 6.)) ? 1 : 0;
+      fm[e] = same >= 2;
+    }
+    auto ecm = boost::make_assoc_property_map(fm);
+    const auto r = QMP::simplify_quad_mesh(
+        m, QMP::parameters::feature_quality_guard(on == 1, QMP::parameters::target_face_count(std::size_t(300))
+                                                                 .edge_is_constrained_map(ecm)
+                                                                 .number_of_iterations(0u)));
+    expect_valid(m, 2, 0, what);
+    if(on == 0)
+    {
+      QMP_EXPECT_EQ(r.quality_refusals, std::size_t(0), what << ": off by default");
+      continue;
+    }
+    QMP_EXPECT(r.quality_refusals > 0, what << ": the guard refused nothing");
+    std::cout << what << ": " << count_faces(m) << " faces, " << r.quality_refusals << " refused by the guard"
+              << (r.quality_guard_released ? ", released" : "") << std::endl;
+    if(r.quality_guard_released) continue;
+    std::size_t bad = 0;
+    for(auto f : faces(m))
+    {
+      bool at_feature = false;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+        for(auto g : CGAL::halfedges_around_target(target(h, m), m))
+          if(fm[edge(g, m)]) at_feature = true;
+      if(at_feature && QMP::scaled_jacobian(QMP::internal::Operators::quad_points(f, m, vpm)) < 0.3) ++bad;
+    }
+    QMP_EXPECT_EQ(bad, std::size_t(0), what << ": quads below 0.3 at a feature vertex");
+  }
+}
+
 int main()
 {
   test_cube<SM>(); QMP_ALSO_ON_POLYHEDRON(test_cube<Polyhedron>());
@@ -226,6 +278,7 @@ int main()
   test_grid_and_genus2<SM>(); QMP_ALSO_ON_POLYHEDRON(test_grid_and_genus2<Polyhedron>());
   test_irregular<SM>(); QMP_ALSO_ON_POLYHEDRON(test_irregular<Polyhedron>());
   test_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_features<Polyhedron>());
+  test_feature_guard<SM>(); QMP_ALSO_ON_POLYHEDRON(test_feature_guard<Polyhedron>());
   test_determinism_and_cancel<SM>(); QMP_ALSO_ON_POLYHEDRON(test_determinism_and_cancel<Polyhedron>());
   return qmp_test::report("test_qms");
 }

@@ -417,7 +417,10 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   if(method == Simplification_method::QMS)
   {
     const Quad_simplification_report r = simplify_quad_mesh(
-        output, parameters::target_face_count(quarter).edge_is_constrained_map(output_features).number_of_iterations(5u));
+        output, parameters::feature_quality_guard(report.preprocessed_faces > 0,
+                                                  parameters::target_face_count(quarter)
+                                                      .edge_is_constrained_map(output_features)
+                                                      .number_of_iterations(5u)));
     report.polychord_collapses = r.polychord_collapses;
     report.diagonal_collapses = r.diagonal_collapses;
   }

@@ -48,6 +48,7 @@ using namespace CGAL::internal_np;
 enum alpha_q_t { alpha_q };
 enum alpha_d_t { alpha_d };
 enum alpha_v_t { alpha_v };
+enum feature_quality_guard_t { feature_quality_guard };
 } // namespace internal_np
 
 namespace parameters {
@@ -63,6 +64,11 @@ CGAL_QMP_QMS_PARAM(alpha_d, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// weight `alpha_v` of the valence term of the QMS priority. Default 0.9.
 CGAL_QMP_QMS_PARAM(alpha_v, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// whether QMS applies its quality guard to the deletions that touch a feature curve or the
+/// border (`bool`, see `simplify_quad_mesh()`). Default `false`; `remesh_by_simplification()`
+/// turns it on after its isotropic pre-remeshing.
+CGAL_QMP_QMS_PARAM(feature_quality_guard, bool)
 #undef CGAL_QMP_QMS_PARAM
 } // namespace parameters
 
@@ -225,7 +231,8 @@ struct Changed_vertex_collector
  * of the seed: no valence deterioration). Self-intersecting polychords are
  * never collapsed (the operator refuses them); quad vertex merges unwind them.
  *
- * <b>Quality guard</b> (not in the seed): a valid collapse that touches a
+ * <b>Quality guard</b> (not in the seed, off by default, named parameter
+ * `feature_quality_guard`): a valid collapse that touches a
  * feature curve or the border (a vertex of the quads it changes is on a
  * feature or border edge) is also refused when the worst scaled Jacobian of
  * the quads it leaves (the quads that replace the polychord's neighbours, or
@@ -240,6 +247,13 @@ struct Changed_vertex_collector
  * quads: Hausdorff 0.16 `d_B` with the guard everywhere, 0.0097 without). If
  * the guard alone stops the simplification more than 5 % above
  * `target_face_count`, it is switched off for the rest of the run (`Quad_simplification_report::quality_guard_released`).
+ * It is off by default because on the seed's inputs (linear splits of CAD tessellations, whose
+ * feature curves keep every vertex) it leads QMS into states where the operators refuse every
+ * collapse left: the split of a triangulated cube with 12 x 12 quads per side and sharp edges,
+ * simplified to 150 quads, stops at 478 with it and at 159 without. On the isotropic,
+ * paired mesh of `remesh_by_simplification()`'s pre-remeshing it removes the flat corners
+ * (fandisk remeshed to 5,000 quads: worst scaled Jacobian 0 -> 0.300, Hausdorff 0.0060 -> 0.0040
+ * `d_B`).
  *
  * <b>Stop.</b> When the face count reaches `target_face_count` (a deletion
  * that would go below it is skipped, so the result is at or just above the
@@ -271,6 +285,7 @@ struct Changed_vertex_collector
  *   \cgalParamNBegin{target_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::target_face_count()`} \cgalParamDefault{0} \cgalParamNEnd
  *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`} \cgalParamDefault{infinite} \cgalParamNEnd
  *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
+ *   \cgalParamNBegin{feature_quality_guard} \cgalParamDescription{`Quad_mesh_processing::parameters::feature_quality_guard()`} \cgalParamDefault{`false`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
@@ -310,6 +325,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   const double aq = choose_parameter(get_parameter(np, internal_np::alpha_q), 0.05);
   const double ad = choose_parameter(get_parameter(np, internal_np::alpha_d), 0.05);
   const double av = choose_parameter(get_parameter(np, internal_np::alpha_v), 0.9);
+  const bool use_guard = choose_parameter(get_parameter(np, internal_np::feature_quality_guard), false);
   const unsigned int smoothing = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
   Quad_simplification_visitor_base default_visitor;
   auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), default_visitor);
@@ -439,7 +455,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   // The quality guard, as acceptance tests of the operators' validated plans, for the deletions
   // that touch a feature curve or the border (the flag tells a refusal by the guard from one by
   // the operator's own tests); switched off if it alone stops the simplification above the target.
-  bool guard_on = true;
+  bool guard_on = use_guard;
   auto polychord_guard = [&](bool& refused) {
     return [&, flag = &refused](const auto& plan) {
       *flag = guard_on && internal::Operators::touches_constraints(plan, pmesh, ecm) &&
