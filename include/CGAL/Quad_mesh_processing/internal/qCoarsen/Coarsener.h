@@ -106,6 +106,15 @@ class Coarsener
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_vertex_property_t<int>>::type VInt;
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<std::uint64_t>>::type FStamp;
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_edge_property_t<std::uint64_t>>::type EStamp;
+  // the alignment metric of a face for its version (0: none yet)
+  struct Alignment_cache
+  {
+    std::uint64_t version = 0;
+    double value = 1.;
+    Vec x{ { 0., 0., 0. } }, n{ { 0., 0., 1. } };
+    bool has_x = false;
+  };
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<Alignment_cache>>::type FAlign;
 
   struct Entry
   {
@@ -145,6 +154,7 @@ public:
       vinfo_(get(CGAL::dynamic_vertex_property_t<int>(), pm)),
       fver_(get(CGAL::dynamic_face_property_t<std::uint64_t>(), pm)),
       fstamp_(get(CGAL::dynamic_face_property_t<std::uint64_t>(), pm)),
+      acache_(get(CGAL::dynamic_face_property_t<Alignment_cache>(), pm)),
       estamp_(get(CGAL::dynamic_edge_property_t<std::uint64_t>(), pm))
   {
     t0_ = std::chrono::steady_clock::now();
@@ -161,7 +171,7 @@ public:
     for(int k = -8; k <= 8; ++k) irregular_pow_[std::size_t(k + 8)] = std::pow(s_.irregular_factor, double(k));
     diag_ = norm(sub(hi, lo));
     if(!(diag_ > 0.)) diag_ = 1.;
-    for(face_descriptor f : faces(pm_)) { put(fver_, f, 0); put(fstamp_, f, 0); ++nfaces_; }
+    for(face_descriptor f : faces(pm_)) { put(fver_, f, 0); put(fstamp_, f, 0); put(acache_, f, Alignment_cache()); ++nfaces_; }
     for(edge_descriptor e : edges(pm_)) put(estamp_, e, 0);
     report_.faces_before = nfaces_;
     report_.bbox_diagonal = diag_;
@@ -390,6 +400,27 @@ public:
     return m ? s / m : 1.;
   }
 
+  // quad_alignment() of face(h), cached per face version: a face's corners, and the alignment
+  // vectors of its corners, change only in an update that gives it a new version. The result
+  // does not depend on which halfedge of the face is given (the normal is the same, the
+  // alignment vector turns by a multiple of 90 degrees, and align_term() is 4-RoSy invariant).
+  double face_alignment_cached(halfedge_descriptor h, Vec& x, bool& has_x, Vec& n)
+  {
+    const face_descriptor f = face(h, pm_);
+    const std::uint64_t v = get(fver_, f);
+    Alignment_cache c = get(acache_, f);
+    if(v == 0 || c.version != v)
+    {
+      c.version = v;
+      c.value = quad_alignment(h, c.x, c.has_x, c.n);
+      put(acache_, f, c);
+    }
+    x = c.x;
+    has_x = c.has_x;
+    n = c.n;
+    return c.value;
+  }
+
   int ideal(bool border) const { return border ? 3 : 4; }
 
   // V and the worst-valence switch over (valence, border) lists
@@ -501,7 +532,7 @@ public:
     const double D = imp * norm(sub(P(a), P(c))) / diag_;
     Vec x, n;
     bool has_x;
-    const double Ab = quad_alignment(h, x, has_x, n);
+    const double Ab = face_alignment_cached(h, x, has_x, n);
     double Aa = 1.;
     if(has_x)
     {
@@ -583,7 +614,7 @@ public:
     {
       Vec x, n;
       bool has_x;
-      Ab += 0.5 * quad_alignment(k, x, has_x, n);
+      Ab += 0.5 * face_alignment_cached(k, x, has_x, n);
       Vec t;
       Aa += 0.5 * ((has_x && tangent_dir(sub(cb, ca), n, t)) ? align_term(x, true, t) : 1.);
     }
@@ -955,6 +986,7 @@ private:
   VStamp vstamp_;
   VInt vinfo_;
   FStamp fver_, fstamp_;
+  FAlign acache_;
   EStamp estamp_;
   std::unique_ptr<Quad_quadrics<PolygonMesh>> quadrics_;
   std::unique_ptr<Reference_surface<GT>> ref_;
