@@ -456,17 +456,10 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   // that touch a feature curve or the border (the flag tells a refusal by the guard from one by
   // the operator's own tests); switched off if it alone stops the simplification above the target.
   bool guard_on = use_guard;
-  auto polychord_guard = [&](bool& refused) {
+  auto guard = [&](bool& refused) {
     return [&, flag = &refused](const auto& plan) {
       *flag = guard_on && internal::Operators::touches_constraints(plan, pmesh, ecm) &&
-              !internal::Operators::polychord_collapse_quality(plan, pmesh, vpm).acceptable();
-      return !*flag;
-    };
-  };
-  auto diagonal_guard = [&](bool& refused) {
-    return [&, flag = &refused](const auto& plan) {
-      *flag = guard_on && internal::Operators::touches_constraints(plan, pmesh, ecm) &&
-              !internal::Operators::diagonal_collapse_quality(plan, pmesh, vpm).acceptable();
+              !internal::Operators::plan_quality(plan, pmesh, vpm).acceptable();
       return !*flag;
     };
   };
@@ -506,7 +499,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       std::unordered_set<face_descriptor> region;
       faces_around(p.faces, pmesh, region);
       bool quality_refused = false;
-      const Operation_result r = internal::Operators::collapse_polychord_if(p.halfedges.front(), pmesh, op_np, polychord_guard(quality_refused));
+      const Operation_result r = internal::Operators::collapse_polychord_if(p.halfedges.front(), pmesh, op_np, guard(quality_refused));
       if(!r) { count_refusal(r, quality_refused); continue; }
       touched.insert(region.begin(), region.end());
       ++applied;
@@ -598,7 +591,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       faces_around(std::array<face_descriptor, 1>{ { f } }, pmesh, region);
       changed.clear();
       bool quality_refused = false;
-      const Operation_result r = internal::Operators::collapse_diagonal_if(h, pmesh, op_cnp, diagonal_guard(quality_refused));
+      const Operation_result r = internal::Operators::collapse_diagonal_if(h, pmesh, op_cnp, guard(quality_refused));
       if(!r) { count_refusal(r, quality_refused); continue; }
       ++merged;
       ++report.diagonal_collapses;
@@ -637,7 +630,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
           changed.clear();
           bool quality_refused = false;
           const Operation_result pr = internal::Operators::collapse_polychord_if(lp.second.halfedges.front(), pmesh, op_cnp,
-                                                                                 polychord_guard(quality_refused));
+                                                                                 guard(quality_refused));
           if(!pr) { count_refusal(pr, quality_refused); continue; }
           ++report.polychord_collapses;
           forget(pregion);

@@ -57,29 +57,25 @@ std::size_t feature_degree(typename boost::graph_traits<Mesh>::vertex_descriptor
 }
 
 // true when every quad of `ring` passes the exact corner test of the operators against its
-// reference normal (`normals`, taken before the move) with v moved to q, and the worst scaled
-// Jacobian of the ring does not fall below min(quality_bound, its value before the move);
-// v is put back
+// reference normal (`normals`, taken before the move) with v moved to q, and its worst scaled
+// Jacobian is at least `min_quality` (the caller's min(bound, value before the move); below -1:
+// no such test); v is put back
 template <typename Mesh, typename VPM, typename GT>
 bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, const typename boost::property_traits<VPM>::value_type& q,
                    const std::vector<typename boost::graph_traits<Mesh>::face_descriptor>& ring,
                    const std::vector<std::array<double, 3>>& normals, const Mesh& m, VPM vpm, const GT& gt,
-                   double quality_bound)
+                   double min_quality)
 {
-  double before = 1., after = 1.;
-  if(quality_bound > 0.)
-    for(const auto f : ring) before = (std::min)(before, scaled_jacobian(Operators::quad_points(f, m, vpm)));
   const auto old = get(vpm, v);
   put(vpm, v, q);
   bool ok = true;
   for(std::size_t i = 0; i < ring.size() && ok; ++i)
   {
     const auto p = Operators::quad_points(ring[i], m, vpm);
-    ok = Operators::is_valid_new_quad(p, normals[i], gt);
-    if(ok && quality_bound > 0.) after = (std::min)(after, scaled_jacobian(p));
+    ok = Operators::is_valid_new_quad(p, normals[i], gt) && (min_quality < -1. || scaled_jacobian(p) >= min_quality);
   }
   put(vpm, v, old);
-  return ok && after >= (std::min)(quality_bound, before);
+  return ok;
 }
 
 } // namespace internal
@@ -154,8 +150,9 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
   // is the 1-ring of v still valid if v moves to q? (exact corner test of the operators)
   std::vector<face_descriptor> ring;
   std::vector<std::array<double, 3>> ring_normals;
+  double min_quality = 0.; // min(bound, worst scaled Jacobian of the ring before the move)
   auto ring_valid = [&](vertex_descriptor v, const Point& q) {
-    return internal::ring_valid_at(v, q, ring, ring_normals, pmesh, vpm, gt, internal::Operators::default_quality_bound);
+    return internal::ring_valid_at(v, q, ring, ring_normals, pmesh, vpm, gt, min_quality);
   };
 
   std::size_t moves = 0;
@@ -178,6 +175,9 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
         ring_normals.push_back(n);
       }
       if(!quads || ring.empty()) continue;
+      min_quality = internal::Operators::default_quality_bound;
+      for(face_descriptor f : ring)
+        min_quality = (std::min)(min_quality, scaled_jacobian(internal::Operators::quad_points(f, pmesh, vpm)));
 
       const std::array<double, 3> p = to_a(get(vpm, v));
       std::array<double, 3> target = p;

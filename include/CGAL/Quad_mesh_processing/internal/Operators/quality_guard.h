@@ -45,9 +45,7 @@ struct Quality_change
 template <typename PolygonMesh, typename ECM>
 bool is_constrained_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm, const ECM& ecm)
 {
-  for(auto h : CGAL::halfedges_around_target(v, pm))
-    if(get(ecm, edge(h, pm)) || is_border(h, pm) || is_border(opposite(h, pm), pm)) return true;
-  return false;
+  return is_feature_vertex(v, pm, ecm) || internal::is_boundary_vertex(v, pm);
 }
 
 template <typename PolygonMesh, typename ECM, typename Point>
@@ -170,6 +168,19 @@ Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point
   for(const auto& p : plan.old_quads) q.before = (std::min)(q.before, scaled_jacobian(p));
   for(const auto& p : plan.new_quads) q.after = (std::min)(q.after, scaled_jacobian(p));
   return q;
+}
+
+// The guard's measure of a planned deletion, by the type of its plan (QMS's acceptance test).
+template <typename PolygonMesh, typename VPM, typename Point>
+Quality_change plan_quality(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm)
+{
+  return diagonal_collapse_quality(plan, pm, vpm);
+}
+
+template <typename PolygonMesh, typename VPM, typename Point>
+Quality_change plan_quality(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm)
+{
+  return polychord_collapse_quality(plan, pm, vpm);
 }
 
 } // namespace Operators
