@@ -6,6 +6,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_COLLAPSE_DIAGONAL_H
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/Flat_hash_map.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 #include <CGAL/Quad_mesh_processing/vertex_placement.h>
 
@@ -13,8 +14,6 @@
 
 #include <array>
 #include <sstream>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -63,7 +62,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
 
   // The faces around a and c; all must be quads.
   std::vector<face_descriptor> fa, fc;
-  std::unordered_set<vertex_descriptor> na; // virtual one-ring of a (all corners of its faces)
+  Flat_hash_map<vertex_descriptor, char> na; // virtual one-ring of a (all corners of its faces)
   for(halfedge_descriptor g : CGAL::halfedges_around_target(a, pm))
   {
     if(is_border(g, pm)) continue;
@@ -71,7 +70,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
       return refuse(Operation_status::not_quad, "collapse_diagonal: a face around source(h) is not a quad");
     if(face(g, pm) != f) fa.push_back(face(g, pm));
     for(halfedge_descriptor k : CGAL::halfedges_around_face(g, pm))
-      if(target(k, pm) != a) na.insert(target(k, pm));
+      if(target(k, pm) != a) na.emplace(target(k, pm), 1);
   }
   for(halfedge_descriptor g : CGAL::halfedges_around_target(c, pm))
   {
@@ -101,7 +100,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
     std::array<vertex_descriptor, 4> merged; // corners of the merged quad; merged[0] is the new vertex
   };
   Doublet dbl[2];
-  std::unordered_map<vertex_descriptor, std::size_t> lost; // extra edges lost by y vertices
+  Flat_hash_map<vertex_descriptor, std::size_t> lost; // extra edges lost by y vertices
   {
     // k enters the corner X = target(k) of face(h); u = source(k) is a merged vertex
     const halfedge_descriptor ks[2] = { h, next(next(h, pm), pm) };
@@ -134,12 +133,10 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
       }
     }
   }
-  for(const auto& l : lost)
-  {
-    const bool border_y = is_border_vertex(l.first, pm);
-    if(valence(l.first, pm) < l.second + (border_y ? 2u : 3u))
-      return refuse(Operation_status::degenerate, "collapse_diagonal: removing the created doublet would create another one");
-  }
+  if(!lost.all_of([&](vertex_descriptor y, std::size_t n) {
+       return valence(y, pm) >= n + (is_border_vertex(y, pm) ? 2u : 3u);
+     }))
+    return refuse(Operation_status::degenerate, "collapse_diagonal: removing the created doublet would create another one");
   const std::size_t n_dbl = (dbl[0].active ? 1 : 0) + (dbl[1].active ? 1 : 0);
   if(valence(a, pm) + valence(c, pm) - 2 < n_dbl + ((ba || bc) ? 2u : 3u))
     return refuse(Operation_status::degenerate, "collapse_diagonal: the merged vertex would have too low a valence");
@@ -174,7 +171,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
       const vertex_descriptor w = target(k, pm);
       if(w == a)
         return refuse(Operation_status::topology_change, "collapse_diagonal: another face holds both merged vertices");
-      if(w != c && w != b && w != d && na.count(w) && !allowed_through_doublet(w, g))
+      if(w != c && w != b && w != d && na.contains(w) && !allowed_through_doublet(w, g))
         return refuse(Operation_status::topology_change,
                       "collapse_diagonal: the merged vertices have a common neighbour outside face(h) (Link condition)");
     }

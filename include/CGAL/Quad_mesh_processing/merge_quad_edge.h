@@ -131,10 +131,10 @@ Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::h
   if(!r) return r;
 
   // Region: all faces around the six corners.
-  std::unordered_set<face_descriptor> fan_set, region_set;
-  for(face_descriptor f : sa.fan) fan_set.insert(f);
-  for(face_descriptor f : sb.fan) fan_set.insert(f);
-  if(fan_set.size() != sa.fan.size() + sb.fan.size() || fan_set.count(f1) || fan_set.count(f2))
+  Flat_hash_map<face_descriptor, char> fan_set, region_set;
+  for(face_descriptor f : sa.fan) fan_set.emplace(f, 1);
+  for(face_descriptor f : sb.fan) fan_set.emplace(f, 1);
+  if(fan_set.size() != sa.fan.size() + sb.fan.size() || fan_set.contains(f1) || fan_set.contains(f2))
     return refuse(Operation_status::degenerate, "merge_quad_edge: the one-rings of the two ends overlap");
   std::vector<face_descriptor> region;
   for(vertex_descriptor v : six)
@@ -143,7 +143,7 @@ Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::h
       if(is_border(k, pm)) continue;
       const face_descriptor f = face(k, pm);
       if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the region is not a quad");
-      if(region_set.insert(f).second) region.push_back(f);
+      if(region_set.emplace(f, 1).second) region.push_back(f);
     }
 
   // Features (seed 4.2.4.6). A collapsed feature edge ((a, d), (a, e), (b, c) or
@@ -273,13 +273,14 @@ Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::h
         const int u = rl(source(k, pm)), v = rl(target(k, pm));
         if(u != v) plan.set_flag(u, v, get(ecm, edge(k, pm)));
       }
-      if(f == f1 || f == f2 || fan_set.count(f)) continue;
-      std::vector<int> cyc;
-      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm)) cyc.push_back(rl(source(k, pm)));
-      std::vector<int> comp;
-      for(std::size_t i = 0; i < cyc.size(); ++i)
-        if(cyc[i] != cyc[(i + cyc.size() - 1) % cyc.size()]) comp.push_back(cyc[i]);
-      if(comp.size() != 4)
+      if(f == f1 || f == f2 || fan_set.contains(f)) continue;
+      // the region faces are quads (checked above)
+      std::array<int, 4> cyc, comp;
+      std::size_t m = 0, nc = 0;
+      for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(f, pm), pm)) cyc[m++] = rl(source(k, pm));
+      for(std::size_t i = 0; i < 4; ++i)
+        if(cyc[i] != cyc[(i + 3) % 4]) comp[nc++] = cyc[i];
+      if(nc != 4)
         return refuse(Operation_status::degenerate, "merge_quad_edge: a quad of the region would lose a corner");
       plan.add_quad(comp[0], comp[1], comp[2], comp[3], { f });
     }

@@ -15,16 +15,16 @@
 #define CGAL_QUAD_MESH_PROCESSING_INTERNAL_OPERATORS_REFINEMENT_HELPERS_H
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/Flat_hash_map.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -54,18 +54,17 @@ struct Local_rebuild
   std::vector<Point> pos;                              // id -> position after the operation
   std::vector<bool> moved;                             // id -> position changes (existing) / new
   std::vector<bool> removed;                           // id -> existing vertex removed by the operation
-  std::unordered_map<vertex_descriptor, int> ids;
-  std::unordered_map<std::uint64_t, bool> edge_flags;  // undirected id pair -> constrained flag of a new edge
+  Flat_hash_map<vertex_descriptor, int> ids;
+  Flat_hash_map<std::uint64_t, bool> edge_flags;       // undirected id pair -> constrained flag of a new edge
 
   // filled by validate()
-  std::unordered_map<std::uint64_t, halfedge_descriptor> kept; // directed id pair -> kept halfedge
+  Flat_hash_map<std::uint64_t, halfedge_descriptor> kept; // directed id pair -> kept halfedge
   std::vector<edge_descriptor> deleted_edges;
 
   template <typename VPM>
   int id(vertex_descriptor v, const VPM& vpm)
   {
-    auto it = ids.find(v);
-    if(it != ids.end()) return it->second;
+    if(const int* it = ids.find(v)) return *it;
     const int i = int(vd.size());
     ids.emplace(v, i);
     vd.push_back(v);
@@ -106,8 +105,7 @@ struct Local_rebuild
     int j = 0;
     for(halfedge_descriptor k : CGAL::halfedges_around_face(halfedge(g, pm), pm))
     {
-      auto it = ids.find(source(k, pm));
-      if(it != ids.end()) q[std::size_t(j)] = pos[std::size_t(it->second)];
+      if(const int* it = ids.find(source(k, pm))) q[std::size_t(j)] = pos[std::size_t(*it)];
       ++j;
     }
     return q;
@@ -118,29 +116,32 @@ struct Local_rebuild
   Operation_result validate(const PolygonMesh& pm, const VPM& vpm, const GT& gt, const char* op)
   {
     const std::string name(op);
-    std::unordered_set<face_descriptor> in_region(region.begin(), region.end());
+    Flat_hash_map<face_descriptor, char> in_region;
+    for(face_descriptor f : region) in_region.emplace(f, 1);
     kept.clear();
     deleted_edges.clear();
-    std::unordered_set<edge_descriptor> del;
+    Flat_hash_map<edge_descriptor, char> del;
     for(face_descriptor f : region)
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
       {
         const halfedge_descriptor o = opposite(h, pm);
-        if(!is_border(o, pm) && !in_region.count(face(o, pm)))
+        if(!is_border(o, pm) && !in_region.contains(face(o, pm)))
         {
-          if(!ids.count(source(h, pm)) || !ids.count(target(h, pm)))
+          const int* iu = ids.find(source(h, pm));
+          const int* iv = ids.find(target(h, pm));
+          if(!iu || !iv)
             return refuse(Operation_status::invalid_input, name + ": internal error (region vertex without id)");
-          const int u = ids[source(h, pm)], v = ids[target(h, pm)];
+          const int u = *iu, v = *iv;
           if(removed[std::size_t(u)] || removed[std::size_t(v)])
             return refuse(Operation_status::topology_change, name + ": a removed vertex is on the border of the region");
           kept.emplace(directed_key(u, v), h);
         }
-        else if(del.insert(edge(h, pm)).second)
+        else if(del.emplace(edge(h, pm), 1).second)
           deleted_edges.push_back(edge(h, pm));
       }
 
     // New faces: four distinct vertices, unique directed edges.
-    std::unordered_map<std::uint64_t, int> dir; // directed pair -> new quad
+    Flat_hash_map<std::uint64_t, int> dir; // directed pair -> new quad
     for(std::size_t q = 0; q < quads.size(); ++q)
     {
       const std::array<int, 4>& Q = quads[q];
@@ -155,26 +156,25 @@ struct Local_rebuild
         if(!dir.emplace(directed_key(Q[i], Q[(i + 1) % 4]), int(q)).second)
           return refuse(Operation_status::topology_change, name + ": two new quads would share an oriented edge (non-manifold)");
     }
-    for(const auto& k : kept)
-      if(!dir.count(k.first))
-        return refuse(Operation_status::topology_change, name + ": the new faces do not preserve the border of the region");
+    if(!kept.all_of([&](std::uint64_t k, halfedge_descriptor) { return dir.contains(k); }))
+      return refuse(Operation_status::topology_change, name + ": the new faces do not preserve the border of the region");
 
     // New edges: no multi-edge with a surviving edge; count them.
     std::size_t new_edges = 0;
-    for(const auto& d : dir)
-    {
-      if(kept.count(d.first)) continue;
-      const int u = int(d.first >> 32), v = int(d.first & 0xffffffffu);
-      const bool paired = dir.count(directed_key(v, u)) && !kept.count(directed_key(v, u));
-      if(paired && u > v) continue; // counted once
-      ++new_edges;
-      if(!is_new(u) && !is_new(v))
-      {
-        const std::pair<halfedge_descriptor, bool> e = halfedge(vd[std::size_t(u)], vd[std::size_t(v)], pm);
-        if(e.second && !del.count(edge(e.first, pm)))
-          return refuse(Operation_status::topology_change, name + ": the operation would create a multiple edge");
-      }
-    }
+    if(!dir.all_of([&](std::uint64_t k, int) {
+         if(kept.contains(k)) return true;
+         const int u = int(k >> 32), v = int(k & 0xffffffffu);
+         const bool paired = dir.contains(directed_key(v, u)) && !kept.contains(directed_key(v, u));
+         if(paired && u > v) return true; // counted once
+         ++new_edges;
+         if(!is_new(u) && !is_new(v))
+         {
+           const std::pair<halfedge_descriptor, bool> e = halfedge(vd[std::size_t(u)], vd[std::size_t(v)], pm);
+           if(e.second && !del.contains(edge(e.first, pm))) return false;
+         }
+         return true;
+       }))
+      return refuse(Operation_status::topology_change, name + ": the operation would create a multiple edge");
 
     // Every vertex of the region is either removed or used by a new face.
     std::vector<bool> used(vd.size(), false);
@@ -182,7 +182,9 @@ struct Local_rebuild
     for(face_descriptor f : region)
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
       {
-        const int u = ids[target(h, pm)];
+        const int* iu = ids.find(target(h, pm));
+        if(!iu) return refuse(Operation_status::invalid_input, name + ": internal error (region vertex without id)");
+        const int u = *iu;
         if(!used[std::size_t(u)] && !removed[std::size_t(u)])
           return refuse(Operation_status::topology_change, name + ": a vertex would become isolated");
       }
@@ -193,7 +195,7 @@ struct Local_rebuild
       {
         ++nb_removed;
         for(halfedge_descriptor h : CGAL::halfedges_around_target(vd[i], pm))
-          if(!is_border(h, pm) && !in_region.count(face(h, pm)))
+          if(!is_border(h, pm) && !in_region.contains(face(h, pm)))
             return refuse(Operation_status::invalid_input, name + ": internal error (removed vertex outside the region)");
       }
       if(is_new(int(i))) ++nb_new;
@@ -204,43 +206,55 @@ struct Local_rebuild
                       (long(quads.size()) - long(region.size()));
     if(dchi != 0) return refuse(Operation_status::topology_change, name + ": the operation would change the Euler characteristic");
 
-    // Vertex manifoldness: the corners around each used vertex form one fan.
-    std::unordered_map<int, std::vector<std::pair<int, int>>> corners; // vertex -> (prev, next)
+    // Vertex manifoldness: the corners around each used vertex form one fan. The corners
+    // (vertex, prev, next) of the new quads, grouped by vertex; the corners of the outside
+    // faces are added per vertex. A fan has at most a few dozen corners: linear searches.
+    std::vector<std::array<int, 3>> corners;
+    corners.reserve(4 * quads.size());
     for(const auto& Q : quads)
-      for(int i = 0; i < 4; ++i) corners[Q[i]].emplace_back(Q[(i + 3) % 4], Q[(i + 1) % 4]);
-    for(auto& c : corners)
+      for(int i = 0; i < 4; ++i) corners.push_back({ Q[i], Q[(i + 3) % 4], Q[(i + 1) % 4] });
+    std::stable_sort(corners.begin(), corners.end(),
+                     [](const std::array<int, 3>& x, const std::array<int, 3>& y) { return x[0] < y[0]; });
+    std::vector<std::pair<int, int>> cs; // (prev, next) around one vertex
+    for(std::size_t c0 = 0; c0 < corners.size();)
     {
-      const int u = c.first;
-      std::unordered_map<int, int> succ; // prev -> next
-      std::unordered_set<int> nexts;
-      std::vector<std::pair<int, int>>& cs = c.second;
+      const int u = corners[c0][0];
+      std::size_t c1 = c0;
+      cs.clear();
+      for(; c1 < corners.size() && corners[c1][0] == u; ++c1) cs.emplace_back(corners[c1][1], corners[c1][2]);
+      c0 = c1;
       if(!is_new(u))
       {
         for(halfedge_descriptor h : CGAL::halfedges_around_target(vd[std::size_t(u)], pm))
         {
-          if(is_border(h, pm) || in_region.count(face(h, pm))) continue;
+          if(is_border(h, pm) || in_region.contains(face(h, pm))) continue;
           // outside face: its corner vertices are not relabeled (they have ids or get them)
           const vertex_descriptor p = source(h, pm), n = target(next(h, pm), pm);
           cs.emplace_back(id(p, vpm), id(n, vpm));
         }
       }
-      for(const auto& pn : cs)
-      {
-        if(!succ.emplace(pn.first, pn.second).second || !nexts.insert(pn.second).second)
-          return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
-      }
+      // prev -> next must be a function and injective
+      for(std::size_t i = 0; i < cs.size(); ++i)
+        for(std::size_t j = i + 1; j < cs.size(); ++j)
+          if(cs[i].first == cs[j].first || cs[i].second == cs[j].second)
+            return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
+      auto is_next = [&](int x) {
+        for(const auto& pn : cs) if(pn.second == x) return true;
+        return false;
+      };
       int start = cs.front().first, nb_starts = 0;
       for(const auto& pn : cs)
-        if(!nexts.count(pn.first)) { start = pn.first; ++nb_starts; }
+        if(!is_next(pn.first)) { start = pn.first; ++nb_starts; }
       if(nb_starts > 1) return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
       std::size_t steps = 0;
       int x = start;
       for(;;)
       {
-        auto it = succ.find(x);
-        if(it == succ.end()) break;
+        const std::pair<int, int>* succ = nullptr;
+        for(const auto& pn : cs) if(pn.first == x) { succ = &pn; break; }
+        if(!succ) break;
         ++steps;
-        x = it->second;
+        x = succ->second;
         if(x == start || steps > cs.size()) break;
       }
       if(steps != cs.size()) return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
@@ -248,29 +262,30 @@ struct Local_rebuild
 
     // Four unique chords: the neighbours of every new quad are distinct, and no
     // outside face becomes adjacent twice to the same new quad.
-    std::unordered_map<face_descriptor, std::unordered_set<int>> outside_nb;
     for(std::size_t q = 0; q < quads.size(); ++q)
     {
       const std::array<int, 4>& Q = quads[q];
-      std::vector<long> nb;
+      std::array<long, 4> nb;
+      std::array<face_descriptor, 4> outside;
+      std::size_t n_nb = 0, n_out = 0;
       for(int i = 0; i < 4; ++i)
       {
         const std::uint64_t k = directed_key(Q[i], Q[(i + 1) % 4]);
-        auto kh = kept.find(k);
-        if(kh != kept.end())
+        if(const halfedge_descriptor* kh = kept.find(k))
         {
-          const face_descriptor g = face(opposite(kh->second, pm), pm);
-          if(!outside_nb[g].insert(int(q)).second)
-            return refuse(Operation_status::degenerate, name + ": a quad would be adjacent twice to the same quad (doublet)");
+          const face_descriptor g = face(opposite(*kh, pm), pm);
+          for(std::size_t j = 0; j < n_out; ++j)
+            if(outside[j] == g)
+              return refuse(Operation_status::degenerate, name + ": a quad would be adjacent twice to the same quad (doublet)");
+          outside[n_out++] = g;
           continue;
         }
-        auto o = dir.find(directed_key(Q[(i + 1) % 4], Q[i]));
-        if(o != dir.end())
+        if(const int* o = dir.find(directed_key(Q[(i + 1) % 4], Q[i])))
         {
-          if(o->second == int(q)) return refuse(Operation_status::degenerate, name + ": a quad would be adjacent to itself");
-          for(long x : nb)
-            if(x == o->second) return refuse(Operation_status::degenerate, name + ": two quads would share two edges (doublet)");
-          nb.push_back(o->second);
+          if(*o == int(q)) return refuse(Operation_status::degenerate, name + ": a quad would be adjacent to itself");
+          for(std::size_t j = 0; j < n_nb; ++j)
+            if(nb[j] == *o) return refuse(Operation_status::degenerate, name + ": two quads would share two edges (doublet)");
+          nb[n_nb++] = *o;
         }
       }
     }
@@ -300,7 +315,7 @@ struct Local_rebuild
       if(!moved[i] || is_new(int(i))) continue;
       for(halfedge_descriptor h : CGAL::halfedges_around_target(vd[i], pm))
       {
-        if(is_border(h, pm) || in_region.count(face(h, pm))) continue;
+        if(is_border(h, pm) || in_region.contains(face(h, pm))) continue;
         const face_descriptor g = face(h, pm);
         if(degree_of_face(g, pm) != 4)
           return refuse(Operation_status::not_quad, name + ": a face around a moved vertex is not a quad");
@@ -328,13 +343,13 @@ struct Local_rebuild
     for(std::size_t i = 0; i < vd.size(); ++i)
       if(removed[i]) remove_vertex(vd[i], pm);
     // halfedges of the new faces
-    std::unordered_map<std::uint64_t, halfedge_descriptor> hmap(kept.begin(), kept.end());
+    Flat_hash_map<std::uint64_t, halfedge_descriptor> hmap = kept;
     std::vector<halfedge_descriptor> new_border;
     for(const auto& Q : quads)
       for(int i = 0; i < 4; ++i)
       {
         const int u = Q[i], v = Q[(i + 1) % 4];
-        if(hmap.count(directed_key(u, v))) continue;
+        if(hmap.contains(directed_key(u, v))) continue;
         const edge_descriptor e = add_edge(pm);
         const halfedge_descriptor h = halfedge(e, pm), o = opposite(h, pm);
         set_target(h, vd[std::size_t(v)], pm);
@@ -342,8 +357,8 @@ struct Local_rebuild
         set_face(o, GTr::null_face(), pm);
         hmap[directed_key(u, v)] = h;
         hmap[directed_key(v, u)] = o; // overwritten by nothing: (v,u) is either a new face halfedge or border
-        auto fl = edge_flags.find(undirected_key(u, v));
-        put(ecm, e, fl != edge_flags.end() && fl->second);
+        const bool* fl = edge_flags.find(undirected_key(u, v));
+        put(ecm, e, fl && *fl);
       }
     std::vector<int> touched;
     for(const auto& Q : quads)

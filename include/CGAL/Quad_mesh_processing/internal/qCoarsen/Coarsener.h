@@ -32,7 +32,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <queue>
 #include <vector>
 
 namespace CGAL {
@@ -240,13 +239,12 @@ public:
       while(!heap_.empty())
       {
         if(nfaces_ <= s_.target) { report_.stop_reason = Simplification_report::target_reached; break; }
-        const Entry e = heap_.top();
-        heap_.pop();
+        const Entry e = pop();
         ++report_.queue_pops;
         if((report_.queue_pops & 1023) == 0 &&
            !vis_.on_progress(double(report_.faces_before - nfaces_) / (total > 0. ? total : 1.)))
         { cancelled = true; break; }
-        if(get(fver_, e.f) != e.vf || (e.qe && get(fver_, e.g) != e.vg)) { ++report_.stale_pops; continue; }
+        if(is_stale(e)) { ++report_.stale_pops; continue; }
         // the costs of candidates beyond the updated two-ring may have grown: re-evaluate before applying
         double E;
         if(!(e.qe ? cost_qe(e.h, E) : cost_qu(e.h, E))) continue;
@@ -254,7 +252,7 @@ public:
         {
           Entry r = e;
           r.cost = E;
-          heap_.push(r);
+          push(r);
           ++report_.requeued;
           continue;
         }
@@ -623,6 +621,35 @@ public:
   }
 
   // ---------------------------------------------------------------- queue
+  // An entry is stale when one of its faces got a new version after its evaluation.
+  bool is_stale(const Entry& e) const { return get(fver_, e.f) != e.vf || (e.qe && get(fver_, e.g) != e.vg); }
+
+  // Every update re-evaluates the candidates of its two-ring and leaves the old entries in the
+  // heap, where most of them would stay until the end (bunny00 226k -> 10k: 10.9 million
+  // entries pushed, 1.7 million popped). When the heap has grown to twice its size after the
+  // last compaction and to more than 8 entries per face (a face has at most 2 quMerge and
+  // 4 qeMerge entries, each qeMerge shared by 2 faces), the stale entries are removed and the
+  // heap is rebuilt. The live entries are totally ordered (cost, then the unique tie), so they
+  // are popped in the same order as without compaction.
+  void push(const Entry& e)
+  {
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+    if(heap_.size() > 2 * compacted_size_ && heap_.size() > 8 * nfaces_ + 1024)
+    {
+      heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [this](const Entry& x) { return is_stale(x); }), heap_.end());
+      std::make_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      compacted_size_ = heap_.size();
+    }
+  }
+  Entry pop()
+  {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+    const Entry e = heap_.back();
+    heap_.pop_back();
+    return e;
+  }
+
   std::uint64_t next_tie() { return (std::uint64_t(rng_.get_int(0, 1 << 30)) << 32) | std::uint64_t(++push_count_ & 0xffffffffu); }
 
   void push_candidates(const std::vector<face_descriptor>& fs)
@@ -635,7 +662,7 @@ public:
       if(Operators::degree_of_face(f, pm_) != 4) continue;
       double E;
       for(halfedge_descriptor h : { h0, next(h0, pm_) })
-        if(cost_qu(h, E)) heap_.push(Entry{ E, next_tie(), h, f, f, get(fver_, f), get(fver_, f), false });
+        if(cost_qu(h, E)) push(Entry{ E, next_tie(), h, f, f, get(fver_, f), get(fver_, f), false });
       for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, pm_))
       {
         const edge_descriptor ed = edge(h, pm_);
@@ -645,7 +672,7 @@ public:
         if(cost_qe(h, E))
         {
           const face_descriptor g = face(opposite(h, pm_), pm_);
-          heap_.push(Entry{ E, next_tie(), h, f, g, get(fver_, f), get(fver_, g), true });
+          push(Entry{ E, next_tie(), h, f, g, get(fver_, f), get(fver_, g), true });
         }
       }
     }
@@ -990,7 +1017,8 @@ private:
   EStamp estamp_;
   std::unique_ptr<Quad_quadrics<PolygonMesh>> quadrics_;
   std::unique_ptr<Reference_surface<GT>> ref_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
+  std::vector<Entry> heap_; // a binary min-heap (std::push_heap / std::pop_heap with std::greater)
+  std::size_t compacted_size_ = 0; // heap size after the last compaction
   Valence_set before_, after_;
   std::vector<face_descriptor> ring_, buf_f1_, buf_f2_;
   std::vector<vertex_descriptor> buf_v1_, buf_kept_;
