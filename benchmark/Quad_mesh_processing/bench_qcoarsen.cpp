@@ -6,6 +6,8 @@
 // Surface_mesh_simplification::edge_collapse with the Garland-Heckbert
 // policies on the triangulated split (2 triangles per quad) reduced to 2N
 // triangles, i.e. the same surface reduced by the same share of its faces.
+// QMS (simplify_quad_mesh()) on the same split to the same count is reported in
+// the same table.
 // Usage: bench_qcoarsen [mesh.off [N]]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -20,6 +22,7 @@
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
+#include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
 #include <chrono>
@@ -57,6 +60,15 @@ int main(int argc, char** argv)
   const bool valid = QMP::check_mesh_validity(quads).is_valid_quad_mesh();
   const double hd_qc = QMP::hausdorff_error(split, quads, 100000).relative;
 
+  // QMS on the same split
+  Mesh qms = split;
+  const auto tq = std::chrono::steady_clock::now();
+  const QMP::Quad_simplification_report rq = QMP::simplify_quad_mesh(qms, QMP::parameters::target_face_count(target));
+  const double t_qms = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
+  const auto s2 = QMP::compute_statistics(qms);
+  const bool valid_qms = QMP::check_mesh_validity(qms).is_valid_quad_mesh();
+  const double hd_qms = QMP::hausdorff_error(split, qms, 100000).relative;
+
   // CGAL Garland-Heckbert edge collapse on the triangulated split
   Mesh tri = split;
   PMP::triangulate_faces(tri);
@@ -73,6 +85,7 @@ int main(int argc, char** argv)
   const double hd_gh = QMP::hausdorff_error(split, tri, 100000).relative;
 
   const double rate_qc = double(q0 - r.faces_after) / t_qc, rate_gh = double(t_faces0 - t_faces1) / t_gh;
+  const double rate_qms = double(q0 - rq.final_faces) / t_qms;
   std::printf("input %s: %zu triangles, split %zu quads (%.1f %% ideal)\n", file.c_str(), nfaces(input), q0,
               s0.valence.percent_ideal);
   std::printf("%-28s %10s %10s %9s %12s %8s %8s %8s %10s\n", "method", "faces", "->", "time (s)", "faces/s",
@@ -80,9 +93,13 @@ int main(int argc, char** argv)
   std::printf("%-28s %10zu %10zu %9.3f %12.0f %8.2f %8.3f %8.3f %10.5f%s\n", "qcoarsen (quads)", q0, r.faces_after, t_qc,
               rate_qc, s1.valence.percent_ideal, s1.scaled_jacobian.min, s1.scaled_jacobian.median, hd_qc,
               valid ? "" : "  INVALID");
+  std::printf("%-28s %10zu %10zu %9.3f %12.0f %8.2f %8.3f %8.3f %10.5f%s\n", "QMS (quads)", q0, rq.final_faces, t_qms,
+              rate_qms, s2.valence.percent_ideal, s2.scaled_jacobian.min, s2.scaled_jacobian.median, hd_qms,
+              valid_qms ? "" : "  INVALID");
   std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10.5f\n", "CGAL GH edge_collapse (tris)", t_faces0, t_faces1,
               t_gh, rate_gh, "-", "-", "-", hd_gh);
-  std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f\n", rate_qc / rate_gh);
+  std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f, (QMS / CGAL): %.3f\n", rate_qc / rate_gh,
+              rate_qms / rate_gh);
   // the targets of the package (issue 4): under 10 s for bunny00 -> 10k quads, at least 1/3 of CGAL's rate
   std::printf("targets: time %.2f s %s 10 s, rate ratio %.3f %s 0.333, inverted quads %s\n", t_qc, t_qc < 10. ? "<" : ">=",
               rate_qc / rate_gh, rate_qc / rate_gh >= 1. / 3. ? ">=" : "<",
@@ -90,5 +107,7 @@ int main(int argc, char** argv)
   std::printf("qcoarsen phases: attributes %.3f s, simplification %.3f s, smoothing %.3f s\n", r.time_attributes,
               r.time_simplification, r.time_smoothing);
   std::cout << r;
-  return valid ? EXIT_SUCCESS : EXIT_FAILURE;
+  std::printf("QMS: %zu polychord and %zu diagonal collapses, %zu quality refusals, %.3f s\n", rq.polychord_collapses,
+              rq.diagonal_collapses, rq.quality_refusals, rq.seconds);
+  return valid && valid_qms ? EXIT_SUCCESS : EXIT_FAILURE;
 }
