@@ -46,28 +46,35 @@ int main(int argc, char** argv)
   const std::size_t target = argc > 2 ? std::size_t(std::atol(argv[2])) : 10000;
   Mesh input;
   if(!CGAL::IO::read_polygon_mesh(file, input)) { std::cerr << "cannot read " << file << "\n"; return EXIT_FAILURE; }
-  Mesh quads = input;
-  QMP::linear_quad_split(quads);
-  Mesh split = quads;
-  const auto s0 = QMP::compute_statistics(quads);
-  const std::size_t q0 = nfaces(quads);
+  Mesh split = input;
+  QMP::linear_quad_split(split);
+  const auto s0 = QMP::compute_statistics(split);
+  const std::size_t q0 = nfaces(split);
 
-  // qCoarsen
-  const auto t0 = std::chrono::steady_clock::now();
-  const QMP::Simplification_report r = QMP::qcoarsen(quads, QMP::parameters::target_face_count(target));
-  const double t_qc = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto s1 = QMP::compute_statistics(quads);
-  const bool valid = QMP::check_mesh_validity(quads).is_valid_quad_mesh();
-  const double hd_qc = QMP::hausdorff_error(split, quads, 100000).relative;
-
-  // QMS on the same split
-  Mesh qms = split;
-  const auto tq = std::chrono::steady_clock::now();
-  const QMP::Quad_simplification_report rq = QMP::simplify_quad_mesh(qms, QMP::parameters::target_face_count(target));
-  const double t_qms = std::chrono::duration<double>(std::chrono::steady_clock::now() - tq).count();
-  const auto s2 = QMP::compute_statistics(qms);
-  const bool valid_qms = QMP::check_mesh_validity(qms).is_valid_quad_mesh();
-  const double hd_qms = QMP::hausdorff_error(split, qms, 100000).relative;
+  // One quad simplification of a copy of the split: time, statistics, validity, error.
+  struct Quad_run
+  {
+    Mesh mesh;
+    double seconds = 0.;
+    QMP::Quad_mesh_statistics stats;
+    bool valid = false;
+    double hausdorff = 0.;
+  };
+  auto run_quads = [&](const auto& simplify) {
+    Quad_run q;
+    q.mesh = split;
+    const auto start = std::chrono::steady_clock::now();
+    simplify(q.mesh);
+    q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    q.stats = QMP::compute_statistics(q.mesh);
+    q.valid = QMP::check_mesh_validity(q.mesh).is_valid_quad_mesh();
+    q.hausdorff = QMP::hausdorff_error(split, q.mesh, 100000).relative;
+    return q;
+  };
+  QMP::Simplification_report r;
+  const Quad_run qc = run_quads([&](Mesh& m) { r = QMP::qcoarsen(m, QMP::parameters::target_face_count(target)); });
+  QMP::Quad_simplification_report rq;
+  const Quad_run qms = run_quads([&](Mesh& m) { rq = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(target)); });
 
   // CGAL Garland-Heckbert edge collapse on the triangulated split
   Mesh tri = split;
@@ -84,30 +91,32 @@ int main(int argc, char** argv)
   const std::size_t t_faces1 = nfaces(tri);
   const double hd_gh = QMP::hausdorff_error(split, tri, 100000).relative;
 
-  const double rate_qc = double(q0 - r.faces_after) / t_qc, rate_gh = double(t_faces0 - t_faces1) / t_gh;
-  const double rate_qms = double(q0 - rq.final_faces) / t_qms;
+  const double rate_gh = double(t_faces0 - t_faces1) / t_gh;
+  const double rate_qc = double(q0 - r.faces_after) / qc.seconds, rate_qms = double(q0 - rq.final_faces) / qms.seconds;
   std::printf("input %s: %zu triangles, split %zu quads (%.1f %% ideal)\n", file.c_str(), nfaces(input), q0,
               s0.valence.percent_ideal);
   std::printf("%-28s %10s %10s %9s %12s %8s %8s %8s %10s\n", "method", "faces", "->", "time (s)", "faces/s",
               "ideal %", "SJ min", "SJ med", "Hausdorff");
-  std::printf("%-28s %10zu %10zu %9.3f %12.0f %8.2f %8.3f %8.3f %10.5f%s\n", "qcoarsen (quads)", q0, r.faces_after, t_qc,
-              rate_qc, s1.valence.percent_ideal, s1.scaled_jacobian.min, s1.scaled_jacobian.median, hd_qc,
-              valid ? "" : "  INVALID");
-  std::printf("%-28s %10zu %10zu %9.3f %12.0f %8.2f %8.3f %8.3f %10.5f%s\n", "QMS (quads)", q0, rq.final_faces, t_qms,
-              rate_qms, s2.valence.percent_ideal, s2.scaled_jacobian.min, s2.scaled_jacobian.median, hd_qms,
-              valid_qms ? "" : "  INVALID");
+  auto print_quads = [&](const char* name, const Quad_run& q, std::size_t faces_after, double rate) {
+    std::printf("%-28s %10zu %10zu %9.3f %12.0f %8.2f %8.3f %8.3f %10.5f%s\n", name, q0, faces_after, q.seconds, rate,
+                q.stats.valence.percent_ideal, q.stats.scaled_jacobian.min, q.stats.scaled_jacobian.median, q.hausdorff,
+                q.valid ? "" : "  INVALID");
+  };
+  print_quads("qcoarsen (quads)", qc, r.faces_after, rate_qc);
+  print_quads("QMS (quads)", qms, rq.final_faces, rate_qms);
   std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10.5f\n", "CGAL GH edge_collapse (tris)", t_faces0, t_faces1,
               t_gh, rate_gh, "-", "-", "-", hd_gh);
   std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f, (QMS / CGAL): %.3f\n", rate_qc / rate_gh,
               rate_qms / rate_gh);
   // the targets of the package (issue 4): under 10 s for bunny00 -> 10k quads, at least 1/3 of CGAL's rate
-  std::printf("targets: time %.2f s %s 10 s, rate ratio %.3f %s 0.333, inverted quads %s\n", t_qc, t_qc < 10. ? "<" : ">=",
+  std::printf("targets: time %.2f s %s 10 s, rate ratio %.3f %s 0.333, inverted quads %s\n", qc.seconds,
+              qc.seconds < 10. ? "<" : ">=",
               rate_qc / rate_gh, rate_qc / rate_gh >= 1. / 3. ? ">=" : "<",
-              s1.scaled_jacobian.inverted_fraction > 0. ? "yes" : "none");
+              qc.stats.scaled_jacobian.inverted_fraction > 0. ? "yes" : "none");
   std::printf("qcoarsen phases: attributes %.3f s, simplification %.3f s, smoothing %.3f s\n", r.time_attributes,
               r.time_simplification, r.time_smoothing);
   std::cout << r;
   std::printf("QMS: %zu polychord and %zu diagonal collapses, %zu quality refusals, %.3f s\n", rq.polychord_collapses,
               rq.diagonal_collapses, rq.quality_refusals, rq.seconds);
-  return valid && valid_qms ? EXIT_SUCCESS : EXIT_FAILURE;
+  return qc.valid && qms.valid ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -177,7 +177,7 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
       }
       if(!(best_q > q0)) continue;
       const Point bp = to_p(best);
-      if(!internal::ring_valid_at(v, bp, ring, ring_normals, pmesh, vpm, gt, -2.)) continue;
+      if(!internal::ring_valid_at(v, bp, ring, ring_normals, pmesh, vpm, gt, internal::no_quality_test)) continue;
       put(vpm, v, bp);
       ++moved;
     }

@@ -56,10 +56,13 @@ std::size_t feature_degree(typename boost::graph_traits<Mesh>::vertex_descriptor
   return d;
 }
 
+// `min_quality` of ring_valid_at() that turns its scaled Jacobian test off (below the range [-1, 1])
+constexpr double no_quality_test = -2.;
+
 // true when every quad of `ring` passes the exact corner test of the operators against its
 // reference normal (`normals`, taken before the move) with v moved to q, and its worst scaled
-// Jacobian is at least `min_quality` (the caller's min(bound, value before the move); below -1:
-// no such test); v is put back
+// Jacobian is at least `min_quality` (the caller's min(bound, value before the move), or
+// no_quality_test); v is put back
 template <typename Mesh, typename VPM, typename GT>
 bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, const typename boost::property_traits<VPM>::value_type& q,
                    const std::vector<typename boost::graph_traits<Mesh>::face_descriptor>& ring,
@@ -72,7 +75,7 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
   for(std::size_t i = 0; i < ring.size() && ok; ++i)
   {
     const auto p = Operators::quad_points(ring[i], m, vpm);
-    ok = Operators::is_valid_new_quad(p, normals[i], gt) && (min_quality < -1. || scaled_jacobian(p) >= min_quality);
+    ok = Operators::is_valid_new_quad(p, normals[i], gt) && (min_quality == no_quality_test || scaled_jacobian(p) >= min_quality);
   }
   put(vpm, v, old);
   return ok;

@@ -39,15 +39,16 @@ struct Quality_change
   bool acceptable(double bound = default_quality_bound) const { return after >= (std::min)(bound, before); }
 };
 
-// Whether a planned deletion touches a feature curve or the border: a vertex of the quads
-// around the merged pair (quad vertex merge), or any vertex the plan met (polychord collapse),
-// is on a feature edge or on the border.
+// A vertex on a feature edge or on the border.
 template <typename PolygonMesh, typename ECM>
 bool is_constrained_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm, const ECM& ecm)
 {
   return is_feature_vertex(v, pm, ecm) || internal::is_boundary_vertex(v, pm);
 }
 
+// Whether a planned deletion touches a feature curve or the border: a vertex of the quads
+// around the merged pair (quad vertex merge), or any vertex the plan met (polychord collapse),
+// is a constrained vertex.
 template <typename PolygonMesh, typename ECM, typename Point>
 bool touches_constraints(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const ECM& ecm)
 {

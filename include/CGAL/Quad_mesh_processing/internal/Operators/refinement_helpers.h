@@ -115,7 +115,8 @@ struct Local_rebuild
   template <typename VPM, typename GT>
   Operation_result validate(const PolygonMesh& pm, const VPM& vpm, const GT& gt, const char* op)
   {
-    const std::string name(op);
+    // the refusal message (built only when the plan is refused)
+    auto msg = [op](const char* what) { return std::string(op) + what; };
     Flat_hash_map<face_descriptor, char> in_region;
     for(face_descriptor f : region) in_region.emplace(f, 1);
     kept.clear();
@@ -130,10 +131,10 @@ struct Local_rebuild
           const int* iu = ids.find(source(h, pm));
           const int* iv = ids.find(target(h, pm));
           if(!iu || !iv)
-            return refuse(Operation_status::invalid_input, name + ": internal error (region vertex without id)");
+            return refuse(Operation_status::invalid_input, msg(": internal error (region vertex without id)"));
           const int u = *iu, v = *iv;
           if(removed[std::size_t(u)] || removed[std::size_t(v)])
-            return refuse(Operation_status::topology_change, name + ": a removed vertex is on the border of the region");
+            return refuse(Operation_status::topology_change, msg(": a removed vertex is on the border of the region"));
           kept.emplace(directed_key(u, v), h);
         }
         else if(del.emplace(edge(h, pm), 1).second)
@@ -148,16 +149,16 @@ struct Local_rebuild
       for(int i = 0; i < 4; ++i)
       {
         if(removed[std::size_t(Q[i])])
-          return refuse(Operation_status::invalid_input, name + ": internal error (new face on a removed vertex)");
+          return refuse(Operation_status::invalid_input, msg(": internal error (new face on a removed vertex)"));
         for(int j = i + 1; j < 4; ++j)
-          if(Q[i] == Q[j]) return refuse(Operation_status::degenerate, name + ": a new quad would visit a vertex twice");
+          if(Q[i] == Q[j]) return refuse(Operation_status::degenerate, msg(": a new quad would visit a vertex twice"));
       }
       for(int i = 0; i < 4; ++i)
         if(!dir.emplace(directed_key(Q[i], Q[(i + 1) % 4]), int(q)).second)
-          return refuse(Operation_status::topology_change, name + ": two new quads would share an oriented edge (non-manifold)");
+          return refuse(Operation_status::topology_change, msg(": two new quads would share an oriented edge (non-manifold)"));
     }
     if(!kept.all_of([&](std::uint64_t k, halfedge_descriptor) { return dir.contains(k); }))
-      return refuse(Operation_status::topology_change, name + ": the new faces do not preserve the border of the region");
+      return refuse(Operation_status::topology_change, msg(": the new faces do not preserve the border of the region"));
 
     // New edges: no multi-edge with a surviving edge; count them.
     std::size_t new_edges = 0;
@@ -174,7 +175,7 @@ struct Local_rebuild
          }
          return true;
        }))
-      return refuse(Operation_status::topology_change, name + ": the operation would create a multiple edge");
+      return refuse(Operation_status::topology_change, msg(": the operation would create a multiple edge"));
 
     // Every vertex of the region is either removed or used by a new face.
     std::vector<bool> used(vd.size(), false);
@@ -183,10 +184,10 @@ struct Local_rebuild
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
       {
         const int* iu = ids.find(target(h, pm));
-        if(!iu) return refuse(Operation_status::invalid_input, name + ": internal error (region vertex without id)");
+        if(!iu) return refuse(Operation_status::invalid_input, msg(": internal error (region vertex without id)"));
         const int u = *iu;
         if(!used[std::size_t(u)] && !removed[std::size_t(u)])
-          return refuse(Operation_status::topology_change, name + ": a vertex would become isolated");
+          return refuse(Operation_status::topology_change, msg(": a vertex would become isolated"));
       }
     std::size_t nb_removed = 0, nb_new = 0;
     for(std::size_t i = 0; i < vd.size(); ++i)
@@ -196,7 +197,7 @@ struct Local_rebuild
         ++nb_removed;
         for(halfedge_descriptor h : CGAL::halfedges_around_target(vd[i], pm))
           if(!is_border(h, pm) && !in_region.contains(face(h, pm)))
-            return refuse(Operation_status::invalid_input, name + ": internal error (removed vertex outside the region)");
+            return refuse(Operation_status::invalid_input, msg(": internal error (removed vertex outside the region)"));
       }
       if(is_new(int(i))) ++nb_new;
     }
@@ -204,7 +205,7 @@ struct Local_rebuild
     // Euler characteristic of the change.
     const long dchi = (long(nb_new) - long(nb_removed)) - (long(new_edges) - long(deleted_edges.size())) +
                       (long(quads.size()) - long(region.size()));
-    if(dchi != 0) return refuse(Operation_status::topology_change, name + ": the operation would change the Euler characteristic");
+    if(dchi != 0) return refuse(Operation_status::topology_change, msg(": the operation would change the Euler characteristic"));
 
     // Vertex manifoldness: the corners around each used vertex form one fan. The corners
     // (vertex, prev, next) of the new quads, grouped by vertex; the corners of the outside
@@ -237,7 +238,7 @@ struct Local_rebuild
       for(std::size_t i = 0; i < cs.size(); ++i)
         for(std::size_t j = i + 1; j < cs.size(); ++j)
           if(cs[i].first == cs[j].first || cs[i].second == cs[j].second)
-            return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
+            return refuse(Operation_status::topology_change, msg(": a vertex would become non-manifold"));
       auto is_next = [&](int x) {
         for(const auto& pn : cs) if(pn.second == x) return true;
         return false;
@@ -245,7 +246,7 @@ struct Local_rebuild
       int start = cs.front().first, nb_starts = 0;
       for(const auto& pn : cs)
         if(!is_next(pn.first)) { start = pn.first; ++nb_starts; }
-      if(nb_starts > 1) return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
+      if(nb_starts > 1) return refuse(Operation_status::topology_change, msg(": a vertex would become non-manifold"));
       std::size_t steps = 0;
       int x = start;
       for(;;)
@@ -257,7 +258,7 @@ struct Local_rebuild
         x = succ->second;
         if(x == start || steps > cs.size()) break;
       }
-      if(steps != cs.size()) return refuse(Operation_status::topology_change, name + ": a vertex would become non-manifold");
+      if(steps != cs.size()) return refuse(Operation_status::topology_change, msg(": a vertex would become non-manifold"));
     }
 
     // Four unique chords: the neighbours of every new quad are distinct, and no
@@ -276,15 +277,15 @@ struct Local_rebuild
           const face_descriptor g = face(opposite(*kh, pm), pm);
           for(std::size_t j = 0; j < n_out; ++j)
             if(outside[j] == g)
-              return refuse(Operation_status::degenerate, name + ": a quad would be adjacent twice to the same quad (doublet)");
+              return refuse(Operation_status::degenerate, msg(": a quad would be adjacent twice to the same quad (doublet)"));
           outside[n_out++] = g;
           continue;
         }
         if(const int* o = dir.find(directed_key(Q[(i + 1) % 4], Q[i])))
         {
-          if(*o == int(q)) return refuse(Operation_status::degenerate, name + ": a quad would be adjacent to itself");
+          if(*o == int(q)) return refuse(Operation_status::degenerate, msg(": a quad would be adjacent to itself"));
           for(std::size_t j = 0; j < n_nb; ++j)
-            if(nb[j] == *o) return refuse(Operation_status::degenerate, name + ": two quads would share two edges (doublet)");
+            if(nb[j] == *o) return refuse(Operation_status::degenerate, msg(": two quads would share two edges (doublet)"));
           nb[n_nb++] = *o;
         }
       }
@@ -293,20 +294,20 @@ struct Local_rebuild
     // Geometry: finite points, exact corner test against the reference normals.
     for(std::size_t i = 0; i < vd.size(); ++i)
       if(moved[i] && !is_finite_point(pos[i]))
-        return refuse(Operation_status::invalid_input, name + ": a new position is not finite");
+        return refuse(Operation_status::invalid_input, msg(": a new position is not finite"));
     for(std::size_t q = 0; q < quads.size(); ++q)
     {
       const std::array<Point, 4> P = { pos[std::size_t(quads[q][0])], pos[std::size_t(quads[q][1])],
                                        pos[std::size_t(quads[q][2])], pos[std::size_t(quads[q][3])] };
       std::array<double, 3> n_own;
       if(!quad_reference_normal(P, n_own) || !quad_corners_positive(P, n_own, gt))
-        return refuse(Operation_status::inversion, name + ": a new quad would not have a positive scaled Jacobian");
+        return refuse(Operation_status::inversion, msg(": a new quad would not have a positive scaled Jacobian"));
       for(face_descriptor g : reference[q])
       {
         std::array<double, 3> n;
         if(!quad_reference_normal(quad_points<VPM>(g, pm, vpm), n) || !quad_corners_positive(P, n, gt))
           return refuse(Operation_status::inversion,
-                        name + ": a new quad would not be positively oriented against the reference normal of the quad it replaces");
+                        msg(": a new quad would not be positively oriented against the reference normal of the quad it replaces"));
       }
     }
     // Outside faces whose corners move.
@@ -318,17 +319,18 @@ struct Local_rebuild
         if(is_border(h, pm) || in_region.contains(face(h, pm))) continue;
         const face_descriptor g = face(h, pm);
         if(degree_of_face(g, pm) != 4)
-          return refuse(Operation_status::not_quad, name + ": a face around a moved vertex is not a quad");
+          return refuse(Operation_status::not_quad, msg(": a face around a moved vertex is not a quad"));
         const std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q = new_corners(g, pm, vpm);
         std::array<double, 3> n;
         if(!quad_reference_normal(old_q, n) || !is_valid_new_quad(new_q, n, gt))
-          return refuse(Operation_status::inversion, name + ": a moved vertex would invert a neighbouring quad");
+          return refuse(Operation_status::inversion, msg(": a moved vertex would invert a neighbouring quad"));
       }
     }
     return Operation_result();
   }
 
-  // Commits a validated plan. Returns the descriptors of all ids (new ones created).
+  // Commits a validated plan (vd then holds the descriptors of all ids, new ones created; kept is
+  // completed with the halfedges of the new edges).
   template <typename VPM, typename ECM>
   void commit(PolygonMesh& pm, VPM vpm, ECM ecm)
   {
@@ -343,7 +345,7 @@ struct Local_rebuild
     for(std::size_t i = 0; i < vd.size(); ++i)
       if(removed[i]) remove_vertex(vd[i], pm);
     // halfedges of the new faces
-    Flat_hash_map<std::uint64_t, halfedge_descriptor> hmap = kept;
+    Flat_hash_map<std::uint64_t, halfedge_descriptor>& hmap = kept; // completed with the new halfedges
     std::vector<halfedge_descriptor> new_border;
     for(const auto& Q : quads)
       for(int i = 0; i < 4; ++i)
