@@ -296,6 +296,59 @@ void test_determinism_and_cancel()
   QMP_EXPECT(r.error_bound_refusals > 0, what << ": the bound refused candidates");
 }
 
+// Concurrency: the default tag (CGAL::Parallel_if_available_tag) evaluates the candidates of
+// each update on several threads on a Surface_mesh and builds the reference of the final
+// smoothing on another thread; the result is identical to CGAL::Sequential_tag's, with and
+// without feature edges (on Polyhedron_3 both run sequentially).
+template <class Mesh>
+void test_concurrency()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  const std::string what = std::string("parallel and sequential runs, ") + mesh_name<Mesh>();
+  {
+    Mesh m1, m2;
+    QMP::make_split_icosahedron(3, m1);
+    QMP::make_split_icosahedron(3, m2);
+    const std::size_t target = count_faces(m1) / 4;
+    const QMP::Simplification_report r1 = QMP::qcoarsen<CGAL::Sequential_tag>(m1, QMP::parameters::target_face_count(target));
+    const QMP::Simplification_report r2 = QMP::qcoarsen(m2, QMP::parameters::target_face_count(target));
+    QMP_EXPECT_EQ(r1.evaluations, r2.evaluations, what << ": evaluations");
+    QMP_EXPECT(r1.qe_merges > 0 && r1.qu_merges > 0, what << ": both operators applied");
+    const Soup s1 = to_soup(m1), s2 = to_soup(m2);
+    QMP_EXPECT(s1.faces == s2.faces, what << ": the same faces");
+    QMP_EXPECT(s1.points == s2.points, what << ": the same points");
+  }
+  {
+    Mesh m[2];
+    for(Mesh& mi : m)
+    {
+      QMP::make_quad_cube(6, mi, 6.);
+      CGAL::Polygon_mesh_processing::triangulate_faces(mi);
+    }
+    auto e1 = get(CGAL::dynamic_edge_property_t<bool>(), m[0]);
+    auto e2 = get(CGAL::dynamic_edge_property_t<bool>(), m[1]);
+    for(auto e : edges(m[0])) put(e1, e, false);
+    for(auto e : edges(m[1])) put(e2, e, false);
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m[0], 30., e1);
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m[1], 30., e2);
+    QMP::linear_quad_split(m[0], CGAL::parameters::edge_is_constrained_map(e1));
+    QMP::linear_quad_split(m[1], CGAL::parameters::edge_is_constrained_map(e2));
+    const std::size_t target = count_faces(m[0]) / 4;
+    const QMP::Simplification_report r1 = QMP::qcoarsen<CGAL::Sequential_tag>(
+        m[0], QMP::parameters::target_face_count(target, CGAL::parameters::edge_is_constrained_map(e1)));
+    const QMP::Simplification_report r2 = QMP::qcoarsen<CGAL::Parallel_tag>(
+        m[1], QMP::parameters::target_face_count(target, CGAL::parameters::edge_is_constrained_map(e2)));
+    QMP_EXPECT_EQ(r1.evaluations, r2.evaluations, what << ", features: evaluations");
+    QMP_EXPECT(r1.smoothing_moves > 0, what << ", features: the final smoothing moved vertices");
+    const Soup s1 = to_soup(m[0]), s2 = to_soup(m[1]);
+    QMP_EXPECT(s1.faces == s2.faces, what << ", features: the same faces");
+    QMP_EXPECT(s1.points == s2.points, what << ", features: the same points");
+  }
+#else
+  std::cout << "qcoarsen concurrency test skipped: CGAL is not linked with TBB" << std::endl;
+#endif
+}
+
 // Attribute awareness: with importance 3 on the left half of a grid and 1 on the right
 // half, the right half is coarsened first (D is importance-weighted), so more faces stay on the left.
 template <class Mesh>
@@ -404,6 +457,7 @@ void run_all()
   test_feature_cube<Mesh>();
   test_feature_quality<Mesh>();
   test_determinism_and_cancel<Mesh>();
+  test_concurrency<Mesh>();
 }
 
 // The alignment term of seed 4.3.3, (2 <x, c>^2 - 1)^2: 1 for aligned (0 or 90 degrees), 0 at 45 degrees,

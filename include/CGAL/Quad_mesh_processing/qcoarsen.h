@@ -10,6 +10,7 @@
 #include <CGAL/Quad_mesh_processing/internal/qCoarsen/Coarsener.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/tags.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <CGAL/Quad_mesh_processing/Bad_input_error.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 namespace CGAL {
 namespace Quad_mesh_processing {
@@ -167,6 +169,16 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * The result is deterministic: the queue breaks ties with pseudo-random numbers
  * drawn from `random_seed`, all traversals follow the mesh's own orders.
  *
+ * <b>Concurrency.</b> With `CGAL::Parallel_tag` (the default `CGAL::Parallel_if_available_tag`
+ * is it when \cgal is linked with TBB) and a `Surface_mesh`, the candidates of each update
+ * are evaluated on several threads; they are listed and queued in the same order, so the
+ * result is identical to the sequential one. Other mesh types are always processed
+ * sequentially (their dynamic property maps are hash maps that are not safe to read
+ * while another thread writes). The property maps passed as named parameters must allow
+ * concurrent reads.
+ *
+ * \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+ *         `CGAL::Parallel_if_available_tag`
  * \tparam PolygonMesh a model of `MutableFaceGraph` whose faces are quads
  *         (e.g. `Surface_mesh`, `Polyhedron_3`)
  * \param pmesh the quad mesh, simplified in place
@@ -193,9 +205,14 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * \returns a `Simplification_report`.
  * \throws Bad_input_error if `irregular_vertex_factor` is below 1 or not finite.
  */
-template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PolygonMesh,
+          typename CGAL_NP_TEMPLATE_PARAMETERS>
 Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "qcoarsen: CGAL::Parallel_tag requires TBB; use CGAL::Parallel_if_available_tag");
+#endif
   using parameters::choose_parameter;
   using parameters::get_parameter;
   using parameters::is_default_parameter;
@@ -217,6 +234,7 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
   s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
   s.edge_rotations = choose_parameter(get_parameter(np, internal_np::edge_rotations), true);
   s.seed = choose_parameter(get_parameter(np, internal_np::random_seed), 0u);
+  s.parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
 
   VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
   GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));

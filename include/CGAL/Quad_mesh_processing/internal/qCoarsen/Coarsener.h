@@ -21,6 +21,8 @@
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 
 #include <CGAL/Random.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/property_map.h>
 
@@ -32,7 +34,14 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
+#endif
 
 namespace CGAL {
 namespace Quad_mesh_processing {
@@ -41,6 +50,9 @@ namespace qCoarsen {
 
 template <typename T> T& unwrap(T& t) { return t; }
 template <typename T> T& unwrap(std::reference_wrapper<T>& t) { return t.get(); }
+
+template <typename T> struct Is_surface_mesh : std::false_type {};
+template <typename P> struct Is_surface_mesh<CGAL::Surface_mesh<P>> : std::true_type {};
 
 struct Settings
 {
@@ -52,6 +64,7 @@ struct Settings
   bool edge_rotations = true;
   unsigned int smoothing_iterations = 5;
   unsigned int seed = 0;
+  bool parallel = false; // candidate evaluations on several threads (only with TBB and Surface_mesh)
 };
 
 typedef std::array<double, 3> Vec;
@@ -119,11 +132,22 @@ class Coarsener
   {
     double cost;
     std::uint64_t tie;
+    std::uint64_t vf, vg;
     halfedge_descriptor h;
     face_descriptor f, g;
-    std::uint64_t vf, vg;
     bool qe;
     bool operator>(const Entry& o) const { return cost > o.cost || (cost == o.cost && tie > o.tie); }
+  };
+  // a candidate of push_candidates(): the quMerge of source(h) and target(next(h)) in face f
+  // (g == f), or the qeMerge onto edge(h) between f and g; ok and E after its evaluation
+  struct Candidate
+  {
+    halfedge_descriptor h;
+    face_descriptor f, g;
+    bool qe;
+    bool ok = false;
+    double E = 0.;
+    Candidate(halfedge_descriptor h_, face_descriptor f_, face_descriptor g_, bool qe_) : h(h_), f(f_), g(g_), qe(qe_) {}
   };
 
   // QEM placement for collapse_diagonal (the operator keeps constrained vertices in place itself)
@@ -157,6 +181,7 @@ public:
       estamp_(get(CGAL::dynamic_edge_property_t<std::uint64_t>(), pm))
   {
     t0_ = std::chrono::steady_clock::now();
+    parallel_ = s.parallel && Is_surface_mesh<PolygonMesh>::value;
     bool first = true;
     Vec lo{ { 0., 0., 0. } }, hi = lo;
     for(vertex_descriptor v : vertices(pm_))
@@ -222,7 +247,29 @@ public:
     }
     quadrics_.reset(new Quad_quadrics<PolygonMesh>(pm_, 1., parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
     if(std::isfinite(s_.max_error) || s_.smoothing_iterations > 0)
-      ref_.reset(new Reference_surface<GT>(pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
+    {
+#ifdef CGAL_LINKED_WITH_TBB
+      // Only the final smoothing needs the reference when there is no error bound: it is
+      // built on another thread, from a copy of the input, while the simplification runs
+      // (the same reference as below; bad input is detected here, before the simplification).
+      if(parallel_ && !std::isfinite(s_.max_error) && has_finite_points())
+      {
+        typedef typename Reference_surface<GT>::Triangle_mesh Ref_mesh;
+        std::shared_ptr<Ref_mesh> copy(new Ref_mesh());
+        std::vector<std::pair<halfedge_descriptor, typename Ref_mesh::Halfedge_index>> h2h;
+        CGAL::copy_face_graph(pm_, *copy, parameters::vertex_point_map(vpm_).halfedge_to_halfedge_output_iterator(std::back_inserter(h2h)));
+        auto feature = copy->template add_property_map<typename Ref_mesh::Edge_index, bool>("e:qmp_reference_feature", false).first;
+        for(const auto& hh : h2h)
+          if(get(ecm_, edge(hh.first, pm_))) put(feature, edge(hh.second, *copy), true);
+        ref_task_.run([this, copy, feature]() {
+          ref_.reset(new Reference_surface<GT>(*copy, parameters::edge_is_constrained_map(feature)));
+        });
+        ref_pending_ = true;
+      }
+      else
+#endif
+        ref_.reset(new Reference_surface<GT>(pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
+    }
     report_.time_attributes = seconds_since(t0_);
   }
 
@@ -247,6 +294,7 @@ public:
         if(is_stale(e)) { ++report_.stale_pops; continue; }
         // the costs of candidates beyond the updated two-ring may have grown: re-evaluate before applying
         double E;
+        ++report_.evaluations;
         if(!(e.qe ? cost_qe(e.h, E) : cost_qu(e.h, E))) continue;
         if(E > e.cost * (1. + 1e-12))
         {
@@ -270,6 +318,7 @@ public:
     if(!cancelled && s_.edge_rotations) rotate_all();
     report_.time_simplification = seconds_since(t1);
 
+    wait_for_reference();
     if(!cancelled && s_.smoothing_iterations > 0 && ref_)
     {
       const auto t2 = std::chrono::steady_clock::now();
@@ -297,6 +346,12 @@ public:
   }
 
   // ---------------------------------------------------------------- geometry helpers
+  // degree 4 without a circulator: a cycle of next() of length 1, 2 or 4 closes after 4 steps
+  bool is_quad(face_descriptor f) const
+  {
+    const halfedge_descriptor h = halfedge(f, pm_), h2 = next(next(h, pm_), pm_);
+    return h2 != h && next(next(h2, pm_), pm_) == h;
+  }
   static Vec to_vec(const Point& p) { return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } }; }
   Vec P(vertex_descriptor v) const { return to_vec(get(vpm_, v)); }
 
@@ -398,74 +453,65 @@ public:
     return m ? s / m : 1.;
   }
 
-  // quad_alignment() of face(h), cached per face version: a face's corners, and the alignment
-  // vectors of its corners, change only in an update that gives it a new version. The result
-  // does not depend on which halfedge of the face is given (the normal is the same, the
-  // alignment vector turns by a multiple of 90 degrees, and align_term() is 4-RoSy invariant).
-  double face_alignment_cached(halfedge_descriptor h, Vec& x, bool& has_x, Vec& n)
+  // quad_alignment() of a face, cached per face version: a face's corners, and the alignment
+  // vectors of its corners, change only in an update that gives it a new version. It is
+  // always computed from halfedge(f), so that the cached value does not depend on which
+  // candidate asked for it first (rounding would).
+  bool alignment_fresh(face_descriptor f) const
+  {
+    const std::uint64_t v = get(fver_, f);
+    return v != 0 && get(acache_, f).version == v;
+  }
+  // the alignment metric of face(h) with its alignment vector and normal; without writing,
+  // so that candidates can be evaluated concurrently (computed again when the cache is old)
+  double face_alignment_of(halfedge_descriptor h, Vec& x, bool& has_x, Vec& n) const
   {
     const face_descriptor f = face(h, pm_);
-    const std::uint64_t v = get(fver_, f);
-    Alignment_cache c = get(acache_, f);
-    if(v == 0 || c.version != v)
+    if(alignment_fresh(f))
     {
-      c.version = v;
-      c.value = quad_alignment(h, c.x, c.has_x, c.n);
-      put(acache_, f, c);
+      const Alignment_cache& c = get(acache_, f); // a reference for the property maps of Surface_mesh
+      x = c.x;
+      has_x = c.has_x;
+      n = c.n;
+      return c.value;
     }
-    x = c.x;
-    has_x = c.has_x;
-    n = c.n;
-    return c.value;
+    return quad_alignment(halfedge(f, pm_), x, has_x, n);
   }
 
-  int ideal(bool border) const { return border ? 3 : 4; }
-
-  // V and the worst-valence switch over (valence, border) lists
+  // The valence counts of a set of (valence, border) pairs that combine() needs: the number of
+  // pairs and of ideal ones, and the worst deviation from the ideal valence (the larger valence
+  // on a tie). Accumulated pair by pair, so a candidate's cost needs no list.
   struct Valence_set
   {
-    std::vector<std::pair<int, bool>> v;
-    void clear() { v.clear(); }
-    void add(int val, bool border) { v.emplace_back(val, border); }
-  };
-  void valence_terms(const Valence_set& s, double& ratio_ideal, int& worst_dev, int& worst_val) const
-  {
-    std::size_t n_ideal = 0;
-    worst_dev = -1;
-    worst_val = 0;
-    for(const auto& x : s.v)
+    int n = 0, n_ideal = 0, worst_dev = -1, worst_val = 0;
+    void clear() { n = 0; n_ideal = 0; worst_dev = -1; worst_val = 0; }
+    void add(int val, bool border)
     {
-      const int id = ideal(x.second);
-      if(x.first == id) ++n_ideal;
-      const int dev = std::abs(x.first - id);
-      if(dev > worst_dev || (dev == worst_dev && x.first > worst_val)) { worst_dev = dev; worst_val = x.first; }
+      const int id = border ? 3 : 4;
+      ++n;
+      if(val == id) ++n_ideal;
+      const int dev = val > id ? val - id : id - val;
+      if(dev > worst_dev || (dev == worst_dev && val > worst_val)) { worst_dev = dev; worst_val = val; }
     }
-    ratio_ideal = s.v.empty() ? 1. : double(n_ideal) / double(s.v.size());
-    if(!s.v.empty() && n_ideal == 0) ratio_ideal = 0.;
-  }
+    // V: the share of ideal valences (1 for an empty set)
+    double ratio_ideal() const { return n == 0 ? 1. : double(n_ideal) / double(n); }
+    int irregular() const { return n - n_ideal; }
+  };
 
   double combine(const Valence_set& before, const Valence_set& after, double D, double A_before, double A_after) const
   {
-    double Vb, Va;
-    int db, dv_b, da, dv_a;
-    valence_terms(before, Vb, db, dv_b);
-    valence_terms(after, Va, da, dv_a);
-    const double Va_c = (std::max)(Va, 0.5 / double((std::max)(std::size_t(1), after.v.size())));
+    const double Vb = before.ratio_ideal(), Va = after.ratio_ideal();
+    const double Va_c = (std::max)(Va, 0.5 / double((std::max)(1, after.n)));
     const double Aa_c = (std::max)(A_after, s_.a);
     const double a = s_.a;
     const double t1 = Vb / Va_c + a, t2 = D + a, t3 = A_before / Aa_c + a;
     double E = t1 * t1 * t2 * t2 * t3 * t3;
     if(s_.irregular_factor != 1.)
     {
-      auto irregular = [&](const Valence_set& vs) {
-        int n = 0;
-        for(const auto& x : vs.v) n += (x.first != ideal(x.second)) ? 1 : 0;
-        return n;
-      };
-      const int k = irregular(after) - irregular(before);
+      const int k = after.irregular() - before.irregular();
       E *= (k >= -8 && k <= 8) ? irregular_pow_[std::size_t(k + 8)] : std::pow(s_.irregular_factor, double(k));
     }
-    if(da > db) E += s_.beta * double(dv_a);
+    if(after.worst_dev > before.worst_dev) E += s_.beta * double(after.worst_val);
     return E;
   }
 
@@ -473,9 +519,9 @@ public:
 
   // ---------------------------------------------------------------- candidate costs
   // quMerge of source(h) and target(next(h)); false if obviously invalid
-  bool cost_qu(halfedge_descriptor h, double& E)
+  bool cost_qu(halfedge_descriptor h, double& E) const
   {
-    ++report_.evaluations;
+    Valence_set before_, after_;
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_);
     const bool ba = is_border_v(a), bc = is_border_v(c);
@@ -484,8 +530,6 @@ public:
     if(ca && cc) return false;
     const int va = int(val(a)), vb = int(val(b)), vc = int(val(c)), vd = int(val(d));
     const bool bb = is_border_v(b), bd = is_border_v(d);
-    before_.clear();
-    after_.clear();
     before_.add(va, ba); before_.add(vb, bb); before_.add(vc, bc); before_.add(vd, bd);
     int ndbl = 0;
     // doublets: interior corner of valence 3; y = its third neighbour
@@ -530,7 +574,7 @@ public:
     const double D = imp * norm(sub(P(a), P(c))) / diag_;
     Vec x, n;
     bool has_x;
-    const double Ab = face_alignment_cached(h, x, has_x, n);
+    const double Ab = face_alignment_of(h, x, has_x, n);
     double Aa = 1.;
     if(has_x)
     {
@@ -549,7 +593,7 @@ public:
   // without allocation from the cached flags): the one-ring vertices q_j lose their edge to x,
   // the s_j gain one (added to before_/after_). false when the operator refuses this end
   // for its boundary or fan structure.
-  bool qe_fan(halfedge_descriptor hs)
+  bool qe_fan(halfedge_descriptor hs, Valence_set& before_, Valence_set& after_) const
   {
     const vertex_descriptor x = source(hs, pm_);
     const halfedge_descriptor stop = next(opposite(hs, pm_), pm_);
@@ -582,23 +626,21 @@ public:
   }
 
   // qeMerge onto edge(h)
-  bool cost_qe(halfedge_descriptor h, double& E)
+  bool cost_qe(halfedge_descriptor h, double& E) const
   {
-    ++report_.evaluations;
     const halfedge_descriptor h2 = opposite(h, pm_);
     if(is_border(h, pm_) || is_border(h2, pm_)) return false;
-    if(Operators::degree_of_face(face(h2, pm_), pm_) != 4) return false;
+    if(!is_quad(face(h2, pm_))) return false;
     for(halfedge_descriptor k : { prev(h, pm_), next(h, pm_), next(h2, pm_), prev(h2, pm_) })
       if(get(ecm_, edge(k, pm_))) return false;
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
                             g = target(next(next(h2, pm_), pm_), pm_);
-    before_.clear();
-    after_.clear();
+    Valence_set before_, after_;
     for(vertex_descriptor v : { a, b, c, d, e, g }) before_.add(int(val(v)), is_border_v(v));
     after_.add(int(val(d)) + int(val(e)) - 3, is_border_v(a));
     after_.add(int(val(c)) + int(val(g)) - 3, is_border_v(b));
-    if(!qe_fan(h) || !qe_fan(h2)) return false;
+    if(!qe_fan(h, before_, after_) || !qe_fan(h2, before_, after_)) return false;
     const Vec pa = P(a), pb = P(b), pc = P(c), pd = P(d), pe = P(e), pg = P(g);
     const Vec ca = mul(add(add(pa, pd), pe), 1. / 3.), cb = mul(add(add(pb, pc), pg), 1. / 3.);
     const double spread_a = (norm(sub(pa, ca)) + norm(sub(pd, ca)) + norm(sub(pe, ca))) / 3.;
@@ -612,7 +654,7 @@ public:
     {
       Vec x, n;
       bool has_x;
-      Ab += 0.5 * face_alignment_cached(k, x, has_x, n);
+      Ab += 0.5 * face_alignment_of(k, x, has_x, n);
       Vec t;
       Aa += 0.5 * ((has_x && tangent_dir(sub(cb, ca), n, t)) ? align_term(x, true, t) : 1.);
     }
@@ -652,30 +694,73 @@ public:
 
   std::uint64_t next_tie() { return (std::uint64_t(rng_.get_int(0, 1 << 30)) << 32) | std::uint64_t(++push_count_ & 0xffffffffu); }
 
+  // The candidates of the quads fs: both quMerges of every quad and the qeMerge of every
+  // edge shared with another face (each edge once). They are listed first, their costs are
+  // then evaluated (concurrently when parallel_ is set: the evaluation only reads the mesh
+  // and the caches, whose old alignment entries are refreshed before), and the entries are
+  // pushed in the order of the list, so that the ties, and all decisions, are the same as
+  // in a sequential evaluation.
   void push_candidates(const std::vector<face_descriptor>& fs)
   {
     ++update_;
     for(face_descriptor f : fs) put(fver_, f, ++version_);
+    cand_.clear();
+    stale_align_.clear();
+    ++stamp_;
+    auto note_face = [&](face_descriptor f) {
+      if(alignment_fresh(f) || get(fstamp_, f) == stamp_) return;
+      put(fstamp_, f, stamp_);
+      stale_align_.push_back(f);
+    };
     for(face_descriptor f : fs)
     {
+      if(!is_quad(f)) continue;
       const halfedge_descriptor h0 = halfedge(f, pm_);
-      if(Operators::degree_of_face(f, pm_) != 4) continue;
-      double E;
-      for(halfedge_descriptor h : { h0, next(h0, pm_) })
-        if(cost_qu(h, E)) push(Entry{ E, next_tie(), h, f, f, get(fver_, f), get(fver_, f), false });
+      note_face(f);
+      cand_.emplace_back(h0, f, f, false);
+      cand_.emplace_back(next(h0, pm_), f, f, false);
       for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, pm_))
       {
         const edge_descriptor ed = edge(h, pm_);
         if(get(estamp_, ed) == update_) continue;
         put(estamp_, ed, update_);
-        if(is_border(opposite(h, pm_), pm_)) continue;
-        if(cost_qe(h, E))
-        {
-          const face_descriptor g = face(opposite(h, pm_), pm_);
-          push(Entry{ E, next_tie(), h, f, g, get(fver_, f), get(fver_, g), true });
-        }
+        const halfedge_descriptor ho = opposite(h, pm_);
+        if(is_border(ho, pm_)) continue;
+        const face_descriptor g = face(ho, pm_);
+        if(is_quad(g)) note_face(g);
+        cand_.emplace_back(h, f, g, true);
       }
     }
+    new_align_.resize(stale_align_.size());
+    for_each_index(stale_align_.size(), [this](std::size_t i) {
+      Alignment_cache& c = new_align_[i];
+      c.version = get(fver_, stale_align_[i]);
+      c.value = quad_alignment(halfedge(stale_align_[i], pm_), c.x, c.has_x, c.n);
+    });
+    for(std::size_t i = 0; i < stale_align_.size(); ++i) put(acache_, stale_align_[i], new_align_[i]);
+    for_each_index(cand_.size(), [this](std::size_t i) {
+      Candidate& c = cand_[i];
+      c.ok = c.qe ? cost_qe(c.h, c.E) : cost_qu(c.h, c.E);
+    });
+    report_.evaluations += cand_.size();
+    for(const Candidate& c : cand_)
+      if(c.ok) push(Entry{ c.E, next_tie(), get(fver_, c.f), get(fver_, c.g), c.h, c.f, c.g, c.qe });
+  }
+
+  // f(i) for i < n, on several threads when parallel_ is set (each call writes only its slot)
+  template <typename F>
+  void for_each_index(std::size_t n, const F& f) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel_ && n >= 32)
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < n; ++i) f(i);
   }
 
   // faces around the seeds (stamped, no duplicates), in traversal order
@@ -825,7 +910,7 @@ public:
       for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
       {
         const face_descriptor f = face(h, pm_);
-        if(Operators::degree_of_face(f, pm_) != 4) { ok = false; break; }
+        if(!is_quad(f)) { ok = false; break; }
         const auto q = Operators::quad_points(f, pm_, vpm_);
         std::array<double, 3> rn;
         if(!Operators::quad_reference_normal(q, rn)) { ok = false; break; }
@@ -995,6 +1080,36 @@ public:
     return true;
   }
 
+  ~Coarsener()
+  {
+    try { wait_for_reference(); }
+    catch(...) {}
+  }
+
+  // the reference built on another thread is ready (rethrows what its construction threw)
+  void wait_for_reference()
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(ref_pending_)
+    {
+      ref_pending_ = false;
+      ref_task_.wait();
+    }
+#endif
+  }
+
+  bool has_finite_points() const
+  {
+    std::size_t n = 0;
+    for(vertex_descriptor v : vertices(pm_))
+    {
+      const Vec p = P(v);
+      if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return false;
+      ++n;
+    }
+    return n > 0;
+  }
+
   static double seconds_since(std::chrono::steady_clock::time_point t)
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -1017,9 +1132,16 @@ private:
   EStamp estamp_;
   std::unique_ptr<Quad_quadrics<PolygonMesh>> quadrics_;
   std::unique_ptr<Reference_surface<GT>> ref_;
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::task_group ref_task_; // builds ref_ (see init_attributes())
+#endif
+  bool ref_pending_ = false;
   std::vector<Entry> heap_; // a binary min-heap (std::push_heap / std::pop_heap with std::greater)
   std::size_t compacted_size_ = 0; // heap size after the last compaction
-  Valence_set before_, after_;
+  std::vector<Candidate> cand_; // the candidates of one update, in the order of their entries
+  std::vector<face_descriptor> stale_align_; // their faces whose alignment cache is old
+  std::vector<Alignment_cache> new_align_; // and their new entries
+  bool parallel_ = false; // evaluate the candidates of an update concurrently (Surface_mesh and TBB)
   std::vector<face_descriptor> ring_, buf_f1_, buf_f2_;
   std::vector<vertex_descriptor> buf_v1_, buf_kept_;
   std::vector<halfedge_descriptor> buf_h_;
