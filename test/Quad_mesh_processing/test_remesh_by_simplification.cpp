@@ -11,6 +11,7 @@
 #include <CGAL/Quad_mesh_processing/remesh_by_simplification.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <algorithm>
@@ -311,6 +312,79 @@ void test_error_weighted_smoothing()
   }
 }
 
+// The valence-improving diagonal collapses on the base mesh: an 8 x 8 grid whose interior
+// vertex (4, 4) is split in two along x (the inverse of a diagonal collapse) has a quad with
+// corners of valence 3, 5, 3, 5; the sweep collapses it (one face fewer, every interior vertex
+// of valence 4 again) and then finds nothing more. On the regular grid, and when the quad's
+// corners are feature vertices, it applies nothing.
+template <class Mesh>
+void split_grid(Mesh& m)
+{
+  const int n = 8;
+  std::vector<Point_3> pts;
+  auto id = [&](int i, int j) { return std::size_t(j * (n + 1) + i); };
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) pts.push_back(Point_3(i, j, 0));
+  const std::size_t a = id(4, 4), c = pts.size(); // a: the east half of (4, 4), c: the west half
+  pts[a] = Point_3(4.25, 4, 0);
+  pts.push_back(Point_3(3.75, 4, 0));
+  std::vector<std::vector<std::size_t>> faces;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      std::vector<std::size_t> f{ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) };
+      if(i < 4) for(std::size_t& x : f) if(x == a) x = c; // the faces west of (4, 4) take c
+      faces.push_back(f);
+    }
+  faces.push_back({ a, id(4, 5), c, id(4, 3) }); // the quad between the two halves
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, faces, m);
+}
+
+template <class Mesh>
+void test_valence_collapses()
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("valence collapse sweep, ") + mesh_name<Mesh>();
+  auto interior_irregular = [](const Mesh& m) {
+    std::size_t k = 0;
+    for(auto v : vertices(m))
+      if(!QMP::internal::is_boundary_vertex(v, m) && QMP::internal::vertex_valence(v, m) != 4) ++k;
+    return k;
+  };
+  Mesh m;
+  split_grid(m);
+  QMP_EXPECT_EQ(count_faces(m), std::size_t(65), what << ": 64 grid quads and the split quad");
+  QMP_EXPECT_EQ(interior_irregular(m), std::size_t(4), what << ": the split quad's corners are irregular");
+  std::unordered_map<typename GTr::edge_descriptor, bool> none;
+  for(auto e : edges(m)) none[e] = false;
+  QMP_EXPECT_EQ(QMP::internal::valence_collapse_sweep(m, boost::make_assoc_property_map(none)), std::size_t(1),
+                what << ": one collapse");
+  const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
+  QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+  QMP_EXPECT_EQ(count_faces(m), std::size_t(64), what << ": one face fewer");
+  QMP_EXPECT_EQ(interior_irregular(m), std::size_t(0), what << ": every interior vertex of valence 4");
+  std::unordered_map<typename GTr::edge_descriptor, bool> none2;
+  for(auto e : edges(m)) none2[e] = false;
+  QMP_EXPECT_EQ(QMP::internal::valence_collapse_sweep(m, boost::make_assoc_property_map(none2)), std::size_t(0),
+                what << ": nothing on the regular grid");
+  // the split quad's two halves on feature edges (the edges from a and from c): both ends are
+  // constrained, so the collapse is not tried
+  Mesh f;
+  split_grid(f);
+  std::unordered_map<typename GTr::edge_descriptor, bool> feat;
+  const auto vpm = get(CGAL::vertex_point, f);
+  for(auto e : edges(f))
+  {
+    const Point_3 p = get(vpm, source(e, f)), q = get(vpm, target(e, f));
+    const bool at_split = (p.y() == 4. && (p.x() == 4.25 || p.x() == 3.75)) || (q.y() == 4. && (q.x() == 4.25 || q.x() == 3.75));
+    const bool horizontal = p.y() == 4. && q.y() == 4.;
+    feat[e] = at_split && horizontal;
+  }
+  QMP_EXPECT_EQ(QMP::internal::valence_collapse_sweep(f, boost::make_assoc_property_map(feat)), std::size_t(0),
+                what << ": no collapse of two feature vertices");
+  QMP_EXPECT_EQ(count_faces(f), std::size_t(65), what << ": unchanged");
+}
+
 int main()
 {
 #ifndef QMP_TEST_SANITIZED
@@ -327,5 +401,7 @@ int main()
   test_cube_preprocessing<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_cube_preprocessing<Polyhedron>());
   test_bad_input();
+  test_valence_collapses<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_valence_collapses<Polyhedron>());
   return qmp_test::report("test_remesh_by_simplification");
 }

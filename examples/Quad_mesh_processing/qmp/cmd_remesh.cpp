@@ -116,7 +116,7 @@ int run(int argc, char** argv)
        << ", \"final\": " << r.final_faces << " }"
        << ",\n  \"operations\": { \"polychord_collapses\": " << r.polychord_collapses
        << ", \"diagonal_collapses\": " << r.diagonal_collapses << ", \"quad_edge_merges\": " << r.quad_edge_merges
-       << ", \"edge_rotations\": " << r.edge_rotations << " }"
+       << ", \"edge_rotations\": " << r.edge_rotations << ", \"valence_collapses\": " << r.valence_collapses << " }"
        << ",\n  \"time_seconds\": { \"preprocess\": " << json_number(r.time_preprocess) << ", \"split\": " << json_number(r.time_split) << ", \"simplify\": " << json_number(r.time_simplify)
        << ", \"subdivide\": " << json_number(r.time_subdivide) << ", \"smooth\": " << json_number(r.time_smooth)
        << ", \"total\": " << json_number(t_total) << ", \"hausdorff\": " << json_number(t_h) << " }"
