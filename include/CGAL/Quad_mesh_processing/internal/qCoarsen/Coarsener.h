@@ -40,6 +40,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #endif
 
@@ -754,8 +755,12 @@ public:
 #ifdef CGAL_LINKED_WITH_TBB
     if(parallel_ && n >= 32)
     {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      // isolated: while it waits for the loop, this thread does not pick up the construction
+      // of the reference (init_attributes()), which would stall the simplification
+      tbb::this_task_arena::isolate([&]() {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
+          for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+        });
       });
       return;
     }
