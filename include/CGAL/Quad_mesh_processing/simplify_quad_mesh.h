@@ -31,14 +31,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <map>
-#include <set>
 #include <tuple>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
+#ifdef CGAL_QMP_CHECK_QMS_CACHE
+#include <iostream>
+#endif
 
 namespace CGAL {
 namespace Quad_mesh_processing {
@@ -169,15 +170,91 @@ struct Valence_term
 // The faces incident to the vertices of the given faces: every face that a polychord
 // collapse or a quad vertex merge of these faces (with the doublet removals it
 // triggers at their corners) can delete or modify.
+// `out` is cleared first and may hold a face more than once.
 template <typename PolygonMesh, typename FaceRange>
 void faces_around(const FaceRange& fs, const PolygonMesh& pm,
-                  std::unordered_set<typename boost::graph_traits<PolygonMesh>::face_descriptor>& out)
+                  std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& out)
 {
+  out.clear();
   for(auto f : fs)
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
       for(auto g : CGAL::halfedges_around_target(h, pm))
-        if(!is_border(g, pm)) out.insert(face(g, pm));
+        if(!is_border(g, pm)) out.push_back(face(g, pm));
 }
+
+// What the priorities read of a vertex, cached between two operations: its valence and
+// whether it is on the border, and its memoryless quadric (local_vertex_quadric()).
+struct Cached_valence
+{
+  double valence = 0.;
+  bool boundary = false;
+  bool known = false;
+};
+struct Cached_quadric
+{
+  Quadric quadric;
+  bool known = false;
+};
+
+// The valence of `v` and whether it is on the border, in one turn around it (the values
+// of internal::vertex_valence() and internal::is_boundary_vertex()).
+template <typename PolygonMesh>
+void valence_and_border(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm,
+                        double& valence, bool& boundary)
+{
+  std::size_t d = 0;
+  boundary = false;
+  if(halfedge(v, pm) != boost::graph_traits<PolygonMesh>::null_halfedge())
+    for(auto hh : CGAL::halfedges_around_target(halfedge(v, pm), pm))
+    {
+      ++d;
+      if(!boundary && (is_border(hh, pm) || is_border(opposite(hh, pm), pm))) boundary = true;
+    }
+  valence = double(d);
+}
+
+// The queue of the quad state: a binary heap of (-score, face id, diagonal) with lazy
+// deletion. An entry is live while it equals the queued score of its diagonal
+// (`scores[id][k]`, NaN when none is queued); the live entries leave in increasing
+// lexicographic order, the order of a std::set of them, ties included.
+class Merge_queue
+{
+public:
+  typedef std::tuple<double, std::size_t, int> Entry;
+  explicit Merge_queue(const std::vector<std::array<double, 2>>& scores) : scores_(&scores) {}
+  void push(const Entry& e)
+  {
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+    ++live_;
+  }
+  // a queued entry was dropped (its score set to NaN or replaced)
+  void dropped() { --live_; }
+  bool empty() const { return live_ == 0; }
+  // removes and returns the smallest live entry; the queue must not be empty
+  Entry pop()
+  {
+    for(;;)
+    {
+      std::pop_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+      const Entry e = heap_.back();
+      heap_.pop_back();
+      if(is_live(e)) { --live_; return e; }
+    }
+  }
+  // drops the dead entries when they are the majority (the live ones keep their order)
+  void compact()
+  {
+    if(heap_.size() < 1024 || heap_.size() < 4 * live_) return;
+    heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [this](const Entry& e) { return !is_live(e); }), heap_.end());
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<Entry>());
+  }
+private:
+  bool is_live(const Entry& e) const { return (*scores_)[std::get<1>(e)][std::get<2>(e)] == std::get<0>(e); }
+  const std::vector<std::array<double, 2>>* scores_;
+  std::vector<Entry> heap_;
+  std::size_t live_ = 0;
+};
 
 // Operator visitor that records the changed vertices.
 template <typename VertexDescriptor>
@@ -350,10 +427,71 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     if(!std::isfinite(max_err)) return false;
     return std::sqrt(reference.squared_distance(Point_3(p[0], p[1], p[2]))) > max_err * diag;
   };
-  auto is_boundary = [&](vertex_descriptor v) { return internal::is_boundary_vertex(v, pmesh); };
-  auto valence = [&](vertex_descriptor v) { return double(internal::vertex_valence(v, pmesh)); };
+  // Valences, border flags and memoryless quadrics are read many times between two
+  // operations (by every polychord and quad through a vertex): they are cached, and the
+  // entries of the vertices whose one-ring an applied operation may have changed are
+  // invalidated (invalidate_around()), so that every read gives the value of the current mesh.
+  internal::Descriptor_map<vertex_descriptor, Cached_valence> vvalence;
+  internal::Descriptor_map<vertex_descriptor, Cached_quadric> vquadric;
+  auto cached_valence = [&](vertex_descriptor v) -> const Cached_valence& {
+    Cached_valence& c = vvalence[v];
+    if(!c.known)
+    {
+      valence_and_border(v, pmesh, c.valence, c.boundary);
+      c.known = true;
+    }
+#ifdef CGAL_QMP_CHECK_QMS_CACHE
+    else if(c.valence != double(internal::vertex_valence(v, pmesh)) || c.boundary != internal::is_boundary_vertex(v, pmesh))
+    {
+      std::cerr << "simplify_quad_mesh: stale valence cache" << std::endl;
+      std::abort();
+    }
+#endif
+    return c;
+  };
+  auto is_boundary = [&](vertex_descriptor v) { return cached_valence(v).boundary; };
+  auto valence = [&](vertex_descriptor v) { return cached_valence(v).valence; };
+  auto quadric = [&](vertex_descriptor v) -> const Quadric& {
+    Cached_quadric& c = vquadric[v];
+    if(!c.known)
+    {
+      c.quadric = local_vertex_quadric(v, pmesh, vpm);
+      c.known = true;
+    }
+#ifdef CGAL_QMP_CHECK_QMS_CACHE
+    else
+    {
+      const Quadric q = local_vertex_quadric(v, pmesh, vpm);
+      if(q.A() != c.quadric.A() || q.b() != c.quadric.b() || q.c() != c.quadric.c())
+      {
+        std::cerr << "simplify_quad_mesh: stale quadric cache" << std::endl;
+        std::abort();
+      }
+    }
+#endif
+    return c.quadric;
+  };
+  // The vertices whose cache entries an operation may invalidate are gathered before it is
+  // applied (`stale`: the vertices of the faces it may delete or modify, see faces_around())
+  // and after (`changed`: the vertices the operator reports, those of the faces around the
+  // vertices it created or rewired).
+  std::vector<vertex_descriptor> stale, changed;
+  auto gather_stale = [&](const std::vector<face_descriptor>& region) {
+    stale.clear();
+    for(face_descriptor g : region)
+      for(auto x : CGAL::halfedges_around_face(halfedge(g, pmesh), pmesh)) stale.push_back(target(x, pmesh));
+  };
+  auto invalidate = [&]() {
+    for(const std::vector<vertex_descriptor>* vs : { &stale, &changed })
+      for(vertex_descriptor v : *vs)
+      {
+        vvalence[v].known = false;
+        vquadric[v].known = false;
+      }
+  };
   auto qem = [&](vertex_descriptor u, vertex_descriptor w, const std::array<double, 3>& m) {
-    const Quadric q = local_vertex_quadric(u, pmesh, vpm) + local_vertex_quadric(w, pmesh, vpm);
+    Quadric q = quadric(u); // a copy: reading w's entry may move the cache
+    q += quadric(w);
     const double area = q.A().trace(); // sum of the plane weights (unit normals)
     return area > 0. ? q.error(m) / area : 0.;
   };
@@ -407,10 +545,10 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
 
   // Walks the polychord through edge(e) in both directions and returns true as soon as a
   // crossed edge would merge into a vertex farther from its ideal valence than both of its
-  // ends (then score_polychord() would reject it too); the visited edges go to `crossed`.
+  // ends (then score_polychord() would reject it too); `see` is called on the visited edges.
   // Most polychords of an irregular mesh fail after a few steps, so this avoids tracing
   // them in full.
-  auto deteriorates_early = [&](halfedge_descriptor e, std::unordered_set<typename GTr::edge_descriptor>& crossed) {
+  auto deteriorates_early = [&](halfedge_descriptor e, const auto& see) {
     auto bad = [&](halfedge_descriptor h) { return crossed_edge_merge(h).deteriorates(); };
     const std::size_t limit = static_cast<std::size_t>(num_halfedges(pmesh));
     for(halfedge_descriptor start : { e, opposite(e, pmesh) })
@@ -418,7 +556,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       halfedge_descriptor h = start;
       for(std::size_t step = 0; step < limit; ++step)
       {
-        crossed.insert(edge(h, pmesh));
+        see(h);
         if(bad(h)) return true;
         if(is_border(h, pmesh)) break;
         h = opposite(next(next(h, pmesh), pmesh), pmesh);
@@ -469,9 +607,16 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   };
 
   // Collects the vertices of the region an operator changed.
-  std::vector<vertex_descriptor> changed;
   Changed_vertex_collector<vertex_descriptor> collector{ &changed };
   auto op_cnp = op_np.visitor(collector);
+
+  // Stamps instead of sets of descriptors: a face is in the set `touched` of the current pass
+  // of the polychord state iff its stamp is the pass number, an edge is in the set `crossed`
+  // of the current gathering of local polychords iff its stamp is the gathering number.
+  internal::Descriptor_map<face_descriptor, std::size_t> touched_stamp(0);
+  internal::Descriptor_map<typename GTr::edge_descriptor, std::size_t> crossed_stamp(0);
+  std::size_t pass = 0, gathering = 0;
+  std::vector<face_descriptor> region;
 
   while(!stop)
   {
@@ -487,21 +632,23 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     }
     std::stable_sort(order.begin(), order.end(),
                      [](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) { return a.first < b.first; });
-    std::unordered_set<face_descriptor> touched;
+    ++pass;
     std::size_t applied = 0;
     for(const auto& o : order)
     {
       const Polychord<PolygonMesh>& p = pcs[o.second];
       bool clean = true;
-      for(face_descriptor f : p.faces) if(touched.count(f)) { clean = false; break; }
+      for(face_descriptor f : p.faces) if(touched_stamp.get(f) == pass) { clean = false; break; }
       if(!clean) continue;
       if(target_faces > 0 && face_count(pmesh) < target_faces + p.faces.size()) continue;
-      std::unordered_set<face_descriptor> region;
       faces_around(p.faces, pmesh, region);
+      gather_stale(region);
+      changed.clear();
       bool quality_refused = false;
-      const Operation_result r = internal::Operators::collapse_polychord_if(p.halfedges.front(), pmesh, op_np, guard(quality_refused));
+      const Operation_result r = internal::Operators::collapse_polychord_if(p.halfedges.front(), pmesh, op_cnp, guard(quality_refused));
       if(!r) { count_refusal(r, quality_refused); continue; }
-      touched.insert(region.begin(), region.end());
+      invalidate();
+      for(face_descriptor g : region) touched_stamp.set(g, pass);
       ++applied;
       ++report.polychord_collapses;
       if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; break; }
@@ -517,51 +664,54 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     // inspected (figure 4.8, transitions c, d and b): the best acceptable one is
     // collapsed and the algorithm goes back to the polychord state.
     ++report.quad_rounds;
-    typedef std::tuple<double, std::size_t, int> Entry; // (-score, face id, diagonal)
-    std::set<Entry> queue;
-    std::unordered_map<face_descriptor, std::size_t> face_id;
+    typedef Merge_queue::Entry Entry; // (-score, face id, diagonal)
+    // face id + 1 of the faces with queued candidates (0: none); ids are given in the order
+    // in which the faces are first queued, and a face gets a new one when it is queued again
+    // after an operation that may have modified it
+    internal::Descriptor_map<face_descriptor, std::size_t> face_id(0);
     std::vector<face_descriptor> id_face;
     std::vector<std::array<double, 2>> id_score; // queued -score per diagonal (NaN: none)
     std::vector<std::array<double, 2>> id_valence;
+    Merge_queue queue(id_score);
     const double none = std::numeric_limits<double>::quiet_NaN();
     auto unqueue = [&](std::size_t id) {
       for(int k = 0; k < 2; ++k)
-        if(!std::isnan(id_score[id][k])) { queue.erase(Entry(id_score[id][k], id, k)); id_score[id][k] = none; }
+        if(!std::isnan(id_score[id][k])) { queue.dropped(); id_score[id][k] = none; }
     };
     auto enqueue = [&](face_descriptor f) {
-      auto it = face_id.find(f);
-      std::size_t id;
-      if(it == face_id.end())
+      std::size_t id = face_id.get(f);
+      if(id == 0)
       {
         id = id_face.size();
-        face_id.emplace(f, id);
+        face_id.set(f, id + 1);
         id_face.push_back(f);
         id_score.push_back({ { none, none } });
         id_valence.push_back({ { 0., 0. } });
       }
-      else { id = it->second; unqueue(id); }
+      else { --id; unqueue(id); }
       const halfedge_descriptor h0 = halfedge(f, pmesh);
       int k = 0;
       for(halfedge_descriptor h : { h0, next(h0, pmesh) })
       {
         double sc, vt;
-        if(score_merge(h, sc, vt))
+        // (a NaN score, which no order can rank, is not queued)
+        if(score_merge(h, sc, vt) && !std::isnan(sc))
         {
           id_score[id][k] = -sc;
           id_valence[id][k] = vt;
-          queue.insert(Entry(-sc, id, k));
+          queue.push(Entry(-sc, id, k));
         }
         ++k;
       }
     };
     // drops the candidates of faces that an operation may delete or modify
-    auto forget = [&](const std::unordered_set<face_descriptor>& region) {
-      for(face_descriptor g : region)
+    auto forget = [&](const std::vector<face_descriptor>& faces_of_region) {
+      for(face_descriptor g : faces_of_region)
       {
-        auto it = face_id.find(g);
-        if(it == face_id.end()) continue;
-        unqueue(it->second);
-        face_id.erase(it);
+        const std::size_t id = face_id.get(g);
+        if(id == 0) continue;
+        unqueue(id - 1);
+        face_id.set(g, 0);
       }
     };
     // the faces around the vertices the last operation changed; they are scored in this
@@ -577,8 +727,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     std::size_t merged = 0;
     while(!queue.empty() && !stop)
     {
-      const Entry top = *queue.begin();
-      queue.erase(queue.begin());
+      const Entry top = queue.pop();
       const std::size_t id = std::get<1>(top);
       const int k = std::get<2>(top);
       id_score[id][k] = none;
@@ -587,12 +736,13 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       const bool improving = id_valence[id][k] > 0.;
       // every face a merge (with its doublet removals) can delete or modify; their
       // descriptors leave the queue before the mesh changes, dead ones are never used again
-      std::unordered_set<face_descriptor> region;
       faces_around(std::array<face_descriptor, 1>{ { f } }, pmesh, region);
+      gather_stale(region);
       changed.clear();
       bool quality_refused = false;
       const Operation_result r = internal::Operators::collapse_diagonal_if(h, pmesh, op_cnp, guard(quality_refused));
       if(!r) { count_refusal(r, quality_refused); continue; }
+      invalidate();
       ++merged;
       ++report.diagonal_collapses;
       forget(region);
@@ -601,22 +751,25 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       internal::Descriptor_set<face_descriptor> rescore;
       around_changed(rescore);
       for(face_descriptor g : rescore) enqueue(g);
+      queue.compact();
       if(improving) continue;
       // The polychords through the changed region are the only ones whose acceptance the
       // merge can have changed: collapse the best acceptable one, and repeat around it.
       while(!stop)
       {
         std::vector<std::pair<double, Polychord<PolygonMesh>>> local;
-        std::unordered_set<typename GTr::edge_descriptor> crossed;
+        ++gathering;
+        auto seen = [&](halfedge_descriptor x) { return crossed_stamp.get(edge(x, pmesh)) == gathering; };
+        auto see = [&](halfedge_descriptor x) { crossed_stamp.set(edge(x, pmesh), gathering); };
         for(face_descriptor g : rescore)
         {
           const halfedge_descriptor g0 = halfedge(g, pmesh);
           for(halfedge_descriptor e : { g0, next(g0, pmesh) })
           {
-            if(crossed.count(edge(e, pmesh))) continue;
-            if(deteriorates_early(e, crossed)) continue;
+            if(seen(e)) continue;
+            if(deteriorates_early(e, see)) continue;
             Polychord<PolygonMesh> p = polychord(e, pmesh);
-            for(halfedge_descriptor x : p.halfedges) crossed.insert(edge(x, pmesh));
+            for(halfedge_descriptor x : p.halfedges) see(x);
             double sc;
             if(score_polychord(p, sc)) local.emplace_back(-sc, std::move(p));
           }
@@ -625,15 +778,16 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
         bool collapsed = false;
         for(const auto& lp : local)
         {
-          std::unordered_set<face_descriptor> pregion;
-          faces_around(lp.second.faces, pmesh, pregion);
+          faces_around(lp.second.faces, pmesh, region);
+          gather_stale(region);
           changed.clear();
           bool quality_refused = false;
           const Operation_result pr = internal::Operators::collapse_polychord_if(lp.second.halfedges.front(), pmesh, op_cnp,
                                                                                  guard(quality_refused));
           if(!pr) { count_refusal(pr, quality_refused); continue; }
+          invalidate();
           ++report.polychord_collapses;
-          forget(pregion);
+          forget(region);
           collapsed = true;
           if(!visitor.on_progress(face_count(pmesh), target_faces)) { report.cancelled = true; stop = true; }
           if(reached()) stop = true;
@@ -643,6 +797,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
         rescore.clear();
         around_changed(rescore);
         for(face_descriptor g : rescore) enqueue(g);
+        queue.compact();
       }
     }
     if(stop) break;

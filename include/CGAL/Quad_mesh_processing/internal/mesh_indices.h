@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <numeric>
 #include <type_traits>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -72,6 +73,50 @@ public:
 private:
   std::unordered_set<Descriptor> members_;
   std::vector<Descriptor> order_;
+};
+
+// A map from descriptors to values (`default_value` for a descriptor never set) that, like an
+// std::unordered_map of descriptors, keeps a value with its descriptor whatever happens to the
+// mesh: a property map of Surface_mesh resets the values of a removed element when the mesh
+// recycles it. For index descriptors a vector indexed by them (grown on demand), otherwise a
+// hash map.
+template <class Descriptor, class T, bool = Is_index_descriptor<Descriptor>::value>
+class Descriptor_map
+{
+public:
+  explicit Descriptor_map(const T& default_value = T()) : default_(default_value) {}
+  const T& get(const Descriptor& d) const
+  {
+    const std::size_t i = static_cast<std::size_t>(d);
+    return i < values_.size() ? values_[i] : default_;
+  }
+  T& operator[](const Descriptor& d)
+  {
+    const std::size_t i = static_cast<std::size_t>(d);
+    if(i >= values_.size()) values_.resize((std::max)(i + 1, 2 * values_.size()), default_);
+    return values_[i];
+  }
+  void set(const Descriptor& d, const T& value) { (*this)[d] = value; }
+private:
+  std::vector<T> values_;
+  T default_;
+};
+
+template <class Descriptor, class T>
+class Descriptor_map<Descriptor, T, false>
+{
+public:
+  explicit Descriptor_map(const T& default_value = T()) : default_(default_value) {}
+  const T& get(const Descriptor& d) const
+  {
+    const auto it = values_.find(d);
+    return it != values_.end() ? it->second : default_;
+  }
+  T& operator[](const Descriptor& d) { return values_.emplace(d, default_).first->second; }
+  void set(const Descriptor& d, const T& value) { (*this)[d] = value; }
+private:
+  std::unordered_map<Descriptor, T> values_;
+  T default_;
 };
 
 // Minimal union-find on [0, n).
