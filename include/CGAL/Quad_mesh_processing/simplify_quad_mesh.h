@@ -30,8 +30,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -156,11 +158,11 @@ struct Valence_term
 {
   double worst = 0., sum = 0.;
   std::size_t groups = 0;
-  void add_group(const std::vector<double>& changes)
+  void add_group(std::initializer_list<double> changes)
   {
     double s = 0.;
     for(double c : changes) { s += c; if(std::fabs(c) > std::fabs(worst) || (std::fabs(c) == std::fabs(worst) && c < worst)) worst = c; }
-    if(!changes.empty()) sum += s / double(changes.size());
+    if(changes.size() != 0) sum += s / double(changes.size());
     ++groups;
   }
   // max_i max_j beta (..) + 1/M sum_i 1/N_i sum_j beta (..), with signed changes
@@ -183,34 +185,28 @@ void faces_around(const FaceRange& fs, const PolygonMesh& pm,
 }
 
 // What the priorities read of a vertex, cached between two operations: its valence and
-// whether it is on the border, and its memoryless quadric (local_vertex_quadric()).
-struct Cached_valence
-{
-  double valence = 0.;
-  bool boundary = false;
-  bool known = false;
-};
+// whether it is on the border (as 2 valence + border flag, -1 when unknown), and its
+// memoryless quadric (local_vertex_quadric()).
 struct Cached_quadric
 {
   Quadric quadric;
   bool known = false;
 };
 
-// The valence of `v` and whether it is on the border, in one turn around it (the values
-// of internal::vertex_valence() and internal::is_boundary_vertex()).
+// 2 valence(v) + (v is on the border), in one turn around `v` (the values of
+// internal::vertex_valence() and internal::is_boundary_vertex()).
 template <typename PolygonMesh>
-void valence_and_border(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm,
-                        double& valence, bool& boundary)
+std::int32_t valence_and_border(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm)
 {
-  std::size_t d = 0;
-  boundary = false;
+  std::int32_t d = 0;
+  bool boundary = false;
   if(halfedge(v, pm) != boost::graph_traits<PolygonMesh>::null_halfedge())
     for(auto hh : CGAL::halfedges_around_target(halfedge(v, pm), pm))
     {
       ++d;
       if(!boundary && (is_border(hh, pm) || is_border(opposite(hh, pm), pm))) boundary = true;
     }
-  valence = double(d);
+  return 2 * d + (boundary ? 1 : 0);
 }
 
 // The queue of the quad state: a binary heap of (-score, face id, diagonal) with lazy
@@ -430,18 +426,14 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   // Valences, border flags and memoryless quadrics are read many times between two
   // operations (by every polychord and quad through a vertex): they are cached, and the
   // entries of the vertices whose one-ring an applied operation may have changed are
-  // invalidated (invalidate_around()), so that every read gives the value of the current mesh.
-  internal::Descriptor_map<vertex_descriptor, Cached_valence> vvalence;
+  // invalidated (invalidate()), so that every read gives the value of the current mesh.
+  internal::Descriptor_map<vertex_descriptor, std::int32_t> vvalence(-1);
   internal::Descriptor_map<vertex_descriptor, Cached_quadric> vquadric;
-  auto cached_valence = [&](vertex_descriptor v) -> const Cached_valence& {
-    Cached_valence& c = vvalence[v];
-    if(!c.known)
-    {
-      valence_and_border(v, pmesh, c.valence, c.boundary);
-      c.known = true;
-    }
+  auto cached_valence = [&](vertex_descriptor v) {
+    std::int32_t& c = vvalence[v];
+    if(c < 0) c = valence_and_border(v, pmesh);
 #ifdef CGAL_QMP_CHECK_QMS_CACHE
-    else if(c.valence != double(internal::vertex_valence(v, pmesh)) || c.boundary != internal::is_boundary_vertex(v, pmesh))
+    else if(c != 2 * std::int32_t(internal::vertex_valence(v, pmesh)) + (internal::is_boundary_vertex(v, pmesh) ? 1 : 0))
     {
       std::cerr << "simplify_quad_mesh: stale valence cache" << std::endl;
       std::abort();
@@ -449,8 +441,8 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
 #endif
     return c;
   };
-  auto is_boundary = [&](vertex_descriptor v) { return cached_valence(v).boundary; };
-  auto valence = [&](vertex_descriptor v) { return cached_valence(v).valence; };
+  auto is_boundary = [&](vertex_descriptor v) { return (cached_valence(v) & 1) != 0; };
+  auto valence = [&](vertex_descriptor v) { return double(cached_valence(v) >> 1); };
   auto quadric = [&](vertex_descriptor v) -> const Quadric& {
     Cached_quadric& c = vquadric[v];
     if(!c.known)
@@ -485,7 +477,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
     for(const std::vector<vertex_descriptor>* vs : { &stale, &changed })
       for(vertex_descriptor v : *vs)
       {
-        vvalence[v].known = false;
+        vvalence.set(v, -1);
         vquadric[v].known = false;
       }
   };
@@ -545,10 +537,13 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
 
   // Walks the polychord through edge(e) in both directions and returns true as soon as a
   // crossed edge would merge into a vertex farther from its ideal valence than both of its
-  // ends (then score_polychord() would reject it too); `see` is called on the visited edges.
-  // Most polychords of an irregular mesh fail after a few steps, so this avoids tracing
-  // them in full.
-  auto deteriorates_early = [&](halfedge_descriptor e, const auto& see) {
+  // ends (then score_polychord() would reject it too); the visited edges get the stamp
+  // `walk` (see the gathering of the local polychords below). Most polychords of an irregular
+  // mesh fail after a few steps, so this avoids tracing them in full. An edge stamped by an
+  // earlier walk of the same gathering (a stamp in [first_walk, walk)) is on a polychord
+  // already found to deteriorate (the walks that do not deteriorate stamp their whole
+  // polychord, through which no later walk can pass), so the walk stops there.
+  auto deteriorates_early = [&](halfedge_descriptor e, auto& stamps, std::size_t first_walk, std::size_t walk) {
     auto bad = [&](halfedge_descriptor h) { return crossed_edge_merge(h).deteriorates(); };
     const std::size_t limit = static_cast<std::size_t>(num_halfedges(pmesh));
     for(halfedge_descriptor start : { e, opposite(e, pmesh) })
@@ -556,7 +551,9 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       halfedge_descriptor h = start;
       for(std::size_t step = 0; step < limit; ++step)
       {
-        see(h);
+        std::size_t& stamp = stamps[edge(h, pmesh)];
+        if(stamp >= first_walk && stamp != walk) return true;
+        stamp = walk;
         if(bad(h)) return true;
         if(is_border(h, pmesh)) break;
         h = opposite(next(next(h, pmesh), pmesh), pmesh);
@@ -611,11 +608,12 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   auto op_cnp = op_np.visitor(collector);
 
   // Stamps instead of sets of descriptors: a face is in the set `touched` of the current pass
-  // of the polychord state iff its stamp is the pass number, an edge is in the set `crossed`
-  // of the current gathering of local polychords iff its stamp is the gathering number.
+  // of the polychord state iff its stamp is the pass number; an edge was walked or traced in
+  // the current gathering of local polychords iff its stamp is at least the number of the
+  // gathering's first walk.
   internal::Descriptor_map<face_descriptor, std::size_t> touched_stamp(0);
   internal::Descriptor_map<typename GTr::edge_descriptor, std::size_t> crossed_stamp(0);
-  std::size_t pass = 0, gathering = 0;
+  std::size_t pass = 0, walk = 0;
   std::vector<face_descriptor> region;
 
   while(!stop)
@@ -758,18 +756,18 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       while(!stop)
       {
         std::vector<std::pair<double, Polychord<PolygonMesh>>> local;
-        ++gathering;
-        auto seen = [&](halfedge_descriptor x) { return crossed_stamp.get(edge(x, pmesh)) == gathering; };
-        auto see = [&](halfedge_descriptor x) { crossed_stamp.set(edge(x, pmesh), gathering); };
+        // the edges walked or traced in this gathering are those with a stamp >= first_walk
+        const std::size_t first_walk = walk + 1;
+        auto seen = [&](halfedge_descriptor x) { return crossed_stamp.get(edge(x, pmesh)) >= first_walk; };
         for(face_descriptor g : rescore)
         {
           const halfedge_descriptor g0 = halfedge(g, pmesh);
           for(halfedge_descriptor e : { g0, next(g0, pmesh) })
           {
             if(seen(e)) continue;
-            if(deteriorates_early(e, see)) continue;
+            if(deteriorates_early(e, crossed_stamp, first_walk, ++walk)) continue;
             Polychord<PolygonMesh> p = polychord(e, pmesh);
-            for(halfedge_descriptor x : p.halfedges) see(x);
+            for(halfedge_descriptor x : p.halfedges) crossed_stamp.set(edge(x, pmesh), walk);
             double sc;
             if(score_polychord(p, sc)) local.emplace_back(-sc, std::move(p));
           }
