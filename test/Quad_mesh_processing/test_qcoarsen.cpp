@@ -296,10 +296,10 @@ void test_determinism_and_cancel()
   QMP_EXPECT(r.error_bound_refusals > 0, what << ": the bound refused candidates");
 }
 
-// Concurrency: the default tag (CGAL::Parallel_if_available_tag) evaluates the candidates of
-// each update on several threads on a Surface_mesh and builds the reference of the final
-// smoothing on another thread; the result is identical to CGAL::Sequential_tag's, with and
-// without feature edges (on Polyhedron_3 both run sequentially).
+// Concurrency: with CGAL::Parallel_tag (the default CGAL::Parallel_if_available_tag when TBB
+// is linked) the reference of the final smoothing is built from a copy of the input on
+// another thread; the result is identical to CGAL::Sequential_tag's, with and without
+// feature edges (whose segments the copy must carry over).
 template <class Mesh>
 void test_concurrency()
 {

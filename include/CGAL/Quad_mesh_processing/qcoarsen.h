@@ -170,12 +170,11 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * drawn from `random_seed`, all traversals follow the mesh's own orders.
  *
  * <b>Concurrency.</b> With `CGAL::Parallel_tag` (the default `CGAL::Parallel_if_available_tag`
- * is it when \cgal is linked with TBB) and a `Surface_mesh`, the candidates of each update
- * are evaluated on several threads; they are listed and queued in the same order, so the
- * result is identical to the sequential one. Other mesh types are always processed
- * sequentially (their dynamic property maps are hash maps that are not safe to read
- * while another thread writes). The property maps passed as named parameters must allow
- * concurrent reads.
+ * is it when \cgal is linked with TBB) and no `max_relative_error`, the reference surface of
+ * the final smoothing (an AABB tree of a copy of the input) is built on another thread while
+ * the simplification runs; the result is identical to the sequential one. (The default
+ * attributes are estimated on several threads whenever TBB is linked, see
+ * `compute_curvature_attributes()`.)
  *
  * \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
  *         `CGAL::Parallel_if_available_tag`

@@ -21,7 +21,6 @@
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 
 #include <CGAL/Random.h>
-#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/property_map.h>
@@ -38,9 +37,6 @@
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #endif
 
@@ -52,9 +48,6 @@ namespace qCoarsen {
 template <typename T> T& unwrap(T& t) { return t; }
 template <typename T> T& unwrap(std::reference_wrapper<T>& t) { return t.get(); }
 
-template <typename T> struct Is_surface_mesh : std::false_type {};
-template <typename P> struct Is_surface_mesh<CGAL::Surface_mesh<P>> : std::true_type {};
-
 struct Settings
 {
   std::size_t target = 0;
@@ -65,7 +58,7 @@ struct Settings
   bool edge_rotations = true;
   unsigned int smoothing_iterations = 5;
   unsigned int seed = 0;
-  bool parallel = false; // candidate evaluations on several threads (only with TBB and Surface_mesh)
+  bool parallel = false; // the reference of the final smoothing built on another thread (only with TBB)
 };
 
 typedef std::array<double, 3> Vec;
@@ -182,7 +175,7 @@ public:
       estamp_(get(CGAL::dynamic_edge_property_t<std::uint64_t>(), pm))
   {
     t0_ = std::chrono::steady_clock::now();
-    parallel_ = s.parallel && Is_surface_mesh<PolygonMesh>::value;
+    parallel_ = s.parallel;
     bool first = true;
     Vec lo{ { 0., 0., 0. } }, hi = lo;
     for(vertex_descriptor v : vertices(pm_))
@@ -696,11 +689,13 @@ public:
   std::uint64_t next_tie() { return (std::uint64_t(rng_.get_int(0, 1 << 30)) << 32) | std::uint64_t(++push_count_ & 0xffffffffu); }
 
   // The candidates of the quads fs: both quMerges of every quad and the qeMerge of every
-  // edge shared with another face (each edge once). They are listed first, their costs are
-  // then evaluated (concurrently when parallel_ is set: the evaluation only reads the mesh
-  // and the caches, whose old alignment entries are refreshed before), and the entries are
-  // pushed in the order of the list, so that the ties, and all decisions, are the same as
-  // in a sequential evaluation.
+  // edge shared with another face (each edge once). They are listed first, the old alignment
+  // entries of their faces are refreshed, their costs are evaluated (only reading the mesh
+  // and the caches), and the entries are pushed in the order of the list. Evaluating the
+  // list with tbb::parallel_for gave the same decisions but no speed-up on 2 cores (bunny00
+  // to 10k: simplification phase 19.9 s against 19.2 s sequentially, 37 s of CPU): an
+  // update has about 140 candidates of about a microsecond each, and the worker threads
+  // fall asleep between two updates.
   void push_candidates(const std::vector<face_descriptor>& fs)
   {
     ++update_;
@@ -732,40 +727,17 @@ public:
         cand_.emplace_back(h, f, g, true);
       }
     }
-    new_align_.resize(stale_align_.size());
-    for_each_index(stale_align_.size(), [this](std::size_t i) {
-      Alignment_cache& c = new_align_[i];
-      c.version = get(fver_, stale_align_[i]);
-      c.value = quad_alignment(halfedge(stale_align_[i], pm_), c.x, c.has_x, c.n);
-    });
-    for(std::size_t i = 0; i < stale_align_.size(); ++i) put(acache_, stale_align_[i], new_align_[i]);
-    for_each_index(cand_.size(), [this](std::size_t i) {
-      Candidate& c = cand_[i];
-      c.ok = c.qe ? cost_qe(c.h, c.E) : cost_qu(c.h, c.E);
-    });
+    for(face_descriptor f : stale_align_)
+    {
+      Alignment_cache c;
+      c.version = get(fver_, f);
+      c.value = quad_alignment(halfedge(f, pm_), c.x, c.has_x, c.n);
+      put(acache_, f, c);
+    }
+    for(Candidate& c : cand_) c.ok = c.qe ? cost_qe(c.h, c.E) : cost_qu(c.h, c.E);
     report_.evaluations += cand_.size();
     for(const Candidate& c : cand_)
       if(c.ok) push(Entry{ c.E, next_tie(), get(fver_, c.f), get(fver_, c.g), c.h, c.f, c.g, c.qe });
-  }
-
-  // f(i) for i < n, on several threads when parallel_ is set (each call writes only its slot)
-  template <typename F>
-  void for_each_index(std::size_t n, const F& f) const
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    if(parallel_ && n >= 32)
-    {
-      // isolated: while it waits for the loop, this thread does not pick up the construction
-      // of the reference (init_attributes()), which would stall the simplification
-      tbb::this_task_arena::isolate([&]() {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
-          for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
-        });
-      });
-      return;
-    }
-#endif
-    for(std::size_t i = 0; i < n; ++i) f(i);
   }
 
   // faces around the seeds (stamped, no duplicates), in traversal order
@@ -1145,8 +1117,7 @@ private:
   std::size_t compacted_size_ = 0; // heap size after the last compaction
   std::vector<Candidate> cand_; // the candidates of one update, in the order of their entries
   std::vector<face_descriptor> stale_align_; // their faces whose alignment cache is old
-  std::vector<Alignment_cache> new_align_; // and their new entries
-  bool parallel_ = false; // evaluate the candidates of an update concurrently (Surface_mesh and TBB)
+  bool parallel_ = false; // build the reference of the final smoothing on another thread (TBB)
   std::vector<face_descriptor> ring_, buf_f1_, buf_f2_;
   std::vector<vertex_descriptor> buf_v1_, buf_kept_;
   std::vector<halfedge_descriptor> buf_h_;
