@@ -355,18 +355,18 @@ void test_valence_collapses()
   split_grid(m);
   QMP_EXPECT_EQ(count_faces(m), std::size_t(65), what << ": 64 grid quads and the split quad");
   QMP_EXPECT_EQ(interior_irregular(m), std::size_t(4), what << ": the split quad's corners are irregular");
-  std::unordered_map<typename GTr::edge_descriptor, bool> none;
-  for(auto e : edges(m)) none[e] = false;
-  QMP_EXPECT_EQ(QMP::internal::valence_collapse_sweep(m, boost::make_assoc_property_map(none)), std::size_t(1),
-                what << ": one collapse");
+  // the sweep without feature edges
+  auto sweep = [](Mesh& mesh) {
+    std::unordered_map<typename GTr::edge_descriptor, bool> none;
+    for(auto e : edges(mesh)) none[e] = false;
+    return QMP::internal::valence_collapse_sweep(mesh, boost::make_assoc_property_map(none));
+  };
+  QMP_EXPECT_EQ(sweep(m), std::size_t(1), what << ": one collapse");
   const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
   QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
   QMP_EXPECT_EQ(count_faces(m), std::size_t(64), what << ": one face fewer");
   QMP_EXPECT_EQ(interior_irregular(m), std::size_t(0), what << ": every interior vertex of valence 4");
-  std::unordered_map<typename GTr::edge_descriptor, bool> none2;
-  for(auto e : edges(m)) none2[e] = false;
-  QMP_EXPECT_EQ(QMP::internal::valence_collapse_sweep(m, boost::make_assoc_property_map(none2)), std::size_t(0),
-                what << ": nothing on the regular grid");
+  QMP_EXPECT_EQ(sweep(m), std::size_t(0), what << ": nothing on the regular grid");
   // the split quad's two halves on feature edges (the edges from a and from c): both ends are
   // constrained, so the collapse is not tried
   Mesh f;
