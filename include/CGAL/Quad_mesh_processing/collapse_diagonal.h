@@ -53,7 +53,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   if(h == GTr::null_halfedge() || is_border(h, pm))
     return refuse(Operation_status::invalid_input, "collapse_diagonal: the halfedge is null or a border halfedge");
   const face_descriptor f = face(h, pm);
-  if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "collapse_diagonal: face(h) is not a quad");
+  if(!is_quad_face(f, pm)) return refuse(Operation_status::not_quad, "collapse_diagonal: face(h) is not a quad");
 
   const vertex_descriptor a = source(h, pm), b = target(h, pm), c = target(next(h, pm), pm),
                           d = target(next(next(h, pm), pm), pm);
@@ -66,7 +66,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   for(halfedge_descriptor g : CGAL::halfedges_around_target(a, pm))
   {
     if(is_border(g, pm)) continue;
-    if(degree_of_face(face(g, pm), pm) != 4)
+    if(!is_quad_face(face(g, pm), pm))
       return refuse(Operation_status::not_quad, "collapse_diagonal: a face around source(h) is not a quad");
     if(face(g, pm) != f) fa.push_back(face(g, pm));
     for(halfedge_descriptor k : CGAL::halfedges_around_face(g, pm))
@@ -75,7 +75,7 @@ Operation_result check_collapse_diagonal(typename boost::graph_traits<PolygonMes
   for(halfedge_descriptor g : CGAL::halfedges_around_target(c, pm))
   {
     if(is_border(g, pm)) continue;
-    if(degree_of_face(face(g, pm), pm) != 4)
+    if(!is_quad_face(face(g, pm), pm))
       return refuse(Operation_status::not_quad, "collapse_diagonal: a face around the opposite vertex is not a quad");
     if(face(g, pm) != f) fc.push_back(face(g, pm));
   }

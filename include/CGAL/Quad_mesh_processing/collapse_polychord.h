@@ -258,7 +258,7 @@ Operation_result check_collapse_polychord(typename boost::graph_traits<PolygonMe
   }
   for(face_descriptor f : region)
   {
-    if(degree_of_face(f, pm) != 4)
+    if(!is_quad_face(f, pm))
       return refuse(Operation_status::not_quad, "collapse_polychord: a face next to the polychord is not a quad");
     for(halfedge_descriptor g : CGAL::halfedges_around_face(halfedge(f, pm), pm)) lid(source(g, pm));
   }

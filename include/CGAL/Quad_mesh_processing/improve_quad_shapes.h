@@ -123,7 +123,7 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
       for(auto h : CGAL::halfedges_around_target(v, pmesh))
       {
         if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, edge(h, pmesh))) { free = false; break; }
-        if(internal::Operators::degree_of_face(face(h, pmesh), pmesh) != 4) { free = false; break; }
+        if(!internal::Operators::is_quad_face(face(h, pmesh), pmesh)) { free = false; break; }
         ring.push_back(face(h, pmesh));
         q0 = (std::min)(q0, scaled_jacobian(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm)));
       }

@@ -61,7 +61,7 @@ Operation_result qe_side(typename boost::graph_traits<PolygonMesh>::halfedge_des
   {
     if(is_border(t, pm) || guard > 100000)
       return refuse(Operation_status::boundary, "merge_quad_edge: the one-ring of an end of the edge reaches the boundary");
-    if(degree_of_face(face(t, pm), pm) != 4)
+    if(!is_quad_face(face(t, pm), pm))
       return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the one-ring is not a quad");
     s.fan.push_back(face(t, pm));
     const halfedge_descriptor t1 = next(t, pm), t2 = next(t1, pm), t3 = next(t2, pm);
@@ -111,7 +111,7 @@ Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::h
   const halfedge_descriptor h2 = opposite(h, pm);
   const face_descriptor f1 = face(h, pm), f2 = face(h2, pm);
   if(f1 == f2) return refuse(Operation_status::invalid_input, "merge_quad_edge: both sides of the edge are the same face");
-  if(degree_of_face(f1, pm) != 4 || degree_of_face(f2, pm) != 4)
+  if(!is_quad_face(f1, pm) || !is_quad_face(f2, pm))
     return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the edge is not a quad");
 
   const vertex_descriptor a = source(h, pm), b = target(h, pm), c = target(next(h, pm), pm),
@@ -142,7 +142,7 @@ Operation_result merge_quad_edge_if(typename boost::graph_traits<PolygonMesh>::h
     {
       if(is_border(k, pm)) continue;
       const face_descriptor f = face(k, pm);
-      if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the region is not a quad");
+      if(!is_quad_face(f, pm)) return refuse(Operation_status::not_quad, "merge_quad_edge: a face of the region is not a quad");
       if(region_set.emplace(f, 1).second) region.push_back(f);
     }
 

@@ -227,7 +227,7 @@ Operation_result pillow_edge_loop(const HalfedgeRange& halfedges, PolygonMesh& p
       if(!corner_to_w.emplace(g, wid[i]).second)
         return refuse(Operation_status::topology_change, "pillow_edge_loop: a face corner is inside at two path vertices");
       const face_descriptor f = face(g, pm);
-      if(degree_of_face(f, pm) != 4) return refuse(Operation_status::not_quad, "pillow_edge_loop: an inside face is not a quad");
+      if(!is_quad_face(f, pm)) return refuse(Operation_status::not_quad, "pillow_edge_loop: an inside face is not a quad");
       if(region_set.insert(f).second) plan.region.push_back(f);
     }
   }

@@ -12,6 +12,7 @@
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
+#include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
@@ -294,10 +295,10 @@ std::size_t valence_collapse_sweep(PolygonMesh& pm, FeatureMap features, unsigne
         for(vertex_descriptor x : { a, b, c, d }) border = border || internal::is_boundary_vertex(x, pm);
         if(border) continue;
         const int m = va + vc - 2;
-        const int irr_before = (va != 4) + (vb != 4) + (vc != 4) + (vd != 4);
-        const int irr_after = (m != 4) + (vb - 1 != 4) + (vd - 1 != 4);
-        const int sq_before = sq(va) + sq(vb) + sq(vc) + sq(vd), sq_after = sq(m) + sq(vb - 1) + sq(vd - 1);
-        if(!(irr_after < irr_before && sq_after <= sq_before)) continue;
+        const int fewer = (va != 4) + (vb != 4) + (vc != 4) + (vd != 4) - (m != 4) - (vb - 1 != 4) - (vd - 1 != 4);
+        const int closer = sq(va) + sq(vb) + sq(vc) + sq(vd) - sq(m) - sq(vb - 1) - sq(vd - 1);
+        // the Pareto rule of the rotations, with strictly fewer irregular vertices
+        if(fewer <= 0 || !internal::Operators::is_valence_improvement(fewer, closer)) continue;
         std::vector<face_descriptor> around;
         for(vertex_descriptor x : { a, c })
           for(halfedge_descriptor k : CGAL::halfedges_around_target(x, pm)) around.push_back(face(k, pm));

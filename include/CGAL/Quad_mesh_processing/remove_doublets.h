@@ -51,7 +51,7 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
   const halfedge_descriptor h2 = opposite(next(h, pm), pm); // y1 -> v in f2
   const face_descriptor f1 = face(h, pm), f2 = face(h2, pm);
   if(f1 == f2) return refuse(Operation_status::degenerate, "remove_doublet: both sides of the doublet are the same face");
-  if(degree_of_face(f1, pm) != 4 || degree_of_face(f2, pm) != 4)
+  if(!is_quad_face(f1, pm) || !is_quad_face(f2, pm))
     return refuse(Operation_status::not_quad, "remove_doublet: a face of the doublet is not a quad");
 
   const vertex_descriptor x1 = source(h, pm), y1 = source(h2, pm);

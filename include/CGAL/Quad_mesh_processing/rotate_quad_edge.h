@@ -101,7 +101,7 @@ Operation_result check_rotate_quad_edge(
   const face_descriptor f1 = face(h, pm), f2 = face(h2, pm);
   if(f1 == f2)
     return refuse(Operation_status::degenerate, "rotate_quad_edge: the same face is on both sides of the edge");
-  if(degree_of_face(f1, pm) != 4 || degree_of_face(f2, pm) != 4)
+  if(!is_quad_face(f1, pm) || !is_quad_face(f2, pm))
     return refuse(Operation_status::not_quad, "rotate_quad_edge: a face of the edge is not a quad");
   if(get(ecm, edge(h, pm)))
     return refuse(Operation_status::feature_violation, "rotate_quad_edge: the edge is a feature edge");

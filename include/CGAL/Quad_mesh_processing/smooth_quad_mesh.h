@@ -171,7 +171,7 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
       for(auto h : CGAL::halfedges_around_target(v, pmesh))
       {
         if(is_border(h, pmesh)) continue;
-        if(internal::Operators::degree_of_face(face(h, pmesh), pmesh) != 4) { quads = false; break; }
+        if(!internal::Operators::is_quad_face(face(h, pmesh), pmesh)) { quads = false; break; }
         ring.push_back(face(h, pmesh));
         std::array<double, 3> n;
         if(!internal::Operators::quad_reference_normal(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm), n)) { quads = false; break; }

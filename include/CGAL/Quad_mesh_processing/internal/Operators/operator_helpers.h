@@ -90,12 +90,13 @@ bool is_feature_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descrip
   return false;
 }
 
+// true iff face f has degree 4, without a circulator (it is tested for every candidate of the
+// simplifications): a cycle of next() of length 1, 2 or 4 closes after 4 steps
 template <typename PolygonMesh>
-std::size_t degree_of_face(typename boost::graph_traits<PolygonMesh>::face_descriptor f, const PolygonMesh& pm)
+bool is_quad_face(typename boost::graph_traits<PolygonMesh>::face_descriptor f, const PolygonMesh& pm)
 {
-  std::size_t n = 0;
-  for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) { (void)h; ++n; }
-  return n;
+  const auto h = halfedge(f, pm), h2 = next(next(h, pm), pm);
+  return h2 != h && next(next(h2, pm), pm) == h;
 }
 
 template <typename PolygonMesh>

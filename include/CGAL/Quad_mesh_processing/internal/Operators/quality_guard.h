@@ -119,7 +119,7 @@ Quality_change polychord_collapse_quality(const Polychord_collapse_plan<PolygonM
   Quality_change q;
   for(const auto* faces : { &plan.strip_faces, &plan.region })
     for(auto f : *faces)
-      if(degree_of_face(f, pm) == 4) q.before = (std::min)(q.before, scaled_jacobian(quad_points<VPM>(f, pm, vpm)));
+      if(is_quad_face(f, pm)) q.before = (std::min)(q.before, scaled_jacobian(quad_points<VPM>(f, pm, vpm)));
   auto position_of = [&](std::size_t r) -> Point {
     auto it = plan.position.find(r);
     return it != plan.position.end() ? it->second : Point(get(vpm, plan.local[r]));

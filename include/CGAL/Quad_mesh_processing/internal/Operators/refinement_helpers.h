@@ -318,7 +318,7 @@ struct Local_rebuild
       {
         if(is_border(h, pm) || in_region.contains(face(h, pm))) continue;
         const face_descriptor g = face(h, pm);
-        if(degree_of_face(g, pm) != 4)
+        if(!is_quad_face(g, pm))
           return refuse(Operation_status::not_quad, msg(": a face around a moved vertex is not a quad"));
         const std::array<Point, 4> old_q = quad_points<VPM>(g, pm, vpm), new_q = new_corners(g, pm, vpm);
         std::array<double, 3> n;

@@ -33,7 +33,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <type_traits>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -131,17 +130,6 @@ class Coarsener
     face_descriptor f, g;
     bool qe;
     bool operator>(const Entry& o) const { return cost > o.cost || (cost == o.cost && tie > o.tie); }
-  };
-  // a candidate of push_candidates(): the quMerge of source(h) and target(next(h)) in face f
-  // (g == f), or the qeMerge onto edge(h) between f and g; ok and E after its evaluation
-  struct Candidate
-  {
-    halfedge_descriptor h;
-    face_descriptor f, g;
-    bool qe;
-    bool ok = false;
-    double E = 0.;
-    Candidate(halfedge_descriptor h_, face_descriptor f_, face_descriptor g_, bool qe_) : h(h_), f(f_), g(g_), qe(qe_) {}
   };
 
   // QEM placement for collapse_diagonal (the operator keeps constrained vertices in place itself)
@@ -340,12 +328,7 @@ public:
   }
 
   // ---------------------------------------------------------------- geometry helpers
-  // degree 4 without a circulator: a cycle of next() of length 1, 2 or 4 closes after 4 steps
-  bool is_quad(face_descriptor f) const
-  {
-    const halfedge_descriptor h = halfedge(f, pm_), h2 = next(next(h, pm_), pm_);
-    return h2 != h && next(next(h2, pm_), pm_) == h;
-  }
+  bool is_quad(face_descriptor f) const { return Operators::is_quad_face(f, pm_); }
   static Vec to_vec(const Point& p) { return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } }; }
   Vec P(vertex_descriptor v) const { return to_vec(get(vpm_, v)); }
 
@@ -447,29 +430,32 @@ public:
     return m ? s / m : 1.;
   }
 
-  // quad_alignment() of a face, cached per face version: a face's corners, and the alignment
+  // quad_alignment() of face(h), cached per face version: a face's corners, and the alignment
   // vectors of its corners, change only in an update that gives it a new version. It is
   // always computed from halfedge(f), so that the cached value does not depend on which
   // candidate asked for it first (rounding would).
-  bool alignment_fresh(face_descriptor f) const
-  {
-    const std::uint64_t v = get(fver_, f);
-    return v != 0 && get(acache_, f).version == v;
-  }
-  // the alignment metric of face(h) with its alignment vector and normal; without writing,
-  // so that candidates can be evaluated concurrently (computed again when the cache is old)
-  double face_alignment_of(halfedge_descriptor h, Vec& x, bool& has_x, Vec& n) const
+  double face_alignment_cached(halfedge_descriptor h, Vec& x, bool& has_x, Vec& n)
   {
     const face_descriptor f = face(h, pm_);
-    if(alignment_fresh(f))
+    const std::uint64_t v = get(fver_, f);
     {
       const Alignment_cache& c = get(acache_, f); // a reference for the property maps of Surface_mesh
-      x = c.x;
-      has_x = c.has_x;
-      n = c.n;
-      return c.value;
+      if(v != 0 && c.version == v)
+      {
+        x = c.x;
+        has_x = c.has_x;
+        n = c.n;
+        return c.value;
+      }
     }
-    return quad_alignment(halfedge(f, pm_), x, has_x, n);
+    Alignment_cache c;
+    c.version = v;
+    c.value = quad_alignment(halfedge(f, pm_), c.x, c.has_x, c.n);
+    put(acache_, f, c);
+    x = c.x;
+    has_x = c.has_x;
+    n = c.n;
+    return c.value;
   }
 
   // The valence counts of a set of (valence, border) pairs that combine() needs: the number of
@@ -513,7 +499,7 @@ public:
 
   // ---------------------------------------------------------------- candidate costs
   // quMerge of source(h) and target(next(h)); false if obviously invalid
-  bool cost_qu(halfedge_descriptor h, double& E) const
+  bool cost_qu(halfedge_descriptor h, double& E)
   {
     Valence_set before_, after_;
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
@@ -568,7 +554,7 @@ public:
     const double D = imp * norm(sub(P(a), P(c))) / diag_;
     Vec x, n;
     bool has_x;
-    const double Ab = face_alignment_of(h, x, has_x, n);
+    const double Ab = face_alignment_cached(h, x, has_x, n);
     double Aa = 1.;
     if(has_x)
     {
@@ -620,7 +606,7 @@ public:
   }
 
   // qeMerge onto edge(h)
-  bool cost_qe(halfedge_descriptor h, double& E) const
+  bool cost_qe(halfedge_descriptor h, double& E)
   {
     const halfedge_descriptor h2 = opposite(h, pm_);
     if(is_border(h, pm_) || is_border(h2, pm_)) return false;
@@ -648,7 +634,7 @@ public:
     {
       Vec x, n;
       bool has_x;
-      Ab += 0.5 * face_alignment_of(k, x, has_x, n);
+      Ab += 0.5 * face_alignment_cached(k, x, has_x, n);
       Vec t;
       Aa += 0.5 * ((has_x && tangent_dir(sub(cb, ca), n, t)) ? align_term(x, true, t) : 1.);
     }
@@ -689,55 +675,39 @@ public:
   std::uint64_t next_tie() { return (std::uint64_t(rng_.get_int(0, 1 << 30)) << 32) | std::uint64_t(++push_count_ & 0xffffffffu); }
 
   // The candidates of the quads fs: both quMerges of every quad and the qeMerge of every
-  // edge shared with another face (each edge once). They are listed first, the old alignment
-  // entries of their faces are refreshed, their costs are evaluated (only reading the mesh
-  // and the caches), and the entries are pushed in the order of the list. Evaluating the
-  // list with tbb::parallel_for gave the same decisions but no speed-up on 2 cores (bunny00
-  // to 10k: simplification phase 19.9 s against 19.2 s sequentially, 37 s of CPU): an
-  // update has about 140 candidates of about a microsecond each, and the worker threads
-  // fall asleep between two updates.
+  // edge shared with another face (each edge once). Evaluating them with tbb::parallel_for
+  // (listed first, then queued in list order: the same decisions) gave no speed-up on 2
+  // cores (bunny00 to 10k: simplification phase 19.9 s against 19.2 s sequentially, 37 s of
+  // CPU): an update has about 140 candidates of about a microsecond each, and the worker
+  // threads fall asleep between two updates.
   void push_candidates(const std::vector<face_descriptor>& fs)
   {
     ++update_;
     for(face_descriptor f : fs) put(fver_, f, ++version_);
-    cand_.clear();
-    stale_align_.clear();
-    ++stamp_;
-    auto note_face = [&](face_descriptor f) {
-      if(alignment_fresh(f) || get(fstamp_, f) == stamp_) return;
-      put(fstamp_, f, stamp_);
-      stale_align_.push_back(f);
-    };
     for(face_descriptor f : fs)
     {
-      if(!is_quad(f)) continue;
       const halfedge_descriptor h0 = halfedge(f, pm_);
-      note_face(f);
-      cand_.emplace_back(h0, f, f, false);
-      cand_.emplace_back(next(h0, pm_), f, f, false);
+      if(!is_quad(f)) continue;
+      double E;
+      for(halfedge_descriptor h : { h0, next(h0, pm_) })
+      {
+        ++report_.evaluations;
+        if(cost_qu(h, E)) push(Entry{ E, next_tie(), get(fver_, f), get(fver_, f), h, f, f, false });
+      }
       for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, pm_))
       {
         const edge_descriptor ed = edge(h, pm_);
         if(get(estamp_, ed) == update_) continue;
         put(estamp_, ed, update_);
-        const halfedge_descriptor ho = opposite(h, pm_);
-        if(is_border(ho, pm_)) continue;
-        const face_descriptor g = face(ho, pm_);
-        if(is_quad(g)) note_face(g);
-        cand_.emplace_back(h, f, g, true);
+        if(is_border(opposite(h, pm_), pm_)) continue;
+        ++report_.evaluations;
+        if(cost_qe(h, E))
+        {
+          const face_descriptor g = face(opposite(h, pm_), pm_);
+          push(Entry{ E, next_tie(), get(fver_, f), get(fver_, g), h, f, g, true });
+        }
       }
     }
-    for(face_descriptor f : stale_align_)
-    {
-      Alignment_cache c;
-      c.version = get(fver_, f);
-      c.value = quad_alignment(halfedge(f, pm_), c.x, c.has_x, c.n);
-      put(acache_, f, c);
-    }
-    for(Candidate& c : cand_) c.ok = c.qe ? cost_qe(c.h, c.E) : cost_qu(c.h, c.E);
-    report_.evaluations += cand_.size();
-    for(const Candidate& c : cand_)
-      if(c.ok) push(Entry{ c.E, next_tie(), get(fver_, c.f), get(fver_, c.g), c.h, c.f, c.g, c.qe });
   }
 
   // faces around the seeds (stamped, no duplicates), in traversal order
@@ -1115,8 +1085,6 @@ private:
   bool ref_pending_ = false;
   std::vector<Entry> heap_; // a binary min-heap (std::push_heap / std::pop_heap with std::greater)
   std::size_t compacted_size_ = 0; // heap size after the last compaction
-  std::vector<Candidate> cand_; // the candidates of one update, in the order of their entries
-  std::vector<face_descriptor> stale_align_; // their faces whose alignment cache is old
   bool parallel_ = false; // build the reference of the final smoothing on another thread (TBB)
   std::vector<face_descriptor> ring_, buf_f1_, buf_f2_;
   std::vector<vertex_descriptor> buf_v1_, buf_kept_;
