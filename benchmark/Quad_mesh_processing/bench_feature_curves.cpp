@@ -139,6 +139,52 @@ struct Truth_distance
   double operator()(const Point& p) const { return std::sqrt(CGAL::squared_distance(p, samples[search->nearest(p)])); }
 };
 
+// coverage and precision at 0.01 d_B by the distance to the nearest truth corner, in units of R:
+// where along the curves the extraction loses (near corners, three surfaces meet in the
+// RMLS neighbourhoods)
+static void print_corner_breakdown(const std::vector<Point>& samples, const std::vector<std::vector<Point>>& truth,
+                                   const std::vector<Point>& corners, double dB, double R)
+{
+  if(samples.empty() || corners.empty() || !(R > 0)) return;
+  const QMP::internal::Feature_curves::Point_search<K> ext(samples), cs(corners);
+  const Truth_distance td(truth, 0.0005 * dB);
+  const double edges[4] = { 0.5, 1., 2., 1e30 };
+  double len[4] = { 0, 0, 0, 0 }, cov[4] = { 0, 0, 0, 0 }, ne[4] = { 0, 0, 0, 0 }, pre[4] = { 0, 0, 0, 0 };
+  auto bin = [&](const Point& p) {
+    const double d = std::sqrt(CGAL::squared_distance(p, corners[cs.nearest(p)])) / R;
+    int b = 0;
+    while(d >= edges[b]) ++b;
+    return b;
+  };
+  for(const auto& pl : truth)
+    for(std::size_t i = 1; i < pl.size(); ++i)
+    {
+      const double l = std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
+      const std::size_t m = (std::max)(std::size_t(1), std::size_t(std::ceil(l / (0.001 * dB))));
+      for(std::size_t k = 0; k < m; ++k)
+      {
+        const Point q = pl[i - 1] + (pl[i] - pl[i - 1]) * ((double(k) + 0.5) / double(m));
+        const int b = bin(q);
+        len[b] += l / double(m);
+        if(std::sqrt(CGAL::squared_distance(q, samples[ext.nearest(q)])) <= 0.01 * dB) cov[b] += l / double(m);
+      }
+    }
+  for(const Point& p : samples)
+  {
+    const int b = bin(p);
+    ne[b] += 1;
+    if(td(p) <= 0.01 * dB) pre[b] += 1;
+  }
+  double lt = 0, nt = 0;
+  for(int b = 0; b < 4; ++b) { lt += len[b]; nt += ne[b]; }
+  std::printf("# by distance to the nearest truth corner (R = %.4f d_B): bin | truth length share, coverage@0.01 | extracted share, precision@0.01\n", R / dB);
+  const char* names[4] = { "< R/2", "R/2..R", "R..2R", ">= 2R" };
+  for(int b = 0; b < 4; ++b)
+    std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
+                ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
+  std::fflush(stdout);
+}
+
 static void print_quantiles(const char* what, std::vector<double> d, double dB)
 {
   if(d.empty()) { std::printf("#   %-22s empty\n", what); return; }
@@ -248,7 +294,7 @@ int main(int argc, char** argv)
   std::vector<double> radius_factors = {0.};  // 0: the library default (from spacing and estimated noise)
   unsigned seed = 1;
   double angle = 30., vcm_threshold = 0.16;
-  bool vcm = true, diagnose = false;
+  bool vcm = true, diagnose = false, breakdown = false;
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
   for(int i = 1; i < argc; ++i)
@@ -267,6 +313,7 @@ int main(int argc, char** argv)
     else if(a == "--radius-factors") radius_factors = parse_list(next());
     else if(a == "--no-vcm") vcm = false;
     else if(a == "--diagnose") diagnose = true;
+    else if(a == "--breakdown") breakdown = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
     else if(a == "--write-points") write_points = next();
     else if(a == "--vcm-offset") vcm_offset = parse_list(next());
@@ -356,6 +403,7 @@ int main(int argc, char** argv)
         std::vector<Point> samples;
         for(const auto& pl : res.sampled_curves(0.001 * dB)) samples.insert(samples.end(), pl.begin(), pl.end());
         row.acc = QMP::feature_accuracy<K>(samples, res.corners, truth, truth_corners, dB);
+        if(breakdown) print_corner_breakdown(samples, truth, truth_corners, dB, res.rmls_radius);
         row.outputs = double(res.curves.size());
         row.corners = double(res.corners.size());
         for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];

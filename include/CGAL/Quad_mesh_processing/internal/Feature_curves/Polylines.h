@@ -303,7 +303,7 @@ inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>
 
 struct Completion_stats
 {
-  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0;
+  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0, joined = 0;
 };
 
 /// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the
@@ -511,6 +511,44 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
             (e == 0 ? g.pts.front() : g.pts.back()) = m;
           }
       ++stats.merged_corners;
+      changed = true;
+    }
+  }
+  // a corner where exactly two ends meet, continuing each other within the growth angle, is
+  // no corner: an edge split or a corner created beside the true one cut a curve in two
+  // (noisy cube: a split 0.1 from a cube corner left a 13th curve). Join the two polylines
+  // there (both ends of one polyline: a closed curve).
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<std::vector<std::pair<std::size_t, int>>> ends(corners.size());
+    for(std::size_t i = 0; i < polys.size(); ++i)
+      if(!polys[i].closed && polys[i].pts.size() >= 2)
+        for(int e = 0; e < 2; ++e)
+          if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
+    for(std::size_t c = 0; c < corners.size() && !changed; ++c)
+    {
+      if(ends[c].size() != 2) continue;
+      const std::size_t i = ends[c][0].first, j = ends[c][1].first;
+      const int ei = ends[c][0].second, ej = ends[c][1].second;
+      const Vec3 ti = end_tangent(polys[i].pts, ei), tj = end_tangent(polys[j].pts, ej);
+      if(!(-ti.dot(tj) >= cos_oppose)) continue;
+      if(i == j)
+      {
+        polys[i].closed = true;
+        polys[i].node[0] = polys[i].node[1] = -1;
+      }
+      else
+      {
+        Feature_polyline A = polys[i], B = polys[j];
+        if(ei == 0) { std::reverse(A.pts.begin(), A.pts.end()); std::swap(A.node[0], A.node[1]); }
+        if(ej == 1) { std::reverse(B.pts.begin(), B.pts.end()); std::swap(B.node[0], B.node[1]); }
+        A.pts.insert(A.pts.end(), B.pts.begin() + 1, B.pts.end());
+        A.node[1] = B.node[1];
+        polys[i] = A;
+        polys.erase(polys.begin() + std::ptrdiff_t(j));
+      }
+      ++stats.joined;
       changed = true;
     }
   }

@@ -46,7 +46,7 @@ struct Rmls_options
   std::size_t max_neighbors = 256; // larger neighbourhoods are thinned (every k-th point, by index)
   std::uint64_t seed = 0;
   int degree = 2;                  // polynomial degree of the forward-search fits
-  bool refine = false;             // refit the two surfaces of an edge projection on their unambiguous points
+  bool refine = false;             // refit the two surfaces of an edge projection on the points of their side of the edge
   bool skip_parallel = false;      // a surface parallel to an earlier one is skipped (else the search stops)
   bool wedges = true;              // two surfaces forming an acute wedge are distinct whatever their normal angle
   double noise = 0.;               // noise scale of the data (robust sigma along the normal), 0 if none:
@@ -213,39 +213,65 @@ public:
     return newton(two, p, e);
   }
 
-  /// Refits two surfaces of the neighbourhood of p on the points that are
-  /// unambiguously theirs: a point within the inlier band of both (near the
-  /// intersection, where noise mixes the two sides) or of neither (outlier,
-  /// third surface) is left out, the others go to the closer surface. Without
-  /// this, each forward-search fit keeps a one-sided strip of the other
-  /// surface along the edge and the pair is tilted towards each other (the
-  /// edge is rounded, by a fraction of the noise band).
+  /// Refits two surfaces of the neighbourhood of p on the points of their
+  /// own side of the edge: the line where they meet splits the ball into
+  /// the half-plane of each surface (its direction from the line, towards
+  /// the points only that surface holds within its band), every point goes
+  /// to the half-plane its direction from the line is closer to, and is kept
+  /// if it lies within the band of that surface (at least 2.5 noise sigmas:
+  /// points of a third surface or of another sheet are left out). The side of a
+  /// point is decided by its position, not by its residuals: a rule by the
+  /// residuals (a point within the bands of both surfaces is left out, or
+  /// goes to the closer one) selects the points by their noise along the edge
+  /// and tilts the two fits, which rounds the edge (see the user manual).
   void refine_pair(const Vec3& p, Local_surface& a, Local_surface& b) const
   {
     std::vector<std::size_t> nb;
     neighbors(p, opt_.radius, nb);
-    std::vector<std::size_t> ia, ib;
-    for(int it = 0; it < 3; ++it)
+    // one refit: a second one, from the refit pair, moved fandisk's projections away from the
+    // truth again (user manual)
+    const double band = (std::max)((std::max)(a.band, b.band), 2.5 * opt_.noise);
+    Vec3 d = a.n.cross(b.n);
+    if(!(d.norm() > 0.05)) return;
+    d.normalize();
+    Eigen::Matrix3d M;
+    M.row(0) = a.n.transpose();
+    M.row(1) = b.n.transpose();
+    M.row(2) = d.transpose();
+    // the point of the line level with p
+    const Vec3 y = M.fullPivLu().solve(Vec3(a.n.dot(a.origin), b.n.dot(b.origin), d.dot(p)));
+    if(!y.allFinite() || !((y - p).norm() < opt_.radius)) return;
+    // the half-plane of each surface from the line, towards its unambiguous points
+    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
+    double sa = 0., sb = 0.;
+    for(std::size_t j : nb)
     {
-      const double band = (std::max)((std::max)(a.band, b.band), opt_.noise_band * opt_.kappa * opt_.noise);
-      ia.clear();
-      ib.clear();
-      for(std::size_t j : nb)
-      {
-        const double da = std::abs(a.value(pts_[j])), db = std::abs(b.value(pts_[j]));
-        if(da < band && db < band) continue;
-        if(da >= band && db >= band) continue;
-        (da < db ? ia : ib).push_back(j);
-      }
-      if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return;
-      Local_surface fa, fb;
-      if(!fit_local_surface(pts_, ia, opt_.radius, opt_.degree, fa) ||
-         !fit_local_surface(pts_, ib, opt_.radius, opt_.degree, fb)) return;
-      fa.band = a.band; fa.support = ia.size();
-      fb.band = b.band; fb.support = ib.size();
-      a = fa;
-      b = fb;
+      const double da = std::abs(a.value(pts_[j])), db = std::abs(b.value(pts_[j]));
+      const Vec3 w = pts_[j] - y;
+      if(da < band && db >= band) sa += w.dot(ua);
+      else if(db < band && da >= band) sb += w.dot(ub);
     }
+    if(sa == 0. || sb == 0.) return;
+    if(sa < 0.) ua = -ua;
+    if(sb < 0.) ub = -ub;
+    std::vector<std::size_t> ia, ib;
+    for(std::size_t j : nb)
+    {
+      Vec3 w = pts_[j] - y;
+      w -= w.dot(d) * d;
+      if(!(w.norm() > 0.)) continue;
+      const bool on_a = w.dot(ua) > w.dot(ub);
+      if(std::abs((on_a ? a : b).value(pts_[j])) >= band) continue;
+      (on_a ? ia : ib).push_back(j);
+    }
+    if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return;
+    Local_surface fa, fb;
+    if(!fit_local_surface(pts_, ia, opt_.radius, opt_.degree, fa) ||
+       !fit_local_surface(pts_, ib, opt_.radius, opt_.degree, fb)) return;
+    fa.band = a.band; fa.support = ia.size();
+    fb.band = b.band; fb.support = ib.size();
+    a = fa;
+    b = fb;
   }
 
   /// Projection of x onto the intersection of three RMLS surfaces (a
