@@ -156,7 +156,24 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
     while(d >= edges[b]) ++b;
     return b;
   };
+  // runs of uncovered truth (longer than 0.01 d_B): where, how far from a corner and from the extraction
+  std::vector<std::string> runs;
   for(const auto& pl : truth)
+  {
+    double run = 0, run_far = 0, run_corner = 0;
+    Point run_start, run_end;
+    auto close_run = [&]() {
+      if(run > 0.01 * dB)
+      {
+        char buf[256];
+        std::snprintf(buf, sizeof(buf), "#     uncovered %.4f d_B from (%.3f %.3f %.3f) to (%.3f %.3f %.3f), max distance to the extraction %.4f d_B, to a corner %.2f R",
+                      run / dB, run_start.x(), run_start.y(), run_start.z(), run_end.x(), run_end.y(), run_end.z(), run_far / dB, run_corner / R);
+        runs.push_back(buf);
+      }
+      run = run_far = 0;
+      run_corner = 1e30;
+    };
+    close_run();
     for(std::size_t i = 1; i < pl.size(); ++i)
     {
       const double l = std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
@@ -166,9 +183,17 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
         const Point q = pl[i - 1] + (pl[i] - pl[i - 1]) * ((double(k) + 0.5) / double(m));
         const int b = bin(q);
         len[b] += l / double(m);
-        if(std::sqrt(CGAL::squared_distance(q, samples[ext.nearest(q)])) <= 0.01 * dB) cov[b] += l / double(m);
+        const double de = std::sqrt(CGAL::squared_distance(q, samples[ext.nearest(q)]));
+        if(de <= 0.01 * dB) { cov[b] += l / double(m); close_run(); continue; }
+        if(run == 0) run_start = q;
+        run_end = q;
+        run += l / double(m);
+        run_far = (std::max)(run_far, de);
+        run_corner = (std::min)(run_corner, std::sqrt(CGAL::squared_distance(q, corners[cs.nearest(q)])));
       }
     }
+    close_run();
+  }
   for(const Point& p : samples)
   {
     const int b = bin(p);
@@ -182,6 +207,7 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
   for(int b = 0; b < 4; ++b)
     std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
                 ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
+  for(const std::string& r : runs) std::printf("%s\n", r.c_str());
   std::fflush(stdout);
 }
 
