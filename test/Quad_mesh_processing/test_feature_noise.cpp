@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Feature curves from noisy analytic point sets: two planes at 90 degrees and
+// Feature curves from noisy analytic point sets: two planes at 90 degrees (and
+// at 90 and 135 degrees with noise 0.02 d_B, for the refit of the edge surfaces) and
 // a cube, with uniform noise in a ball of radius 0.01 d_B (d_B the diagonal
 // of the bounding box). The noise is estimated from the data and the
 // defaults adapt to it; exact curve counts and distance bounds keep the
@@ -62,6 +63,36 @@ static void test_cube_noisy()
             << acc.corner_precision << "/" << acc.corner_recall << std::endl;
 }
 
+// The two surfaces of an edge projection are refit on the points of their side of the edge
+// line (Rmls_engine::refine_pair()). Two planes at 90 and at 135 degrees with noise 0.02 d_B,
+// three samples each: mean curve-to-crease distance, measured 0.0033, 0.0035, 0.0029 d_B at 90
+// degrees and 0.0050, 0.0079, 0.0025 at 135; the earlier refit on the unambiguous points (by
+// their residuals) gave 0.0062, 0.0050, 0.0068 and 0.0102, 0.0100, 0.0089.
+static void test_two_planes_refit()
+{
+  const double dB = std::sqrt(3.), l = 0.02 * dB;
+  for(double angle : { 90., 135. })
+  {
+    const std::string tag = "two planes at " + std::to_string(int(angle)) + " degrees, uniform noise 0.02 d_B: ";
+    double sum = 0.;
+    for(unsigned seed : { 21u, 22u, 23u })
+    {
+      std::vector<Point> pts = two_planes_points(16000, angle, l, seed);
+      QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
+      expect(r.curves.size() == 1, tag + "1 curve, got " + std::to_string(r.curves.size()));
+      std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
+      std::vector<Point> none;
+      QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
+      expect(acc.max < 0.02, tag + "max curve-to-crease distance < 0.02 d_B, got " + str(acc.max));
+      std::cout << tag << "seed " << seed << ": mean " << acc.mean << " max " << acc.max << " coverage@0.01 "
+                << acc.coverage[1] << std::endl;
+      sum += acc.mean;
+    }
+    const double bound = angle == 90. ? 0.0045 : 0.007;
+    expect(sum / 3. < bound, tag + "average mean distance < " + str(bound) + " d_B, got " + str(sum / 3.));
+  }
+}
+
 // the residuals of 6-spacing neighbourhoods of a coarse sample are mostly
 // from the edges: the noise estimate must see that they shrink with the radius
 static void test_cube_coarse_clean()
@@ -88,8 +119,10 @@ int main()
   test_two_planes_noisy();
 #ifndef QMP_TEST_SANITIZED
   // the largest cloud of the suite: Release run only (the sanitized build runs the noisy
-  // path on the two planes above; all three took 230 s there against 17.6 s in Release)
+  // path on the two planes above; all three took 230 s there against 17.6 s in Release; the
+  // refit test: six clouds of 16000 points)
   test_cube_noisy();
+  test_two_planes_refit();
 #endif
   test_cube_coarse_clean();
   return report();
