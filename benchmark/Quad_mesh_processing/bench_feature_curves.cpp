@@ -194,11 +194,32 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
     }
     close_run();
   }
+  // the extracted samples beyond 0.01 d_B of the truth, worst first (at most 5, 0.02 d_B apart)
+  std::vector<std::pair<double, Point>> off;
   for(const Point& p : samples)
   {
     const int b = bin(p);
     ne[b] += 1;
-    if(td(p) <= 0.01 * dB) pre[b] += 1;
+    const double d = td(p);
+    if(d <= 0.01 * dB) pre[b] += 1;
+    else off.push_back(std::make_pair(d, p));
+  }
+  std::sort(off.begin(), off.end(), [](const std::pair<double, Point>& x, const std::pair<double, Point>& y) { return x.first > y.first; });
+  std::vector<std::pair<double, Point>> worst;
+  for(const auto& o : off)
+  {
+    bool apart = true;
+    for(const auto& w : worst) if(std::sqrt(CGAL::squared_distance(o.second, w.second)) < 0.02 * dB) apart = false;
+    if(apart) worst.push_back(o);
+    if(worst.size() == 5) break;
+  }
+  for(const auto& w : worst)
+  {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "#     off the truth by %.4f d_B at (%.3f %.3f %.3f), %.2f R from a corner", w.first / dB,
+                  w.second.x(), w.second.y(), w.second.z(),
+                  std::sqrt(CGAL::squared_distance(w.second, corners[cs.nearest(w.second)])) / R);
+    runs.push_back(buf);
   }
   double lt = 0, nt = 0;
   for(int b = 0; b < 4; ++b) { lt += len[b]; nt += ne[b]; }
