@@ -82,6 +82,30 @@ public:
     }
   }
 
+  /// sorts indices below `size()` in increasing order: an LSD radix sort with 11-bit digits for
+  /// the large balls of noisy clouds (std::sort of them took a quarter of the extraction time
+  /// on fandisk at 100000 points and noise 0.02 d_B), std::sort for small ones
+  void sort_indices(std::vector<std::size_t>& v) const
+  {
+    if(v.size() < 256) { std::sort(v.begin(), v.end()); return; }
+    const int bits = 11;
+    const std::size_t radix = std::size_t(1) << bits, mask = radix - 1;
+    int passes = 0;
+    for(std::size_t n = entries_.size(); n > 0; n >>= bits) ++passes;
+    std::vector<std::size_t> tmp(v.size());
+    std::vector<std::size_t> count(radix);
+    for(int pass = 0; pass < passes; ++pass)
+    {
+      const int shift = pass * bits;
+      std::fill(count.begin(), count.end(), std::size_t(0));
+      for(std::size_t x : v) ++count[(x >> shift) & mask];
+      std::size_t sum = 0;
+      for(std::size_t& c : count) { const std::size_t t = c; c = sum; sum += t; }
+      for(std::size_t x : v) tmp[count[(x >> shift) & mask]++] = x;
+      v.swap(tmp);
+    }
+  }
+
   /// indices of all points within distance r of q, in increasing index order
   /// (deterministic, independent of the tree traversal).
   void in_ball(const Point_3& q, FT r, std::vector<std::size_t>& out) const
@@ -94,7 +118,7 @@ public:
     out.reserve(found.size());
     for(const Entry& e : found)
       out.push_back(boost::get<1>(e));
-    std::sort(out.begin(), out.end());
+    sort_indices(out);
   }
 
   /// index of the nearest point of q, or `no_index` when the set is empty.

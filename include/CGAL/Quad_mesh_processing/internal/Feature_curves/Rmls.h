@@ -360,7 +360,14 @@ private:
       for(std::size_t j = 0; j < k0; ++j) subset.push_back(cand[dist[j].second]);
       Local_surface s;
       if(!fit_local_surface(pts_, subset, radius, 1, s)) continue;
-      for(std::size_t j = 0; j < n; ++j) res[j] = std::abs(s.value(pts_[cand[j]]));
+      // res[q] < best_score exactly when more than q residuals are below it: select only then
+      std::size_t below = 0;
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        res[j] = std::abs(s.value(pts_[cand[j]]));
+        if(res[j] < best_score) ++below;
+      }
+      if(below <= q) continue;
       std::nth_element(res.begin(), res.begin() + q, res.end());
       if(res[q] < best_score) { best_score = res[q]; best = s; found = true; }
     }
@@ -370,7 +377,8 @@ private:
     const double floor = opt_.noise_floor * radius;
     std::vector<std::pair<double, std::size_t>> r(n);
     for(std::size_t j = 0; j < n; ++j) r[j] = std::make_pair(std::abs(best.value(pts_[cand[j]])), j);
-    std::sort(r.begin(), r.end());
+    // the q + 1 smallest (residual, index) pairs: a total order, so the same set as after a sort
+    std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(q), r.end());
     std::vector<std::size_t> in;
     for(std::size_t j = 0; j <= q; ++j) in.push_back(cand[r[j].second]);
     std::sort(in.begin(), in.end());
@@ -393,11 +401,22 @@ private:
         // distribution: their median underestimates sigma, hence the factor 2
         thr = (std::max)((std::max)(opt_.kappa * 2. * 1.4826 * inres[inres.size() / 2], floor), opt_.noise_band * opt_.kappa * opt_.noise);
       }
-      for(std::size_t j = 0; j < n; ++j) r[j] = std::make_pair(std::abs(s.value(pts_[cand[j]])), cand[j]);
-      std::sort(r.begin(), r.end());
-      std::size_t cap = in.size() + in.size() / 2 + 4;  // limited growth per step
+      // the points within the band, at most cap of them (the smallest residuals; ties by index)
+      std::size_t m = 0;
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        const double v = std::abs(s.value(pts_[cand[j]]));
+        if(v <= thr) r[m++] = std::make_pair(v, cand[j]);
+      }
+      const std::size_t cap = in.size() + in.size() / 2 + 4;  // limited growth per step
+      if(m > cap)
+      {
+        std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(cap), r.begin() + std::ptrdiff_t(m));
+        m = cap;
+      }
       std::vector<std::size_t> next;
-      for(std::size_t j = 0; j < n && r[j].first <= thr && next.size() < cap; ++j) next.push_back(r[j].second);
+      next.reserve(m);
+      for(std::size_t j = 0; j < m; ++j) next.push_back(r[j].second);
       std::sort(next.begin(), next.end());
       if(next.size() < 3) break;
       if(next == in) break;
