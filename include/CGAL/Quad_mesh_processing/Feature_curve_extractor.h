@@ -288,9 +288,10 @@ public:
     std::vector<unsigned char> ok(candidates_.size(), 0);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
       const std::size_t i = candidates_[k];
-      std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i);
+      std::vector<std::size_t> ball;
+      std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i, 1., &ball);
       Vec3 x;
-      if(rmls_->project_to_edge(P[i], sf, x) && (x - P[i]).norm() < R_) { e[k] = x; ok[k] = 1; }
+      if(rmls_->project_to_edge(P[i], sf, x, &ball) && (x - P[i]).norm() < R_) { e[k] = x; ok[k] = 1; }
     });
     E_.clear();
     for(std::size_t k = 0; k < e.size(); ++k)

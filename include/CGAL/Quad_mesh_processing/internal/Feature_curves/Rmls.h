@@ -128,12 +128,15 @@ public:
   /// changes the options (the neighbourhood search is kept).
   void set_options(const Rmls_options& o) { opt_ = o; }
 
-  /// The RMLS surfaces of the neighbourhood of x, largest first.
-  std::vector<Local_surface> surfaces(const Vec3& x, std::uint64_t stream, double radius_factor = 1.) const
+  /// The RMLS surfaces of the neighbourhood of x, largest first. If `ball` is given, it
+  /// receives that neighbourhood (for project_to_edge(), which refits in the same ball).
+  std::vector<Local_surface> surfaces(const Vec3& x, std::uint64_t stream, double radius_factor = 1.,
+                                      std::vector<std::size_t>* ball = nullptr) const
   {
     std::vector<Local_surface> result;
     std::vector<std::size_t> remaining;
     neighbors(x, radius_factor * opt_.radius, remaining);
+    if(ball) *ball = remaining;
     const std::size_t total = remaining.size();
     const std::size_t need = (std::max)(opt_.min_points,
                                         std::size_t(std::ceil(opt_.min_support * double(total))));
@@ -198,8 +201,10 @@ public:
   }
 
   /// Projection of p onto the intersection of the two RMLS surfaces closest
-  /// to p (seed 3.2.2). Fails when fewer than two surfaces are found.
-  bool project_to_edge(const Vec3& p, const std::vector<Local_surface>& sf, Vec3& e) const
+  /// to p (seed 3.2.2). Fails when fewer than two surfaces are found. `ball`, if
+  /// given, is the neighbourhood of radius R of p (as returned by surfaces()).
+  bool project_to_edge(const Vec3& p, const std::vector<Local_surface>& sf, Vec3& e,
+                       const std::vector<std::size_t>* ball = nullptr) const
   {
     if(sf.size() < 2) return false;
     std::vector<std::size_t> order(sf.size());
@@ -208,7 +213,7 @@ public:
     for(std::size_t k = 0; k < sf.size(); ++k) d[k] = sf[k].distance(p);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
     Local_surface a = sf[order[0]], b = sf[order[1]];
-    if(opt_.refine) refine_pair(p, a, b);
+    if(opt_.refine) refine_pair(p, a, b, ball);
     std::vector<const Local_surface*> two = {&a, &b};
     return newton(two, p, e);
   }
@@ -224,10 +229,11 @@ public:
   /// residuals (a point within the bands of both surfaces is left out, or
   /// goes to the closer one) selects the points by their noise along the edge
   /// and tilts the two fits, which rounds the edge (see the user manual).
-  void refine_pair(const Vec3& p, Local_surface& a, Local_surface& b) const
+  void refine_pair(const Vec3& p, Local_surface& a, Local_surface& b, const std::vector<std::size_t>* ball = nullptr) const
   {
-    std::vector<std::size_t> nb;
-    neighbors(p, opt_.radius, nb);
+    std::vector<std::size_t> own;
+    if(!ball) neighbors(p, opt_.radius, own);
+    const std::vector<std::size_t>& nb = ball ? *ball : own;
     // one refit: a second one, from the refit pair, moved fandisk's projections away from the
     // truth again (user manual)
     const double band = (std::max)((std::max)(a.band, b.band), 2.5 * opt_.noise);
