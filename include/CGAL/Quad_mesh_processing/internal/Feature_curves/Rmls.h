@@ -238,7 +238,7 @@ public:
     // truth again (user manual)
     const double band = (std::max)((std::max)(a.band, b.band), 2.5 * opt_.noise);
     Vec3 d = a.n.cross(b.n);
-    if(!(d.norm() > 0.05)) return;
+    if(!(d.norm() > 0.05)) return;   // below 3 degrees: no line to split the ball
     d.normalize();
     Eigen::Matrix3d M;
     M.row(0) = a.n.transpose();
