@@ -150,14 +150,15 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
   const Truth_distance td(truth, 0.0005 * dB);
   const double edges[4] = { 0.5, 1., 2., 1e30 };
   double len[4] = { 0, 0, 0, 0 }, cov[4] = { 0, 0, 0, 0 }, ne[4] = { 0, 0, 0, 0 }, pre[4] = { 0, 0, 0, 0 };
-  auto bin = [&](const Point& p) {
-    const double d = std::sqrt(CGAL::squared_distance(p, corners[cs.nearest(p)])) / R;
+  auto corner_distance = [&](const Point& p) { return std::sqrt(CGAL::squared_distance(p, corners[cs.nearest(p)])); };
+  auto bin = [&](double dc) {
     int b = 0;
-    while(d >= edges[b]) ++b;
+    while(dc / R >= edges[b]) ++b;
     return b;
   };
-  // runs of uncovered truth (longer than 0.01 d_B): where, how far from a corner and from the extraction
-  std::vector<std::string> runs;
+  // printed after the table: the runs of uncovered truth (longer than 0.01 d_B: where, how far
+  // from a corner and from the extraction) and the worst extracted places
+  std::vector<std::string> lines;
   for(const auto& pl : truth)
   {
     double run = 0, run_far = 0, run_corner = 0;
@@ -168,7 +169,7 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
         char buf[256];
         std::snprintf(buf, sizeof(buf), "#     uncovered %.4f d_B from (%.3f %.3f %.3f) to (%.3f %.3f %.3f), max distance to the extraction %.4f d_B, to a corner %.2f R",
                       run / dB, run_start.x(), run_start.y(), run_start.z(), run_end.x(), run_end.y(), run_end.z(), run_far / dB, run_corner / R);
-        runs.push_back(buf);
+        lines.push_back(buf);
       }
       run = run_far = 0;
       run_corner = 1e30;
@@ -181,7 +182,8 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
       for(std::size_t k = 0; k < m; ++k)
       {
         const Point q = pl[i - 1] + (pl[i] - pl[i - 1]) * ((double(k) + 0.5) / double(m));
-        const int b = bin(q);
+        const double dc = corner_distance(q);
+        const int b = bin(dc);
         len[b] += l / double(m);
         const double de = std::sqrt(CGAL::squared_distance(q, samples[ext.nearest(q)]));
         if(de <= 0.01 * dB) { cov[b] += l / double(m); close_run(); continue; }
@@ -189,7 +191,7 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
         run_end = q;
         run += l / double(m);
         run_far = (std::max)(run_far, de);
-        run_corner = (std::min)(run_corner, std::sqrt(CGAL::squared_distance(q, corners[cs.nearest(q)])));
+        run_corner = (std::min)(run_corner, dc);
       }
     }
     close_run();
@@ -198,7 +200,7 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
   std::vector<std::pair<double, Point>> off;
   for(const Point& p : samples)
   {
-    const int b = bin(p);
+    const int b = bin(corner_distance(p));
     ne[b] += 1;
     const double d = td(p);
     if(d <= 0.01 * dB) pre[b] += 1;
@@ -217,9 +219,8 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
   {
     char buf[200];
     std::snprintf(buf, sizeof(buf), "#     off the truth by %.4f d_B at (%.3f %.3f %.3f), %.2f R from a corner", w.first / dB,
-                  w.second.x(), w.second.y(), w.second.z(),
-                  std::sqrt(CGAL::squared_distance(w.second, corners[cs.nearest(w.second)])) / R);
-    runs.push_back(buf);
+                  w.second.x(), w.second.y(), w.second.z(), corner_distance(w.second) / R);
+    lines.push_back(buf);
   }
   double lt = 0, nt = 0;
   for(int b = 0; b < 4; ++b) { lt += len[b]; nt += ne[b]; }
@@ -228,7 +229,7 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
   for(int b = 0; b < 4; ++b)
     std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
                 ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
-  for(const std::string& r : runs) std::printf("%s\n", r.c_str());
+  for(const std::string& line : lines) std::printf("%s\n", line.c_str());
   std::fflush(stdout);
 }
 

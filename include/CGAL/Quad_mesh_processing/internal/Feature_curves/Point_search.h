@@ -19,6 +19,7 @@
 #include <boost/tuple/tuple.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <iterator>
 #include <limits>
@@ -88,12 +89,12 @@ public:
   void sort_indices(std::vector<std::size_t>& v) const
   {
     if(v.size() < 256) { std::sort(v.begin(), v.end()); return; }
-    const int bits = 11;
-    const std::size_t radix = std::size_t(1) << bits, mask = radix - 1;
+    constexpr int bits = 11;
+    constexpr std::size_t radix = std::size_t(1) << bits, mask = radix - 1;
     int passes = 0;
     for(std::size_t n = entries_.size(); n > 0; n >>= bits) ++passes;
     std::vector<std::size_t> tmp(v.size());
-    std::vector<std::size_t> count(radix);
+    std::array<std::size_t, radix> count;   // on the stack: this runs once per ball query
     for(int pass = 0; pass < passes; ++pass)
     {
       const int shift = pass * bits;

@@ -301,6 +301,21 @@ inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>
   return x.allFinite();
 }
 
+/// Joins polyline j (i != j) to polyline i where the end ei of i meets the end ej of j: i
+/// runs to that end, then along j; j is erased. `shared`: the two ends are the same point (a
+/// corner), kept once; otherwise the gap between them becomes a segment.
+inline void join_polylines(std::vector<Feature_polyline>& polys, std::size_t i, int ei, std::size_t j, int ej,
+                           bool shared)
+{
+  Feature_polyline& a = polys[i];
+  Feature_polyline& b = polys[j];
+  if(ei == 0) { std::reverse(a.pts.begin(), a.pts.end()); std::swap(a.node[0], a.node[1]); }
+  if(ej == 1) { std::reverse(b.pts.begin(), b.pts.end()); std::swap(b.node[0], b.node[1]); }
+  a.pts.insert(a.pts.end(), b.pts.begin() + (shared ? 1 : 0), b.pts.end());
+  a.node[1] = b.node[1];
+  polys.erase(polys.begin() + std::ptrdiff_t(j));
+}
+
 struct Completion_stats
 {
   std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0, joined = 0;
@@ -362,15 +377,7 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
             A.closed = true;
           }
           else
-          {
-            Feature_polyline a = polys[i], b = polys[bj];
-            if(ei == 0) { std::reverse(a.pts.begin(), a.pts.end()); std::swap(a.node[0], a.node[1]); }
-            if(be == 1) { std::reverse(b.pts.begin(), b.pts.end()); std::swap(b.node[0], b.node[1]); }
-            a.pts.insert(a.pts.end(), b.pts.begin(), b.pts.end());
-            a.node[1] = b.node[1];
-            polys[i] = a;
-            polys.erase(polys.begin() + std::ptrdiff_t(bj));
-          }
+            join_polylines(polys, i, ei, bj, be, false);
           ++stats.gaps;
           changed = true;
         }
@@ -539,15 +546,7 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
         polys[i].node[0] = polys[i].node[1] = -1;
       }
       else
-      {
-        Feature_polyline A = polys[i], B = polys[j];
-        if(ei == 0) { std::reverse(A.pts.begin(), A.pts.end()); std::swap(A.node[0], A.node[1]); }
-        if(ej == 1) { std::reverse(B.pts.begin(), B.pts.end()); std::swap(B.node[0], B.node[1]); }
-        A.pts.insert(A.pts.end(), B.pts.begin() + 1, B.pts.end());
-        A.node[1] = B.node[1];
-        polys[i] = A;
-        polys.erase(polys.begin() + std::ptrdiff_t(j));
-      }
+        join_polylines(polys, i, ei, j, ej, true);
       ++stats.joined;
       changed = true;
     }

@@ -237,23 +237,18 @@ public:
     // one refit: a second one, from the refit pair, moved fandisk's projections away from the
     // truth again (user manual)
     const double band = (std::max)((std::max)(a.band, b.band), 2.5 * opt_.noise);
-    Vec3 d = a.n.cross(b.n);
-    if(!(d.norm() > 0.05)) return;   // below 3 degrees: no line to split the ball
-    d.normalize();
-    Eigen::Matrix3d M;
-    M.row(0) = a.n.transpose();
-    M.row(1) = b.n.transpose();
-    M.row(2) = d.transpose();
-    // the point of the line level with p
-    const Vec3 y = M.fullPivLu().solve(Vec3(a.n.dot(a.origin), b.n.dot(b.origin), d.dot(p)));
-    if(!y.allFinite() || !((y - p).norm() < opt_.radius)) return;
+    Vec3 d, y;
+    if(!plane_line(a, b, p, d, y) || !((y - p).norm() < opt_.radius)) return;
     // the half-plane of each surface from the line, towards its unambiguous points
     Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
     double sa = 0., sb = 0.;
-    for(std::size_t j : nb)
+    std::vector<std::pair<double, double>> off(nb.size());   // |offset| from a and from b
+    for(std::size_t k = 0; k < nb.size(); ++k)
     {
-      const double da = std::abs(a.value(pts_[j])), db = std::abs(b.value(pts_[j]));
-      const Vec3 w = pts_[j] - y;
+      const Vec3& q = pts_[nb[k]];
+      const double da = std::abs(a.value(q)), db = std::abs(b.value(q));
+      off[k] = std::make_pair(da, db);
+      const Vec3 w = q - y;
       if(da < band && db >= band) sa += w.dot(ua);
       else if(db < band && da >= band) sb += w.dot(ub);
     }
@@ -261,14 +256,14 @@ public:
     if(sa < 0.) ua = -ua;
     if(sb < 0.) ub = -ub;
     std::vector<std::size_t> ia, ib;
-    for(std::size_t j : nb)
+    for(std::size_t k = 0; k < nb.size(); ++k)
     {
-      Vec3 w = pts_[j] - y;
+      Vec3 w = pts_[nb[k]] - y;
       w -= w.dot(d) * d;
       if(!(w.norm() > 0.)) continue;
       const bool on_a = w.dot(ua) > w.dot(ub);
-      if(std::abs((on_a ? a : b).value(pts_[j])) >= band) continue;
-      (on_a ? ia : ib).push_back(j);
+      if((on_a ? off[k].first : off[k].second) >= band) continue;
+      (on_a ? ia : ib).push_back(nb[k]);
     }
     if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return;
     Local_surface fa, fb;
@@ -305,6 +300,21 @@ public:
   }
 
 private:
+  // The line where the reference planes of a and b meet: its unit direction d and its point y
+  // level with x. False when the planes are within 3 degrees of parallel (no line to speak of).
+  static bool plane_line(const Local_surface& a, const Local_surface& b, const Vec3& x, Vec3& d, Vec3& y)
+  {
+    d = a.n.cross(b.n);
+    if(!(d.norm() > 0.05)) return false;
+    d.normalize();
+    Eigen::Matrix3d M;
+    M.row(0) = a.n.transpose();
+    M.row(1) = b.n.transpose();
+    M.row(2) = d.transpose();
+    y = M.fullPivLu().solve(Vec3(a.n.dot(a.origin), b.n.dot(b.origin), d.dot(x)));
+    return y.allFinite();
+  }
+
   // Two surfaces whose unoriented normals are closer than the feature angle
   // are still two sides of a sharp feature when they form an acute wedge:
   // their planes meet within the neighbourhood and both lie on the same side
@@ -313,16 +323,8 @@ private:
   bool is_wedge(const Local_surface& a, const std::vector<std::size_t>& ia, const Local_surface& b,
                 const std::vector<std::size_t>& ib, const Vec3& x, double radius) const
   {
-    Vec3 d = a.n.cross(b.n);
-    if(!(d.norm() > 0.05)) return false;   // below 3 degrees: parallel sheets
-    d.normalize();
-    Eigen::Matrix3d M;
-    M.row(0) = a.n.transpose();
-    M.row(1) = b.n.transpose();
-    M.row(2) = d.transpose();
-    const Vec3 rhs(a.n.dot(a.origin), b.n.dot(b.origin), d.dot(x));
-    const Vec3 y = M.fullPivLu().solve(rhs);   // on both planes, level with x
-    if(!y.allFinite() || !((y - x).norm() < radius)) return false;
+    Vec3 d, y;
+    if(!plane_line(a, b, x, d, y) || !((y - x).norm() < radius)) return false;
     auto side = [&](const std::vector<std::size_t>& idx) {
       Vec3 w = Vec3::Zero();
       for(std::size_t j : idx) { Vec3 v = pts_[j] - y; w += v - v.dot(d) * d; }
