@@ -93,6 +93,74 @@ static void test_two_planes_refit()
   }
 }
 
+// Balls of radius R holding many times max_neighbors points are gathered from a kd-tree on a
+// fixed subset of the points (Rmls_engine::prepare_sparse_search()): exactly max_neighbors
+// points of the ball, in increasing index order; smaller balls and sparse clouds use the full
+// tree, and its results are the thinned ball itself.
+static void test_sparse_search()
+{
+  namespace FC = QMP::internal::Feature_curves;
+  const std::string tag = "sparse ball search: ";
+  std::vector<Point> pts = two_planes_points(80000, 90., 0.01, 5);
+  FC::Rmls_options o;
+  o.radius = 0.15;   // up to 2800 points per ball
+  FC::Rmls_engine<K> engine(pts, o);
+  const std::size_t m = engine.sparse_search_size();
+  expect(m > 0 && m < 0.6 * double(pts.size()),
+         tag + "a subset of at most about half the points, got " + std::to_string(m) + " of " + std::to_string(pts.size()));
+  const double r2 = o.radius * o.radius;
+  for(std::size_t q = 0; q < pts.size(); q += 997)
+  {
+    const FC::Vec3 x(pts[q].x(), pts[q].y(), pts[q].z());
+    std::vector<std::size_t> nb, full;
+    engine.neighbors(x, o.radius, nb);
+    engine.search().in_ball(pts[q], o.radius, full);
+    expect(nb.size() == (std::min)(o.max_neighbors, full.size()),
+           tag + "min(max_neighbors, ball) points, got " + std::to_string(nb.size()) + " of " + std::to_string(full.size()));
+    bool sorted = true, inside = true;
+    for(std::size_t k = 0; k < nb.size(); ++k)
+    {
+      if(k > 0 && !(nb[k - 1] < nb[k])) sorted = false;
+      if(CGAL::squared_distance(pts[nb[k]], pts[q]) > r2) inside = false;
+    }
+    expect(sorted && inside, tag + "increasing indices of points within R");
+    // below R: the full tree, thinned
+    engine.neighbors(x, 0.5 * o.radius, nb);
+    engine.search().in_ball(pts[q], 0.5 * o.radius, full);
+    engine.thin(full);
+    expect(nb == full, tag + "balls below R are the full ball, thinned");
+  }
+  o.radius = 0.02;   // about 80 points per ball
+  engine.set_options(o);
+  expect(engine.sparse_search_size() == 0, tag + "no sparse search for small balls");
+}
+
+// The noisy path on a cloud dense enough for the sparse search (two planes at 90 degrees,
+// 80000 points, noise 0.02 d_B): one curve close to the crease, parallel = sequential.
+static void test_two_planes_dense()
+{
+  const double dB = std::sqrt(3.), l = 0.02 * dB;
+  const std::string tag = "two planes, 80000 points, uniform noise 0.02 d_B: ";
+  std::vector<Point> pts = two_planes_points(80000, 90., l, 31);
+  QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
+  QMP::Feature_curves_3<K> seq = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts);
+  {
+    namespace FC = QMP::internal::Feature_curves;
+    FC::Rmls_options o;
+    o.radius = par.rmls_radius;
+    expect(FC::Rmls_engine<K>(pts, o).sparse_search_size() > 0, tag + "the sparse search is used");
+  }
+  expect(par.curves.size() == 1, tag + "1 curve, got " + std::to_string(par.curves.size()));
+  expect(same_result(par, seq), tag + "parallel and sequential runs give identical curves");
+  std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
+  std::vector<Point> none;
+  QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(par, 0.002), none, truth, none, dB);
+  std::cout << tag << "mean " << acc.mean << " max " << acc.max << " coverage@0.01 " << acc.coverage[1] << std::endl;
+  expect(acc.mean < 0.004, tag + "mean curve-to-crease distance < 0.004 d_B, got " + str(acc.mean));
+  expect(acc.max < 0.02, tag + "max curve-to-crease distance < 0.02 d_B, got " + str(acc.max));
+  expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
+}
+
 // the residuals of 6-spacing neighbourhoods of a coarse sample are mostly
 // from the edges: the noise estimate must see that they shrink with the radius
 static void test_cube_coarse_clean()
@@ -123,7 +191,9 @@ int main()
   // refit test: six clouds of 16000 points)
   test_cube_noisy();
   test_two_planes_refit();
+  test_two_planes_dense();
 #endif
+  test_sparse_search();
   test_cube_coarse_clean();
   return report();
 }

@@ -230,6 +230,11 @@ public:
     o.min_angle_deg = choose_parameter(get_parameter(np, internal_np::feature_angle), 30.);
     if(!(o.min_angle_deg > 0 && o.min_angle_deg < 90))
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: feature_angle must be in (0, 90) degrees");
+    // two surfaces of the noise of one sheet (a tilted fit through the noise beyond the band
+    // of the first) come out of the refit almost parallel: no edge there. Two thirds of the
+    // feature angle keep the shallow edges whose first fits are more than it apart (two planes
+    // at 90 degrees, 80000 points, noise 0.02 d_B: 10 spurious curves without this test)
+    if(noisy_) o.min_refit_angle_deg = 2. * o.min_angle_deg / 3.;
     o.seed = seed_;
     rmls_->set_options(o);
   }

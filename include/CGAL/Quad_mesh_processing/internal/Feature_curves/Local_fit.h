@@ -114,6 +114,7 @@ struct Local_surface
   /// offset of x from the height field along n.
   double value(const Vec3& x) const
   {
+    if(degree == 1) return (x - origin).dot(n);   // a plane: g = 0
     Vec3 d = (x - origin) / scale;
     double u = d.dot(e1), v = d.dot(e2), h = d.dot(n);
     return scale * (h - height(u, v));

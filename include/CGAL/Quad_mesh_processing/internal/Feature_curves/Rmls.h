@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -47,6 +48,7 @@ struct Rmls_options
   std::uint64_t seed = 0;
   int degree = 2;                  // polynomial degree of the forward-search fits
   bool refine = false;             // refit the two surfaces of an edge projection on the points of their side of the edge
+  double min_refit_angle_deg = 0.; // with refine: no edge where the refit surfaces differ by less (0: no test)
   bool skip_parallel = false;      // a surface parallel to an earlier one is skipped (else the search stops)
   bool wedges = true;              // two surfaces forming an acute wedge are distinct whatever their normal angle
   double noise = 0.;               // noise scale of the data (robust sigma along the normal), 0 if none:
@@ -65,6 +67,7 @@ public:
     pts_.reserve(points.size());
     for(const Point_3& p : points)
       pts_.push_back(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+    prepare_sparse_search();
   }
 
   const Rmls_options& options() const { return opt_; }
@@ -73,9 +76,27 @@ public:
 
   static Point_3 to_point(const Vec3& v) { return Point_3(v.x(), v.y(), v.z()); }
 
+  /// the points within distance r of x, in increasing index order, thinned to at most
+  /// `max_neighbors` of them (every k-th). Balls of radius R and more use the sparse search
+  /// when it was prepared (see prepare_sparse_search()) and holds enough of their points.
   void neighbors(const Vec3& x, double r, std::vector<std::size_t>& out) const
   {
+    if(sparse_ && r >= sparse_radius_)
+    {
+      sparse_->in_ball(to_point(x), r, out);
+      if(out.size() >= opt_.max_neighbors)
+      {
+        for(std::size_t& k : out) k = sparse_ids_[k];   // increasing, as the subset is
+        thin(out);
+        return;
+      }
+    }
     search_.in_ball(to_point(x), r, out);
+    thin(out);
+  }
+
+  void thin(std::vector<std::size_t>& out) const
+  {
     if(out.size() > opt_.max_neighbors)
     {
       // deterministic thinning; the indices are sorted and the input order is
@@ -126,7 +147,47 @@ public:
   }
 
   /// changes the options (the neighbourhood search is kept).
-  void set_options(const Rmls_options& o) { opt_ = o; }
+  void set_options(const Rmls_options& o)
+  {
+    opt_ = o;
+    prepare_sparse_search();
+  }
+
+  /// On a dense cloud, balls of radius R may hold many times `max_neighbors` points, and
+  /// neighbors() thins them anyway. When the median ball (over 64 evenly strided points)
+  /// holds m >= 2 times 3 `max_neighbors`, the queries of radius R and more go to a second
+  /// kd-tree on a fixed pseudo-random subset of the points, each kept with probability 1/m,
+  /// and fall back to the full tree where that subset has fewer than `max_neighbors` points
+  /// in the ball. (Fandisk, 500000 points, noise 0.01 d_B: a third of the time was spent
+  /// in ball queries of about 2300 points.)
+  void prepare_sparse_search()
+  {
+    sparse_.reset();
+    sparse_ids_.clear();
+    sparse_radius_ = opt_.radius;
+    const std::size_t n = pts_.size(), probes = 64;
+    if(n < 16 * opt_.max_neighbors || !(opt_.radius > 0)) return;
+    std::vector<std::size_t> counts, nb;
+    for(std::size_t k = 0; k < probes; ++k)
+    {
+      search_.in_ball(to_point(pts_[k * (n / probes)]), opt_.radius, nb);
+      counts.push_back(nb.size());
+    }
+    std::nth_element(counts.begin(), counts.begin() + std::ptrdiff_t(probes / 2), counts.end());
+    const std::size_t m = counts[probes / 2] / (4 * opt_.max_neighbors);
+    if(m < 2) return;
+    std::vector<Point_3> subset;
+    for(std::size_t i = 0; i < n; ++i)
+      if(i % m == 0)
+      {
+        sparse_ids_.push_back(i);
+        subset.push_back(to_point(pts_[i]));
+      }
+    sparse_.reset(new Point_search<GeomTraits>(subset));
+  }
+
+  /// the number of points of the sparse search, 0 when there is none.
+  std::size_t sparse_search_size() const { return sparse_ ? sparse_ids_.size() : 0; }
 
   /// The RMLS surfaces of the neighbourhood of x, largest first. If `ball` is given, it
   /// receives that neighbourhood (for project_to_edge(), which refits in the same ball).
@@ -213,7 +274,10 @@ public:
     for(std::size_t k = 0; k < sf.size(); ++k) d[k] = sf[k].distance(p);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
     Local_surface a = sf[order[0]], b = sf[order[1]];
-    if(opt_.refine) refine_pair(p, a, b, ball);
+    // a refit pair closer than min_refit_angle_deg is one surface, split by noise
+    if(opt_.refine && refine_pair(p, a, b, ball) && opt_.min_refit_angle_deg > 0. &&
+       std::abs(a.n.dot(b.n)) > std::cos(opt_.min_refit_angle_deg * 3.14159265358979323846 / 180.))
+      return false;
     std::vector<const Local_surface*> two = {&a, &b};
     return newton(two, p, e);
   }
@@ -229,7 +293,7 @@ public:
   /// residuals (a point within the bands of both surfaces is left out, or
   /// goes to the closer one) selects the points by their noise along the edge
   /// and tilts the two fits, which rounds the edge (see the user manual).
-  void refine_pair(const Vec3& p, Local_surface& a, Local_surface& b, const std::vector<std::size_t>* ball = nullptr) const
+  bool refine_pair(const Vec3& p, Local_surface& a, Local_surface& b, const std::vector<std::size_t>* ball = nullptr) const
   {
     std::vector<std::size_t> own;
     if(!ball) neighbors(p, opt_.radius, own);
@@ -238,7 +302,7 @@ public:
     // truth again (user manual)
     const double band = (std::max)((std::max)(a.band, b.band), 2.5 * opt_.noise);
     Vec3 d, y;
-    if(!plane_line(a, b, p, d, y) || !((y - p).norm() < opt_.radius)) return;
+    if(!plane_line(a, b, p, d, y) || !((y - p).norm() < opt_.radius)) return false;
     // the half-plane of each surface from the line, towards its unambiguous points
     Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
     double sa = 0., sb = 0.;
@@ -252,7 +316,7 @@ public:
       if(da < band && db >= band) sa += w.dot(ua);
       else if(db < band && da >= band) sb += w.dot(ub);
     }
-    if(sa == 0. || sb == 0.) return;
+    if(sa == 0. || sb == 0.) return false;
     if(sa < 0.) ua = -ua;
     if(sb < 0.) ub = -ub;
     std::vector<std::size_t> ia, ib;
@@ -265,14 +329,15 @@ public:
       if((on_a ? off[k].first : off[k].second) >= band) continue;
       (on_a ? ia : ib).push_back(nb[k]);
     }
-    if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return;
+    if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return false;
     Local_surface fa, fb;
     if(!fit_local_surface(pts_, ia, opt_.radius, opt_.degree, fa) ||
-       !fit_local_surface(pts_, ib, opt_.radius, opt_.degree, fb)) return;
+       !fit_local_surface(pts_, ib, opt_.radius, opt_.degree, fb)) return false;
     fa.band = a.band; fa.support = ia.size();
     fb.band = b.band; fb.support = ib.size();
     a = fa;
     b = fb;
+    return true;
   }
 
   /// Projection of x onto the intersection of three RMLS surfaces (a
@@ -352,7 +417,7 @@ private:
     const std::size_t n = cand.size();
     // the initial patch grows with the neighbourhood so that it spans more than the noise
     const std::size_t k0 = (std::min)(n, (std::max)(opt_.initial_size, std::size_t(opt_.initial_fraction * double(n))));
-    std::vector<std::pair<double, std::size_t>> dist(n);
+    std::vector<double> dist(n), kth(n);
     std::vector<double> res(n);
     std::vector<std::size_t> subset;
     double best_score = std::numeric_limits<double>::infinity();
@@ -362,10 +427,15 @@ private:
     for(std::size_t t = 0; t < opt_.trials; ++t)
     {
       const Vec3& c = pts_[cand[rng.below(n)]];
-      for(std::size_t j = 0; j < n; ++j) dist[j] = std::make_pair((pts_[cand[j]] - c).squaredNorm(), j);
-      std::nth_element(dist.begin(), dist.begin() + (k0 - 1), dist.end());
+      // the k0 nearest points of c, ties by position in cand (in that order)
+      for(std::size_t j = 0; j < n; ++j) dist[j] = (pts_[cand[j]] - c).squaredNorm();
+      kth = dist;
+      std::nth_element(kth.begin(), kth.begin() + std::ptrdiff_t(k0 - 1), kth.end());
+      const double dk = kth[k0 - 1];
       subset.clear();
-      for(std::size_t j = 0; j < k0; ++j) subset.push_back(cand[dist[j].second]);
+      std::size_t ties = k0;
+      for(std::size_t j = 0; j < n; ++j) if(dist[j] < dk) { subset.push_back(cand[j]); --ties; }
+      for(std::size_t j = 0; j < n && ties > 0; ++j) if(dist[j] == dk) { subset.push_back(cand[j]); --ties; }
       Local_surface s;
       if(!fit_local_surface(pts_, subset, radius, 1, s)) continue;
       // res[q] < best_score exactly when more than q residuals are below it: select only then
@@ -440,6 +510,9 @@ private:
   Rmls_options opt_;
   Point_search<GeomTraits> search_;
   std::vector<Vec3> pts_;
+  std::unique_ptr<Point_search<GeomTraits>> sparse_;  // see prepare_sparse_search()
+  std::vector<std::size_t> sparse_ids_;               // point index of each subset entry
+  double sparse_radius_ = 0;
 };
 
 } // namespace Feature_curves
