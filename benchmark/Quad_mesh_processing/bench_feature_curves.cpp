@@ -142,7 +142,8 @@ struct Truth_distance
 // coverage and precision at 0.01 d_B by the distance to the nearest truth corner, in units of R:
 // where along the curves the extraction loses (near corners, three surfaces meet in the
 // RMLS neighbourhoods)
-static void print_corner_breakdown(const std::vector<Point>& samples, const std::vector<std::vector<Point>>& truth,
+static void print_corner_breakdown(const std::vector<Point>& samples, const std::vector<std::size_t>& owner,
+                                   const QMP::Feature_curves_3<K>& res, const std::vector<std::vector<Point>>& truth,
                                    const std::vector<Point>& corners, double dB, double R)
 {
   if(samples.empty() || corners.empty() || !(R > 0)) return;
@@ -198,28 +199,62 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
   }
   // the extracted samples beyond 0.01 d_B of the truth, worst first (at most 5, 0.02 d_B apart)
   std::vector<std::pair<double, Point>> off;
-  for(const Point& p : samples)
+  std::vector<std::size_t> off_owner;
+  std::vector<double> curve_samples(res.curves.size(), 0.), curve_off(res.curves.size(), 0.);
+  for(std::size_t i = 0; i < samples.size(); ++i)
   {
+    const Point& p = samples[i];
     const int b = bin(corner_distance(p));
     ne[b] += 1;
     const double d = td(p);
+    curve_samples[owner[i]] += 1;
     if(d <= 0.01 * dB) pre[b] += 1;
-    else off.push_back(std::make_pair(d, p));
+    else { off.push_back(std::make_pair(d, p)); off_owner.push_back(owner[i]); curve_off[owner[i]] += 1; }
   }
-  std::sort(off.begin(), off.end(), [](const std::pair<double, Point>& x, const std::pair<double, Point>& y) { return x.first > y.first; });
+  // the curve of each worst place: its length, its ends and its share beyond 0.01 d_B
+  std::vector<std::size_t> order(off.size());
+  for(std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return off[x].first > off[y].first; });
+  std::vector<std::pair<double, Point>> sorted_off;
+  std::vector<std::size_t> sorted_owner;
+  for(std::size_t k : order) { sorted_off.push_back(off[k]); sorted_owner.push_back(off_owner[k]); }
+  off.swap(sorted_off);
+  off_owner.swap(sorted_owner);
+  auto curve_text = [&](std::size_t c) {
+    char buf[200];
+    const auto& ends = res.curve_corners[c];
+    auto end_name = [&](int e) { return e >= 0 ? "corner" : "free"; };
+    std::snprintf(buf, sizeof(buf), "; curve %zu: %.3f d_B, %s, ends %s / %s, %.0f %% of it beyond 0.01 d_B", c,
+                  res.curves[c].approximate_length(100) / dB, res.closed[c] ? "closed" : "open",
+                  end_name(ends[0]), end_name(ends[1]), 100. * curve_off[c] / (std::max)(1., curve_samples[c]));
+    return std::string(buf);
+  };
   std::vector<std::pair<double, Point>> worst;
-  for(const auto& o : off)
+  std::vector<std::size_t> worst_owner;
+  for(std::size_t k = 0; k < off.size(); ++k)
   {
+    const auto& o = off[k];
     bool apart = true;
     for(const auto& w : worst) if(std::sqrt(CGAL::squared_distance(o.second, w.second)) < 0.02 * dB) apart = false;
-    if(apart) worst.push_back(o);
+    if(apart) { worst.push_back(o); worst_owner.push_back(off_owner[k]); }
     if(worst.size() == 5) break;
   }
-  for(const auto& w : worst)
+  for(std::size_t k = 0; k < worst.size(); ++k)
   {
+    const auto& w = worst[k];
     char buf[200];
     std::snprintf(buf, sizeof(buf), "#     off the truth by %.4f d_B at (%.3f %.3f %.3f), %.2f R from a corner", w.first / dB,
                   w.second.x(), w.second.y(), w.second.z(), corner_distance(w.second) / R);
+    lines.push_back(std::string(buf) + curve_text(worst_owner[k]));
+  }
+  // the extracted corners beyond 0.02 d_B of every true corner
+  for(std::size_t c = 0; c < res.corners.size(); ++c)
+  {
+    const double dc = corner_distance(res.corners[c]);
+    if(dc <= 0.02 * dB) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof(buf), "#     corner %zu at (%.3f %.3f %.3f) is %.4f d_B from the nearest true corner", c,
+                  res.corners[c].x(), res.corners[c].y(), res.corners[c].z(), dc / dB);
     lines.push_back(buf);
   }
   double lt = 0, nt = 0;
@@ -449,9 +484,15 @@ int main(int argc, char** argv)
           QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
-        for(const auto& pl : res.sampled_curves(0.001 * dB)) samples.insert(samples.end(), pl.begin(), pl.end());
+        std::vector<std::size_t> owner;
+        const std::vector<std::vector<Point>> sampled = res.sampled_curves(0.001 * dB);
+        for(std::size_t c = 0; c < sampled.size(); ++c)
+        {
+          samples.insert(samples.end(), sampled[c].begin(), sampled[c].end());
+          owner.insert(owner.end(), sampled[c].size(), c);
+        }
         row.acc = QMP::feature_accuracy<K>(samples, res.corners, truth, truth_corners, dB);
-        if(breakdown) print_corner_breakdown(samples, truth, truth_corners, dB, res.rmls_radius);
+        if(breakdown) print_corner_breakdown(samples, owner, res, truth, truth_corners, dB, res.rmls_radius);
         row.outputs = double(res.curves.size());
         row.corners = double(res.corners.size());
         for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];
