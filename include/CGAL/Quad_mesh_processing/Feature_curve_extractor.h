@@ -135,7 +135,9 @@ public:
    *   \cgalParamNBegin{spline_tolerance} \cgalParamDefault{s_max / 10} \cgalParamNEnd
    *   \cgalParamNBegin{spline_falloff} \cgalParamDefault{s_max / 2} \cgalParamNEnd
    *   \cgalParamNBegin{minimal_polyline_vertices} \cgalParamDefault{3} \cgalParamNEnd
-   *   \cgalParamNBegin{feature_angle} smallest normal angle (degrees) between two RMLS surfaces of a feature \cgalParamDefault{30} \cgalParamNEnd
+   *   \cgalParamNBegin{feature_angle} smallest normal angle (degrees) between two RMLS surfaces of a feature;
+   *                    on noisy input, also no edge point where the two surfaces refit by side are less than
+   *                    2/3 of it apart \cgalParamDefault{30} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
    *                    returning `false` stops the extraction \cgalParamDefault{none} \cgalParamNEnd
