@@ -126,7 +126,7 @@ public:
    *                    `3 s` on samples too coarse for their geometry (see the manual, "Noisy Input")} \cgalParamNEnd
    *   \cgalParamNBegin{rmls_gaussian_scale} h \cgalParamDefault{R/2} \cgalParamNEnd
    *   \cgalParamNBegin{residual_threshold} tau \cgalParamDefault{automatic: mean residual} \cgalParamNEnd
-   *   \cgalParamNBegin{max_segment_length} s_max \cgalParamDefault{R; `min(R, 6 s)` on noisy input (sigma > 0.1 s)} \cgalParamNEnd
+   *   \cgalParamNBegin{max_segment_length} s_max \cgalParamDefault{R; `min(R, 3 s)` on noisy input (sigma > 0.1 s)} \cgalParamNEnd
    *   \cgalParamNBegin{upsampling_step} alpha \cgalParamDefault{0.75} \cgalParamNEnd
    *   \cgalParamNBegin{upsampling_correlation} beta \cgalParamDefault{0.7} \cgalParamNEnd
    *   \cgalParamNBegin{growth_angle} degrees \cgalParamDefault{30} \cgalParamNEnd
@@ -195,8 +195,9 @@ public:
     tau_ = choose_parameter(get_parameter(np, internal_np::residual_threshold), 0.);
     noisy_ = noise_ > 0.1 * spacing_;
     // on noisy input the radius grows with the noise, but the edge cloud is
-    // as dense as without noise: the polyline step stays at 6 spacings
-    smax_ = choose_parameter(get_parameter(np, internal_np::max_segment_length), noisy_ ? (std::min)(R_, 6. * spacing_) : R_);
+    // as dense as without noise: the polyline step is 3 spacings (fandisk at
+    // 0.01 d_B, 100000 points: F1@0.01 0.919 at 6 s, 0.951 at 3 s; see the manual)
+    smax_ = choose_parameter(get_parameter(np, internal_np::max_segment_length), noisy_ ? (std::min)(R_, 3. * spacing_) : R_);
     alpha_ = choose_parameter(get_parameter(np, internal_np::upsampling_step), 0.75);
     beta_ = choose_parameter(get_parameter(np, internal_np::upsampling_correlation), 0.7);
     growth_angle_ = choose_parameter(get_parameter(np, internal_np::growth_angle), 30.);

@@ -67,7 +67,7 @@ CGAL_QMP_FC_PARAM(rmls_gaussian_scale, double)
 CGAL_QMP_FC_PARAM(residual_threshold, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// maximal polyline segment length `s_max` (seed 3.2.3). Default: `R`; on noisy input
-/// (estimated noise above 0.1 spacings) `min(R, 6 s)`.
+/// (estimated noise above 0.1 spacings) `min(R, 3 s)`.
 CGAL_QMP_FC_PARAM(max_segment_length, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// upsampling offset `alpha`, in units of `s_max` (seed 3.2.2). Default: 0.75.

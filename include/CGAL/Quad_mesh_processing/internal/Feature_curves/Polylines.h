@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -284,6 +285,23 @@ inline Vec3 end_tangent(const std::vector<Vec3>& pts, int end)
   return d.normalized();
 }
 
+/// the unit direction from the first polyline vertex at arc length `length` or more from
+/// the end `end` (0: front, 1: back) towards that end (the last vertex if the polyline is shorter)
+inline Vec3 end_chord(const std::vector<Vec3>& pts, int end, double length)
+{
+  const std::size_t n = pts.size();
+  auto at = [&](std::size_t k) -> const Vec3& { return end == 1 ? pts[n - 1 - k] : pts[k]; };
+  double l = 0;
+  std::size_t k = 1;
+  for(; k + 1 < n; ++k)
+  {
+    l += (at(k) - at(k - 1)).norm();
+    if(l >= length) break;
+  }
+  const Vec3 d = at(0) - at((std::min)(k, n - 1));
+  return d.norm() > 0 ? Vec3(d.normalized()) : d;
+}
+
 /// The point closest (least squares) to a set of lines (point, unit direction).
 inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>& t, Vec3& x)
 {
@@ -318,7 +336,7 @@ inline void join_polylines(std::vector<Feature_polyline>& polys, std::size_t i, 
 
 struct Completion_stats
 {
-  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0, joined = 0;
+  std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0, joined = 0, duplicates = 0;
 };
 
 /// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the
@@ -521,6 +539,43 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
       changed = true;
     }
   }
+  // two polylines between the same two corners, one within s_max of the other everywhere,
+  // are one curve: two ends that each split the other polyline across a gap (noisy two
+  // planes at 135 degrees: a double link of two corners cut the crease into 4 curves).
+  // Keep the one with more vertices
+  auto distance_to = [](const Vec3& x, const std::vector<Vec3>& pl) {
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k + 1 < pl.size(); ++k)
+    {
+      const Vec3 d = pl[k + 1] - pl[k];
+      const double l2 = d.squaredNorm();
+      const double t = l2 > 0 ? (std::min)(1., (std::max)(0., (x - pl[k]).dot(d) / l2)) : 0.;
+      best = (std::min)(best, (pl[k] + t * d - x).norm());
+    }
+    return best;
+  };
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
+      for(std::size_t j = 0; j < polys.size() && !changed; ++j)
+      {
+        const Feature_polyline& A = polys[i];
+        const Feature_polyline& B = polys[j];
+        if(i == j || A.closed || B.closed || A.node[0] < 0 || A.node[1] < 0 || A.node[0] == A.node[1]) continue;
+        const bool same = (B.node[0] == A.node[0] && B.node[1] == A.node[1]) ||
+                          (B.node[0] == A.node[1] && B.node[1] == A.node[0]);
+        // drop B, the one with fewer vertices (the later one on a tie)
+        if(!same || B.pts.size() > A.pts.size() || (B.pts.size() == A.pts.size() && j < i)) continue;
+        bool close = true;
+        for(const Vec3& x : B.pts)
+          if(!(distance_to(x, A.pts) <= smax)) { close = false; break; }
+        if(!close) continue;
+        polys.erase(polys.begin() + std::ptrdiff_t(j));
+        ++stats.duplicates;
+        changed = true;
+      }
+  }
   // a corner where exactly two ends meet, continuing each other within the growth angle, is
   // no corner: an edge split or a corner created beside the true one cut a curve in two
   // (noisy cube: a split 0.1 from a cube corner left a 13th curve). Join the two polylines
@@ -539,7 +594,11 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
       const std::size_t i = ends[c][0].first, j = ends[c][1].first;
       const int ei = ends[c][0].second, ej = ends[c][1].second;
       const Vec3 ti = end_tangent(polys[i].pts, ei), tj = end_tangent(polys[j].pts, ej);
-      if(!(-ti.dot(tj) >= cos_oppose)) continue;
+      // the end tangents follow the noise of the last vertices: the chords over 3 s_max
+      // decide as well (noisy two planes at 135 degrees: a 44 degree kink between end
+      // tangents, 10 degrees between the chords)
+      const Vec3 ci = end_chord(polys[i].pts, ei, 3. * smax), cj = end_chord(polys[j].pts, ej, 3. * smax);
+      if(!(-ti.dot(tj) >= cos_oppose) && !(-ci.dot(cj) >= cos_oppose)) continue;
       if(i == j)
       {
         polys[i].closed = true;
