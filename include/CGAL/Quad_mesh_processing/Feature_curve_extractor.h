@@ -347,12 +347,22 @@ public:
       internal::Feature_curves::complete_polylines(polys_, corners_, smax_, aperture_, range_, growth_angle_, corner_of);
     if(noisy_)
     {
-      // on noisy input, short polylines with two free ends are noise
+      // on noisy input, short polylines with two free ends are noise, and so are short spurs
+      // from a corner (fandisk, 100000 points, 0.01 d_B: a spur of 0.054 d_B, 62 % of it beyond
+      // 0.01 d_B of the truth, was the max of one sample); the corners they leave are tidied
       std::vector<internal::Feature_curves::Feature_polyline> kept;
       for(const auto& f : polys_)
-        if(f.closed || f.node[0] >= 0 || f.node[1] >= 0 || !(f.length() < 3. * smax_)) kept.push_back(f);
-        else { st.darts -= 2; ++st.dropped; }
-      polys_.swap(kept);
+      {
+        const int free_ends = (f.node[0] < 0 ? 1 : 0) + (f.node[1] < 0 ? 1 : 0);
+        const double shortest = free_ends == 2 ? 3. * smax_ : free_ends == 1 ? 6. * smax_ : 0.;
+        if(f.closed || !(f.length() < shortest)) kept.push_back(f);
+        else ++st.dropped;
+      }
+      if(kept.size() != polys_.size())
+      {
+        polys_.swap(kept);
+        internal::Feature_curves::finish_corners(polys_, corners_, smax_, growth_angle_, st);
+      }
     }
     result_.gaps_bridged = st.gaps;
     result_.corners_created = st.corners;

@@ -339,6 +339,68 @@ struct Completion_stats
   std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0, joined = 0, duplicates = 0;
 };
 
+/// The end of the completion (also run again after polylines were dropped): joins the two
+/// polylines at every corner where exactly two ends meet and continue each other, drops the
+/// corners no polyline uses and counts the free ends (`stats.darts`, recounted).
+inline void finish_corners(std::vector<Feature_polyline>& polys, std::vector<Vec3>& corners, double smax,
+                           double growth_angle_deg, Completion_stats& stats)
+{
+  const double cos_oppose = std::cos(growth_angle_deg * 3.14159265358979323846 / 180.);
+  stats.darts = 0;
+  // a corner where exactly two ends meet, continuing each other within the growth angle, is
+  // no corner: an edge split or a corner created beside the true one cut a curve in two
+  // (noisy cube: a split 0.1 from a cube corner left a 13th curve). Join the two polylines
+  // there (both ends of one polyline: a closed curve).
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<std::vector<std::pair<std::size_t, int>>> ends(corners.size());
+    for(std::size_t i = 0; i < polys.size(); ++i)
+      if(!polys[i].closed && polys[i].pts.size() >= 2)
+        for(int e = 0; e < 2; ++e)
+          if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
+    for(std::size_t c = 0; c < corners.size() && !changed; ++c)
+    {
+      if(ends[c].size() != 2) continue;
+      const std::size_t i = ends[c][0].first, j = ends[c][1].first;
+      const int ei = ends[c][0].second, ej = ends[c][1].second;
+      const Vec3 ti = end_tangent(polys[i].pts, ei), tj = end_tangent(polys[j].pts, ej);
+      // the end tangents follow the noise of the last vertices: the chords over 3 s_max
+      // decide as well (noisy two planes at 135 degrees: a 44 degree kink between end
+      // tangents, 10 degrees between the chords)
+      const Vec3 ci = end_chord(polys[i].pts, ei, 3. * smax), cj = end_chord(polys[j].pts, ej, 3. * smax);
+      if(!(-ti.dot(tj) >= cos_oppose) && !(-ci.dot(cj) >= cos_oppose)) continue;
+      if(i == j)
+      {
+        polys[i].closed = true;
+        polys[i].node[0] = polys[i].node[1] = -1;
+      }
+      else
+        join_polylines(polys, i, ei, j, ej, true);
+      ++stats.joined;
+      changed = true;
+    }
+  }
+  // drop the corners no polyline uses any more, renumbering the others
+  {
+    std::vector<int> used(corners.size(), 0), index(corners.size(), -1);
+    for(const Feature_polyline& f : polys)
+      for(int e = 0; e < 2; ++e)
+        if(f.node[e] >= 0) used[std::size_t(f.node[e])] = 1;
+    std::vector<Vec3> kept;
+    for(std::size_t c = 0; c < corners.size(); ++c)
+      if(used[c]) { index[c] = int(kept.size()); kept.push_back(corners[c]); }
+    for(Feature_polyline& f : polys)
+      for(int e = 0; e < 2; ++e)
+        if(f.node[e] >= 0) f.node[e] = index[std::size_t(f.node[e])];
+    corners.swap(kept);
+  }
+  for(const Feature_polyline& f : polys)   // free ends left: dissipating features (darts)
+    if(!f.closed)
+      for(int e = 0; e < 2; ++e)
+        if(f.node[e] < 0) ++stats.darts;
+}
+
 /// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the
 /// intersection of three RMLS surfaces and returns false when it cannot.
 template <class CornerFunction>
@@ -576,58 +638,7 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
         changed = true;
       }
   }
-  // a corner where exactly two ends meet, continuing each other within the growth angle, is
-  // no corner: an edge split or a corner created beside the true one cut a curve in two
-  // (noisy cube: a split 0.1 from a cube corner left a 13th curve). Join the two polylines
-  // there (both ends of one polyline: a closed curve).
-  for(bool changed = true; changed;)
-  {
-    changed = false;
-    std::vector<std::vector<std::pair<std::size_t, int>>> ends(corners.size());
-    for(std::size_t i = 0; i < polys.size(); ++i)
-      if(!polys[i].closed && polys[i].pts.size() >= 2)
-        for(int e = 0; e < 2; ++e)
-          if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
-    for(std::size_t c = 0; c < corners.size() && !changed; ++c)
-    {
-      if(ends[c].size() != 2) continue;
-      const std::size_t i = ends[c][0].first, j = ends[c][1].first;
-      const int ei = ends[c][0].second, ej = ends[c][1].second;
-      const Vec3 ti = end_tangent(polys[i].pts, ei), tj = end_tangent(polys[j].pts, ej);
-      // the end tangents follow the noise of the last vertices: the chords over 3 s_max
-      // decide as well (noisy two planes at 135 degrees: a 44 degree kink between end
-      // tangents, 10 degrees between the chords)
-      const Vec3 ci = end_chord(polys[i].pts, ei, 3. * smax), cj = end_chord(polys[j].pts, ej, 3. * smax);
-      if(!(-ti.dot(tj) >= cos_oppose) && !(-ci.dot(cj) >= cos_oppose)) continue;
-      if(i == j)
-      {
-        polys[i].closed = true;
-        polys[i].node[0] = polys[i].node[1] = -1;
-      }
-      else
-        join_polylines(polys, i, ei, j, ej, true);
-      ++stats.joined;
-      changed = true;
-    }
-  }
-  // drop the corners no polyline uses any more, renumbering the others
-  {
-    std::vector<int> used(corners.size(), 0), index(corners.size(), -1);
-    for(const Feature_polyline& f : polys)
-      for(int e = 0; e < 2; ++e)
-        if(f.node[e] >= 0) used[std::size_t(f.node[e])] = 1;
-    std::vector<Vec3> kept;
-    for(std::size_t c = 0; c < corners.size(); ++c)
-      if(used[c]) { index[c] = int(kept.size()); kept.push_back(corners[c]); }
-    for(Feature_polyline& f : polys)
-      for(int e = 0; e < 2; ++e)
-        if(f.node[e] >= 0) f.node[e] = index[std::size_t(f.node[e])];
-    corners.swap(kept);
-  }
-  for(const Feature_polyline& f : polys)   // free ends left: dissipating features (darts)
-    if(!f.closed)
-      for(int e = 0; e < 2; ++e)
-        if(f.node[e] < 0) ++stats.darts;
+  finish_corners(polys, corners, smax, growth_angle_deg, stats);
   return stats;
 }
 
