@@ -197,9 +197,10 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
     }
     close_run();
   }
-  // the extracted samples beyond 0.01 d_B of the truth, worst first (at most 5, 0.02 d_B apart)
-  std::vector<std::pair<double, Point>> off;
-  std::vector<std::size_t> off_owner;
+  // the extracted samples beyond 0.01 d_B of the truth, worst first (at most 5, 0.02 d_B apart),
+  // each with its curve: length, ends and share beyond 0.01 d_B
+  struct Off { double d; Point p; std::size_t curve; };
+  std::vector<Off> off;
   std::vector<double> curve_samples(res.curves.size(), 0.), curve_off(res.curves.size(), 0.);
   for(std::size_t i = 0; i < samples.size(); ++i)
   {
@@ -209,43 +210,29 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
     const double d = td(p);
     curve_samples[owner[i]] += 1;
     if(d <= 0.01 * dB) pre[b] += 1;
-    else { off.push_back(std::make_pair(d, p)); off_owner.push_back(owner[i]); curve_off[owner[i]] += 1; }
+    else { off.push_back(Off{d, p, owner[i]}); curve_off[owner[i]] += 1; }
   }
-  // the curve of each worst place: its length, its ends and its share beyond 0.01 d_B
-  std::vector<std::size_t> order(off.size());
-  for(std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return off[x].first > off[y].first; });
-  std::vector<std::pair<double, Point>> sorted_off;
-  std::vector<std::size_t> sorted_owner;
-  for(std::size_t k : order) { sorted_off.push_back(off[k]); sorted_owner.push_back(off_owner[k]); }
-  off.swap(sorted_off);
-  off_owner.swap(sorted_owner);
-  auto curve_text = [&](std::size_t c) {
-    char buf[200];
-    const auto& ends = res.curve_corners[c];
-    auto end_name = [&](int e) { return e >= 0 ? "corner" : "free"; };
-    std::snprintf(buf, sizeof(buf), "; curve %zu: %.3f d_B, %s, ends %s / %s, %.0f %% of it beyond 0.01 d_B", c,
-                  res.curves[c].approximate_length(100) / dB, res.closed[c] ? "closed" : "open",
-                  end_name(ends[0]), end_name(ends[1]), 100. * curve_off[c] / (std::max)(1., curve_samples[c]));
-    return std::string(buf);
-  };
-  std::vector<std::pair<double, Point>> worst;
-  std::vector<std::size_t> worst_owner;
-  for(std::size_t k = 0; k < off.size(); ++k)
+  std::sort(off.begin(), off.end(), [](const Off& x, const Off& y) { return x.d > y.d; });
+  std::vector<Off> worst;
+  for(const Off& o : off)
   {
-    const auto& o = off[k];
     bool apart = true;
-    for(const auto& w : worst) if(std::sqrt(CGAL::squared_distance(o.second, w.second)) < 0.02 * dB) apart = false;
-    if(apart) { worst.push_back(o); worst_owner.push_back(off_owner[k]); }
+    for(const Off& w : worst) if(std::sqrt(CGAL::squared_distance(o.p, w.p)) < 0.02 * dB) apart = false;
+    if(apart) worst.push_back(o);
     if(worst.size() == 5) break;
   }
-  for(std::size_t k = 0; k < worst.size(); ++k)
+  for(const Off& w : worst)
   {
-    const auto& w = worst[k];
-    char buf[200];
-    std::snprintf(buf, sizeof(buf), "#     off the truth by %.4f d_B at (%.3f %.3f %.3f), %.2f R from a corner", w.first / dB,
-                  w.second.x(), w.second.y(), w.second.z(), corner_distance(w.second) / R);
-    lines.push_back(std::string(buf) + curve_text(worst_owner[k]));
+    const std::size_t c = w.curve;
+    const auto& ends = res.curve_corners[c];
+    auto end_name = [](int e) { return e >= 0 ? "corner" : "free"; };
+    char buf[400];
+    std::snprintf(buf, sizeof(buf), "#     off the truth by %.4f d_B at (%.3f %.3f %.3f), %.2f R from a corner; "
+                  "curve %zu: %.3f d_B, %s, ends %s / %s, %.0f %% of it beyond 0.01 d_B", w.d / dB,
+                  w.p.x(), w.p.y(), w.p.z(), corner_distance(w.p) / R, c, res.curves[c].approximate_length(100) / dB,
+                  res.closed[c] ? "closed" : "open", end_name(ends[0]), end_name(ends[1]),
+                  100. * curve_off[c] / (std::max)(1., curve_samples[c]));
+    lines.push_back(buf);
   }
   // the extracted corners beyond 0.02 d_B of every true corner
   for(std::size_t c = 0; c < res.corners.size(); ++c)

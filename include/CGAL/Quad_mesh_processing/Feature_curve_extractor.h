@@ -354,9 +354,10 @@ public:
       for(const auto& f : polys_)
       {
         const int free_ends = (f.node[0] < 0 ? 1 : 0) + (f.node[1] < 0 ? 1 : 0);
-        const double shortest = free_ends == 2 ? 3. * smax_ : free_ends == 1 ? 6. * smax_ : 0.;
-        if(f.closed || !(f.length() < shortest)) kept.push_back(f);
-        else ++st.dropped;
+        const bool noise = !f.closed && ((free_ends == 2 && f.length() < 3. * smax_) ||
+                                         (free_ends == 1 && f.length() < 6. * smax_));
+        if(noise) ++st.dropped;
+        else kept.push_back(f);
       }
       if(kept.size() != polys_.size())
       {
@@ -415,15 +416,14 @@ public:
           const std::vector<Vec3>& pts = polys[i].pts;
           for(std::size_t s = (k > 0 ? k - 1 : 0); s < k + 1 && s + 1 < pts.size(); ++s)
           {
-            Vec3 a = pts[s], d = pts[s + 1] - a;
-            double l2 = d.squaredNorm();
-            double t = l2 > 0 ? (std::min)(1., (std::max)(0., (E_[j] - a).dot(d) / l2)) : 0.;
-            double dist = (a + t * d - E_[j]).norm();
+            const Vec3 d = pts[s + 1] - pts[s];
+            double t;
+            const double dist = segment_distance(E_[j], pts[s], d, t);
             if(dist < best || (dist == best && i < owner[j]))
             {
               best = dist;
               owner[j] = i;
-              param[j] = (arc[i][s] + t * std::sqrt(l2)) / arc[i].back();
+              param[j] = (arc[i][s] + t * d.norm()) / arc[i].back();
             }
           }
         }

@@ -302,6 +302,15 @@ inline Vec3 end_chord(const std::vector<Vec3>& pts, int end, double length)
   return d.norm() > 0 ? Vec3(d.normalized()) : d;
 }
 
+/// the distance of x to the segment from a to a + d; `t` receives the parameter in [0, 1] of
+/// the closest point
+inline double segment_distance(const Vec3& x, const Vec3& a, const Vec3& d, double& t)
+{
+  const double l2 = d.squaredNorm();
+  t = l2 > 0 ? (std::min)(1., (std::max)(0., (x - a).dot(d) / l2)) : 0.;
+  return (a + t * d - x).norm();
+}
+
 /// The point closest (least squares) to a set of lines (point, unit direction).
 inline bool closest_to_lines(const std::vector<Vec3>& p, const std::vector<Vec3>& t, Vec3& x)
 {
@@ -606,14 +615,9 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
   // planes at 135 degrees: a double link of two corners cut the crease into 4 curves).
   // Keep the one with more vertices
   auto distance_to = [](const Vec3& x, const std::vector<Vec3>& pl) {
-    double best = std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity(), t;
     for(std::size_t k = 0; k + 1 < pl.size(); ++k)
-    {
-      const Vec3 d = pl[k + 1] - pl[k];
-      const double l2 = d.squaredNorm();
-      const double t = l2 > 0 ? (std::min)(1., (std::max)(0., (x - pl[k]).dot(d) / l2)) : 0.;
-      best = (std::min)(best, (pl[k] + t * d - x).norm());
-    }
+      best = (std::min)(best, segment_distance(x, pl[k], pl[k + 1] - pl[k], t));
     return best;
   };
   for(bool changed = true; changed;)

@@ -95,6 +95,7 @@ public:
     thin(out);
   }
 
+  /// keeps every k-th of the sorted indices `out` so that at most `max_neighbors` are left.
   void thin(std::vector<std::size_t>& out) const
   {
     if(out.size() > opt_.max_neighbors)
@@ -155,10 +156,9 @@ public:
 
   /// On a dense cloud, balls of radius R may hold many times `max_neighbors` points, and
   /// neighbors() thins them anyway. When the median ball (over 64 evenly strided points)
-  /// holds m >= 2 times 3 `max_neighbors`, the queries of radius R and more go to a second
-  /// kd-tree on a fixed pseudo-random subset of the points, each kept with probability 1/m,
-  /// and fall back to the full tree where that subset has fewer than `max_neighbors` points
-  /// in the ball. (Fandisk, 500000 points, noise 0.01 d_B: a third of the time was spent
+  /// holds m >= 2 times 4 `max_neighbors`, the queries of radius R and more go to a second
+  /// kd-tree on every m-th point (by index, like the thinning), and fall back to the full
+  /// tree where that subset has fewer than `max_neighbors` points in the ball. (Fandisk, 500000 points, noise 0.01 d_B: a third of the time was spent
   /// in ball queries of about 2300 points.)
   void prepare_sparse_search()
   {
