@@ -547,6 +547,20 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
             if(in_cone(p, t, B.pts[k], r) && (B.pts[k] - p).norm() <= bd)
             { bd = (B.pts[k] - p).norm(); bj = j; bk = k; found = true; }
         }
+        // an end that converges to this one (this end is in its cone) and is nearer than the
+        // split point: leave this end to the corner that one makes. An end that stops at a
+        // corner has the other ends beside it, outside its cone, and split a polyline beyond
+        // (fandisk, 100000 points, no noise: a curve of 0.031 d_B between a corner and an
+        // edge that has none, 0.012 d_B off the truth)
+        if(found)
+          for(std::size_t j = 0; j < polys.size() && found; ++j)
+            for(int ej = 0; ej < 2 && j != i; ++ej)
+            {
+              const Feature_polyline& B = polys[j];
+              if(B.closed || B.node[ej] >= 0 || B.pts.size() < 2) continue;
+              const Vec3& q = end_point(B, ej);
+              if((q - p).norm() < bd && in_cone(q, end_tangent(B.pts, ej), p, bd)) found = false;
+            }
         if(found)
         {
           Vec3 v = polys[bj].pts[bk];
