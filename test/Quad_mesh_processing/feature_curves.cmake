@@ -1,5 +1,6 @@
 # Feature curves from point sets (seed chapter 3).
 qmp_add_test(test_feature_bspline_fit)
+qmp_add_test(test_feature_completion)
 # Not in the sanitized run (399 s there against 19.5 s in Release): its stages run under the
 # sanitizers in test_feature_robustness (clean clouds, parallel = sequential) and
 # test_feature_noise (the noisy path).

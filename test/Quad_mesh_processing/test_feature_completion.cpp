@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature curves, completion (seed 3.2.4) on constructed polylines: an end that
+// stops at a corner, with the other ends of that corner beside it and outside its
+// cone, does not split a polyline beyond the corner; the other ends make the corner
+// with it. Without ends converging to it, or when they are farther than the
+// polyline, the end splits the polyline as before.
+
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Polylines.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace FC = CGAL::Quad_mesh_processing::internal::Feature_curves;
+
+static int failures = 0;
+static void expect(bool ok, const std::string& what)
+{
+  if(!ok) { ++failures; std::cerr << "FAILED: " << what << std::endl; }
+  else std::cout << "ok: " << what << std::endl;
+}
+
+// a straight polyline from `a` with `n` unit steps along `d`
+static FC::Feature_polyline line(const FC::Vec3& a, const FC::Vec3& d, int n)
+{
+  FC::Feature_polyline f;
+  for(int k = 0; k <= n; ++k) f.pts.push_back(a + double(k) * d);
+  return f;
+}
+
+struct Completed
+{
+  std::vector<FC::Feature_polyline> polys;
+  std::vector<FC::Vec3> corners;
+  FC::Completion_stats stats;
+};
+
+// s_max 1, aperture 60 degrees, range 1.5 s_max, growth angle 30 degrees; no corner
+// projection (the corner is the point closest to the tangent lines, or the split vertex)
+static Completed complete(std::vector<FC::Feature_polyline> polys)
+{
+  Completed c;
+  c.polys = polys;
+  auto no_projection = [](const FC::Vec3&, FC::Vec3&) { return false; };
+  c.stats = FC::complete_polylines(c.polys, c.corners, 1., 60., 1.5, 30., no_projection);
+  return c;
+}
+
+int main()
+{
+  const FC::Vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1), O(0, 0, 0);
+  // A ends at the corner O (tangent +y); D runs along z at y = 1.2, within the cone of A
+  const FC::Feature_polyline A = line(FC::Vec3(0, -5, 0), Y, 5);
+  const FC::Feature_polyline D = line(FC::Vec3(0, 1.2, -5), Z, 10);
+
+  {
+    // the other two edges of the corner stop 0.9 before it, beside A's end
+    const FC::Feature_polyline B = line(FC::Vec3(-5.9, 0, 0), X, 5);
+    const FC::Feature_polyline C = line(FC::Vec3(0, 0, -5.9), Z, 5);
+    const Completed r = complete({A, B, C, D});
+    expect(r.stats.splits == 0, "three ends at a corner: no split of the polyline beyond it");
+    expect(r.corners.size() == 1, "three ends at a corner: one corner (got " + std::to_string(r.corners.size()) + ")");
+    expect(r.corners.size() == 1 && (r.corners[0] - O).norm() < 1e-9, "three ends at a corner: the corner is where the edges meet");
+    expect(r.polys.size() == 4, "three ends at a corner: four polylines (got " + std::to_string(r.polys.size()) + ")");
+    int at_corner = 0;
+    for(const auto& f : r.polys) at_corner += (f.node[0] == 0 ? 1 : 0) + (f.node[1] == 0 ? 1 : 0);
+    expect(at_corner == 3, "three ends at a corner: three ends use it (got " + std::to_string(at_corner) + ")");
+    bool d_intact = false;
+    for(const auto& f : r.polys)
+      if(f.pts.size() == D.pts.size() && (f.pts.front() - D.pts.front()).norm() == 0. && f.node[0] < 0 && f.node[1] < 0)
+        d_intact = true;
+    expect(d_intact, "three ends at a corner: the polyline beyond it is unchanged");
+  }
+  {
+    // A alone: it splits D at its vertex (0, 1.2, 0)
+    const Completed r = complete({A, D});
+    expect(r.stats.splits == 1, "an end alone splits the polyline in its cone");
+    expect(r.corners.size() == 1 && (r.corners[0] - FC::Vec3(0, 1.2, 0)).norm() < 1e-12,
+           "an end alone: the corner is the split vertex");
+    expect(r.polys.size() == 3, "an end alone: the split polyline is two");
+  }
+  {
+    // a converging end farther (1.4) than the polyline (1.2) does not hold the split back
+    const FC::Feature_polyline B = line(FC::Vec3(-6.4, 0, 0), X, 5);
+    const Completed r = complete({A, B, D});
+    bool split = false;
+    for(const FC::Vec3& c : r.corners) split = split || (c - FC::Vec3(0, 1.2, 0)).norm() < 1e-12;
+    // (B's end then splits A at its former end, now an interior vertex)
+    expect(split, "a converging end beyond the split distance: the split is made");
+  }
+  {
+    // an end nearer than the polyline whose cone does not hold A's end (tangent +z)
+    const FC::Feature_polyline B = line(FC::Vec3(-0.9, 0, -5), Z, 5);
+    const Completed r = complete({A, B, D});
+    expect(r.stats.splits == 1, "an end not converging to it: the split is made");
+  }
+  if(failures) std::cerr << failures << " check(s) failed" << std::endl;
+  return failures ? 1 : 0;
+}
