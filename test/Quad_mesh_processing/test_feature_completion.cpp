@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Feature curves, completion (seed 3.2.4) on constructed polylines: an end that
-// stops at a corner, with the other ends of that corner beside it and outside its
-// cone, does not split a polyline beyond the corner; the other ends make the corner
-// with it. Without ends converging to it, or when they are farther than the
-// polyline, the end splits the polyline as before.
+// Feature curves on constructed input. Completion (seed 3.2.4) of constructed
+// polylines: an end that stops at a corner, with the other ends of that corner beside
+// it and outside its cone, does not split a polyline beyond the corner; the other ends
+// make the corner with it. Without ends converging to it, or when they are farther than
+// the polyline, the end splits the polyline as before. Growing (seed 3.2.3) on the edge
+// cloud of a circle of radius 2.5 and 3 s_max: one polyline around it with the
+// half-length retry, broken into pieces without it.
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Polylines.h>
 
 #include <cmath>
@@ -95,6 +98,30 @@ int main()
     const FC::Feature_polyline B = line(FC::Vec3(-0.9, 0, -5), Z, 5);
     const Completed r = complete({A, B, D});
     expect(r.stats.splits == 1, "an end not converging to it: the split is made");
+  }
+  // growing around circles (s_max 1, an edge point every 0.05)
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  const double pi = 3.14159265358979323846;
+  for(double radius : { 2.5, 3., 5. })
+  {
+    std::vector<FC::Vec3> E;
+    const int n = int(2. * pi * radius / 0.05);
+    for(int k = 0; k < n; ++k)
+      E.emplace_back(radius * std::cos(2. * pi * k / n), radius * std::sin(2. * pi * k / n), 0.);
+    const std::string name = "circle of radius " + std::to_string(radius) + " s_max";
+    auto length = [](const std::vector<FC::Vec3>& p) {
+      double l = 0.;
+      for(std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+      return l;
+    };
+    const auto with = FC::grow_polylines<CGAL::Sequential_tag, K>(E, 1., 30., 3, 0.5);
+    expect(with.size() == 1 && length(with[0]) > 0.95 * 2. * pi * radius,
+           name + ", half-length retry: one polyline around it (got " + std::to_string(with.size()) + ")");
+    const auto without = FC::grow_polylines<CGAL::Sequential_tag, K>(E, 1., 30., 3, 0.);
+    if(radius < 4.)
+      expect(without.size() > 1, name + ", no retry: broken into " + std::to_string(without.size()) + " polylines");
+    else
+      expect(without.size() == 1, name + ", no retry: one polyline (a step turns by less than the growth angle)");
   }
   if(failures) std::cerr << failures << " check(s) failed" << std::endl;
   return failures ? 1 : 0;

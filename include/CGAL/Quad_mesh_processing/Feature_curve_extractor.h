@@ -310,13 +310,15 @@ public:
   }
 
   /// Stage 3 (seed 3.2.3): grows polylines through the edge cloud, seeded in
-  /// decreasing order of neighbourhood correlation.
+  /// decreasing order of neighbourhood correlation. Without noise, a step that fails the
+  /// growth test is retried at half length before the polyline ends (tight circular edges).
   std::size_t grow_polylines()
   {
     Timer t(result_.stage_seconds[2]);
     polys_.clear();
     std::vector<std::vector<Vec3>> grown =
-      internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_);
+      internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_,
+                                                                           noisy_ ? 0. : 0.5);
     // on noisy input, polylines grown through the scattered noise of the
     // edge cloud gather few of its points: trim and drop them
     if(noisy_)

@@ -109,10 +109,13 @@ void smooth_edge_cloud(std::vector<Vec3>& E, double r, double beta, int iteratio
   }
 }
 
-/// Polyline growing of seed 3.2.3.
+/// Polyline growing of seed 3.2.3. When a step of `smax` fails the growth test and
+/// `retry_fraction` is positive, a step of `retry_fraction * smax` is tried before the
+/// polyline ends (not in the seed: on a circular edge of radius r, a step of `smax` turns by
+/// about `smax / r`, and joint's rim of radius 2 `smax` stopped halfway).
 template <class ConcurrencyTag, class GeomTraits>
 std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double smax, double growth_angle_deg,
-                                              std::size_t min_vertices)
+                                              std::size_t min_vertices, double retry_fraction = 0.)
 {
   typedef typename GeomTraits::Point_3 Point_3;
   std::vector<std::vector<Vec3>> result;
@@ -130,44 +133,50 @@ std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double
   std::vector<std::size_t> nb;
   auto ball = [&](const Vec3& c, double r) { search.in_ball(Point_3(c.x(), c.y(), c.z()), r, nb); };
 
+  // one growth step of length at most rs from c along vg: false when the points ahead turn
+  // away by more than the growth angle
+  auto step_once = [&](Vec3& c, Vec3& vg, double rs) {
+    ball(c, rs);
+    Vec3 vc = Vec3::Zero();
+    double tmax = 0;
+    bool any = false;
+    for(std::size_t j : nb)
+    {
+      if(removed[j]) continue;
+      Vec3 d = E[j] - c;
+      double t = d.dot(vg);
+      if(t <= 1e-9 * rs) continue;
+      any = true;
+      vc += std::exp(-t * t / (rs * rs)) * d / d.norm();
+      tmax = (std::max)(tmax, t);
+    }
+    if(!any || !(vc.norm() > 0)) return false;
+    vc.normalize();
+    if(vc.dot(vg) < cos_growth) return false;
+    for(std::size_t j : nb)
+      if((E[j] - c).dot(vg) >= 0) removed[j] = 1;
+    double step = (std::min)(rs, tmax);
+    if(step < 0.05 * rs) return false;
+    c = c + step * vc;
+    // lateral re-centring: move the new vertex across the growth direction
+    // to the centroid of the edge points around it (reduces drift)
+    ball(c, 0.5 * rs);
+    if(nb.size() >= 3)
+    {
+      Vec3 m = Vec3::Zero();
+      for(std::size_t j : nb) m += E[j];
+      m /= double(nb.size());
+      Vec3 d = m - c;
+      c += d - d.dot(vc) * vc;
+    }
+    vg = (vg + vc).normalized();
+    return true;
+  };
   auto grow = [&](Vec3 c, Vec3 vg, std::vector<Vec3>& out) {
     for(std::size_t steps = 0; steps <= E.size(); ++steps)
     {
-      ball(c, smax);
-      Vec3 vc = Vec3::Zero();
-      double tmax = 0;
-      bool any = false;
-      for(std::size_t j : nb)
-      {
-        if(removed[j]) continue;
-        Vec3 d = E[j] - c;
-        double t = d.dot(vg);
-        if(t <= 1e-9 * smax) continue;
-        any = true;
-        vc += std::exp(-t * t / (smax * smax)) * d / d.norm();
-        tmax = (std::max)(tmax, t);
-      }
-      if(!any || !(vc.norm() > 0)) break;
-      vc.normalize();
-      if(vc.dot(vg) < cos_growth) break;
-      for(std::size_t j : nb)
-        if((E[j] - c).dot(vg) >= 0) removed[j] = 1;
-      double step = (std::min)(smax, tmax);
-      if(step < 0.05 * smax) break;
-      c = c + step * vc;
-      // lateral re-centring: move the new vertex across the growth direction
-      // to the centroid of the edge points around it (reduces drift)
-      ball(c, 0.5 * smax);
-      if(nb.size() >= 3)
-      {
-        Vec3 m = Vec3::Zero();
-        for(std::size_t j : nb) m += E[j];
-        m /= double(nb.size());
-        Vec3 d = m - c;
-        c += d - d.dot(vc) * vc;
-      }
+      if(!step_once(c, vg, smax) && !(retry_fraction > 0. && step_once(c, vg, retry_fraction * smax))) break;
       out.push_back(c);
-      vg = (vg + vc).normalized();
     }
   };
 
