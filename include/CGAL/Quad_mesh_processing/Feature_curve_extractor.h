@@ -347,29 +347,14 @@ public:
     };
     internal::Feature_curves::Completion_stats st =
       internal::Feature_curves::complete_polylines(polys_, corners_, smax_, aperture_, range_, growth_angle_, corner_of);
-    {
-      // on noisy input, short polylines with two free ends are noise, and so are short spurs
-      // from a corner (fandisk, 100000 points, 0.01 d_B: a spur of 0.054 d_B, 62 % of it beyond
-      // 0.01 d_B of the truth, was the max of one sample); the corners they leave are tidied.
-      // Without noise, a spur shorter than s_max is the piece of a grown polyline beyond a
-      // corner where a split cut it (fandisk, 100000 points: its spline, fitted to the edge
-      // points of the curve beside it, was 0.012 d_B off the truth)
-      std::vector<internal::Feature_curves::Feature_polyline> kept;
-      for(const auto& f : polys_)
-      {
-        const int free_ends = (f.node[0] < 0 ? 1 : 0) + (f.node[1] < 0 ? 1 : 0);
-        const bool noise = !f.closed && (noisy_ ? ((free_ends == 2 && f.length() < 3. * smax_) ||
-                                                   (free_ends == 1 && f.length() < 6. * smax_))
-                                                : (free_ends == 1 && f.length() < smax_));
-        if(noise) ++st.dropped;
-        else kept.push_back(f);
-      }
-      if(kept.size() != polys_.size())
-      {
-        polys_.swap(kept);
-        internal::Feature_curves::finish_corners(polys_, corners_, smax_, growth_angle_, st);
-      }
-    }
+    // on noisy input, short polylines with two free ends are noise, and so are short spurs
+    // from a corner (fandisk, 100000 points, 0.01 d_B: a spur of 0.054 d_B, 62 % of it beyond
+    // 0.01 d_B of the truth, was the max of one sample). Without noise, a spur shorter than
+    // s_max is the piece of a grown polyline beyond a corner where a split cut it (fandisk,
+    // 100000 points: its spline, fitted to the edge points of the curve beside it, was 0.012
+    // d_B off the truth)
+    internal::Feature_curves::drop_short_polylines(polys_, corners_, noisy_ ? 3. * smax_ : 0.,
+                                                   noisy_ ? 6. * smax_ : smax_, smax_, growth_angle_, st);
     result_.gaps_bridged = st.gaps;
     result_.corners_created = st.corners;
     result_.edges_split = st.splits;

@@ -18,8 +18,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <numeric>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -561,15 +561,17 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
         // corner has the other ends beside it, outside its cone, and split a polyline beyond
         // (fandisk, 100000 points, no noise: a curve of 0.031 d_B between a corner and an
         // edge that has none, 0.012 d_B off the truth)
-        if(found)
-          for(std::size_t j = 0; j < polys.size() && found; ++j)
-            for(int ej = 0; ej < 2 && j != i; ++ej)
-            {
-              const Feature_polyline& B = polys[j];
-              if(B.closed || B.node[ej] >= 0 || B.pts.size() < 2) continue;
-              const Vec3& q = end_point(B, ej);
-              if((q - p).norm() < bd && in_cone(q, end_tangent(B.pts, ej), p, bd)) found = false;
-            }
+        for(std::size_t j = 0; j < polys.size() && found; ++j)
+        {
+          const Feature_polyline& B = polys[j];
+          if(j == i || B.closed || B.pts.size() < 2) continue;
+          for(int ej = 0; ej < 2 && found; ++ej)
+          {
+            if(B.node[ej] >= 0) continue;
+            const Vec3& q = end_point(B, ej);
+            if((q - p).norm() < bd && in_cone(q, end_tangent(B.pts, ej), p, bd)) found = false;
+          }
+        }
         if(found)
         {
           Vec3 v = polys[bj].pts[bk];
@@ -667,6 +669,30 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
   }
   finish_corners(polys, corners, smax, growth_angle_deg, stats);
   return stats;
+}
+
+/// Drops the open polylines with two free ends shorter than `free_length` and those with one
+/// free end (spurs from a corner) shorter than `spur_length` (0: none), then tidies the corners
+/// they leave (finish_corners()). Returns the number dropped (also added to `stats.dropped`).
+inline std::size_t drop_short_polylines(std::vector<Feature_polyline>& polys, std::vector<Vec3>& corners,
+                                        double free_length, double spur_length, double smax,
+                                        double growth_angle_deg, Completion_stats& stats)
+{
+  std::vector<Feature_polyline> kept;
+  for(const Feature_polyline& f : polys)
+  {
+    const int free_ends = (f.node[0] < 0 ? 1 : 0) + (f.node[1] < 0 ? 1 : 0);
+    const double bound = f.closed ? 0. : free_ends == 2 ? free_length : free_ends == 1 ? spur_length : 0.;
+    if(f.length() < bound) ++stats.dropped;
+    else kept.push_back(f);
+  }
+  const std::size_t dropped = polys.size() - kept.size();
+  if(dropped > 0)
+  {
+    polys.swap(kept);
+    finish_corners(polys, corners, smax, growth_angle_deg, stats);
+  }
+  return dropped;
 }
 
 } // namespace Feature_curves

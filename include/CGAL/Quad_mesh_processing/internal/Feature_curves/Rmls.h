@@ -147,19 +147,22 @@ public:
     return r[r.size() / 2];
   }
 
-  /// changes the options (the neighbourhood search is kept).
+  /// changes the options (the neighbourhood search is kept; the sparse search is prepared
+  /// again when the radius or `max_neighbors` changed).
   void set_options(const Rmls_options& o)
   {
+    const bool again = o.radius != opt_.radius || o.max_neighbors != opt_.max_neighbors;
     opt_ = o;
-    prepare_sparse_search();
+    if(again) prepare_sparse_search();
   }
 
   /// On a dense cloud, balls of radius R may hold many times `max_neighbors` points, and
   /// neighbors() thins them anyway. When the median ball (over 64 evenly strided points)
   /// holds m >= 2 times 4 `max_neighbors`, the queries of radius R and more go to a second
   /// kd-tree on every m-th point (by index, like the thinning), and fall back to the full
-  /// tree where that subset has fewer than `max_neighbors` points in the ball. (Fandisk, 500000 points, noise 0.01 d_B: a third of the time was spent
-  /// in ball queries of about 2300 points.)
+  /// tree where that subset has fewer than `max_neighbors` points in the ball. (Fandisk,
+  /// 500000 points, noise 0.01 d_B: a third of the time was spent in ball queries of about
+  /// 2300 points.)
   void prepare_sparse_search()
   {
     sparse_.reset();
