@@ -10,6 +10,7 @@
 #include <CGAL/Quad_mesh_processing/Bad_input_error.h>
 #include <CGAL/Quad_mesh_processing/curvature_attributes.h>
 #include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/hausdorff_error.h>
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
@@ -19,6 +20,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -409,6 +411,50 @@ void test_parameters()
   QMP_EXPECT_EQ(count_faces(m3), f0, what << ": the rejected call leaves the mesh unchanged");
 }
 
+// The geometric error factor of the cost (geometric_error_scale): on a flat grid with a narrow bump,
+// simplified to 1/4, the quadric error keeps the operations off the bump, so the Hausdorff error is
+// much lower than with the factor left out (0); a negative or NaN scale is rejected.
+template <class Mesh>
+void test_geometric_error()
+{
+  const std::string what = std::string("grid 32x32 with a bump, geometric error factor, ") + mesh_name<Mesh>();
+  auto make = [](Mesh& m) {
+    QMP::make_quad_grid(32, 32, m, 32., 32.);
+    auto vpm = get(CGAL::vertex_point, m);
+    for(auto v : vertices(m))
+    {
+      const auto p = get(vpm, v);
+      const double x = CGAL::to_double(p.x()) - 10., y = CGAL::to_double(p.y()) - 12.;
+      put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(p.x(), p.y(), 5. * std::exp(-(x * x + y * y) / 8.)));
+    }
+  };
+  Mesh input, with, without, bad;
+  make(input);
+  make(with);
+  make(without);
+  make(bad);
+  const std::size_t f0 = count_faces(input), target = f0 / 4;
+  QMP::Simplification_report r;
+  run_checked(with, what + " default", target, QMP::parameters::target_face_count(target), &r);
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": default reaches the target");
+  run_checked(without, what + " scale 0", target,
+              QMP::parameters::target_face_count(target, QMP::parameters::geometric_error_scale(0.)), &r);
+  QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": scale 0 reaches the target");
+  const double e1 = QMP::hausdorff_error(input, with, 20000).relative;
+  const double e0 = QMP::hausdorff_error(input, without, 20000).relative;
+  std::cout << what << ": Hausdorff " << e1 << " d_B with the factor, " << e0 << " without" << std::endl;
+  // measured 0.0136 and 0.0302 d_B (both mesh types)
+  QMP_EXPECT(e1 < 0.6 * e0, what << ": the factor should lower the Hausdorff error by 40 %: " << e1 << " vs " << e0);
+  for(const double k : { -1e-4, std::numeric_limits<double>::quiet_NaN() })
+  {
+    bool thrown = false;
+    try { QMP::qcoarsen(bad, QMP::parameters::target_face_count(target, QMP::parameters::geometric_error_scale(k))); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    QMP_EXPECT(thrown, what << ": geometric_error_scale " << k << " is rejected");
+    QMP_EXPECT_EQ(count_faces(bad), f0, what << ": the rejected call leaves the mesh unchanged");
+  }
+}
+
 // The fast default attributes of qcoarsen() (curvature at a face cover, degree-2 jets) on a torus
 // R = 2, r = 0.7: every face gets an importance in [1, 3] and a unit tangent vector along a principal
 // direction (toroidal or poloidal: the alignment term of the cost is invariant under 90-degree turns).
@@ -449,6 +495,7 @@ void run_all()
 {
   test_parameters<Mesh>();
   test_fast_attributes<Mesh>();
+  test_geometric_error<Mesh>();
   test_torus<Mesh>();
   test_torus_regular_steps<Mesh>();
   test_cube<Mesh>();

@@ -96,17 +96,17 @@ int main(int argc, char** argv)
   if(argc > 3) g_iterations = unsigned(std::atoi(argv[3]));
   if(argc > 4) g_a = std::atof(argv[4]);
   if(argc > 5) g_beta = std::atof(argv[5]);
-  // measured at 1/4 (Surface_mesh), with the edge rotations (default): elephant 50.4 % -> 90.0 % ideal,
-  // Hausdorff 0.0193 d_B (without rotations 75.6 %, 0.0080: the rotations cost accuracy, see the
-  // simplification manual); fandisk 50.1 % -> 87.5 %, 0.0038 d_B. Other divisors: only the invariants
+  // measured at 1/4 (both mesh types), default parameters: elephant 50.4 % -> 89.8 % ideal, Hausdorff
+  // 0.0082 d_B (0.0202 before the geometric error factor and the quadric-corrected relaxation, see the
+  // simplification manual); fandisk 50.1 % -> 86.2 %, 0.0022 d_B. Other divisors: only the invariants
   // (and +10 points).
   const bool quarter = divisor == 4;
   const double inf = std::numeric_limits<double>::infinity();
-  run<SM>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.025 : inf);
+  run<SM>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.012 : inf);
   if(all)
   {
-    QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.025 : inf));
-    run<SM>(dir + "fandisk.off", true, divisor, quarter ? 82. : 60., quarter ? 0.005 : inf);
+    QMP_ALSO_ON_POLYHEDRON(run<Polyhedron>(dir + "elephant.off", false, divisor, quarter ? 86. : 60., quarter ? 0.012 : inf));
+    run<SM>(dir + "fandisk.off", true, divisor, quarter ? 82. : 60., quarter ? 0.004 : inf);
   }
   return report("test_qcoarsen_data");
 }

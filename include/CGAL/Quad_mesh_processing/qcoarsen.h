@@ -31,6 +31,7 @@ enum face_alignment_map_t { face_alignment_map };
 enum cost_offset_t { cost_offset };
 enum valence_penalty_t { valence_penalty };
 enum irregular_vertex_factor_t { irregular_vertex_factor };
+enum geometric_error_scale_t { geometric_error_scale };
 enum local_smoothing_iterations_t { local_smoothing_iterations };
 enum edge_rotations_t { edge_rotations };
 } // namespace internal_np
@@ -62,13 +63,21 @@ CGAL_QMP_QC_PARAM(valence_penalty)
 /// operation changes. Default: 8; 1 gives the seed's cost exactly.
 CGAL_QMP_QC_PARAM(irregular_vertex_factor)
 /// \ingroup PkgQuadMeshProcessingRef
+/// the scale `k` of the geometric error factor of the qCoarsen cost (`double`, relative to `d_B`, at least 0):
+/// the cost is multiplied by `(1 + e / (k d_B))^2`, `e` the root mean square distance of the merged position
+/// to the planes of the merged vertices' quadrics. Default: `2e-4`; 0 leaves the factor out.
+CGAL_QMP_QC_PARAM(geometric_error_scale)
+/// \ingroup PkgQuadMeshProcessingRef
 /// passes of the importance-weighted centroidal smoothing (seed 4.3.3.1) applied to the vertices of the
 /// one-ring quads of each operation (`unsigned int`). Default: 1; 0 smooths only at the end.
 CGAL_QMP_QC_PARAM(local_smoothing_iterations)
 /// \ingroup PkgQuadMeshProcessingRef
 /// whether `qcoarsen()` applies valence-improving `rotate_quad_edge()` rotations around each
 /// operation and over the whole mesh before the final smoothing (`bool`). Default: `true`;
-/// `false` gives the deletion-only algorithm of the seed.
+/// `false` gives the deletion-only algorithm of the seed. The free ends of a rotated edge move
+/// to the centroid of their neighbours projected to their tangent plane and corrected along the
+/// normal by their quadric, as in the local smoothing (`rotate_quad_edge()` itself moves them to
+/// the centroid).
 CGAL_QMP_QC_PARAM(edge_rotations)
 
 #undef CGAL_QMP_QC_PARAM
@@ -99,6 +108,15 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * separates an operation that fixes two extraordinary vertices from one that creates
  * two when the sets are small; on the linear split of elephant.off to 1/4 this factor
  * raises the share of ideal vertices from 70 % to 76 %.
+ * Last (not in the seed), the cost is multiplied by the geometric error factor
+ * `(1 + e / (k d_B))^2`, `k` the `geometric_error_scale` (default `2e-4`, 0 leaves it out):
+ * `e` is the root mean square distance of the merged position (quMerge: the midpoint of
+ * the diagonal; qeMerge: the worse of the two group centroids) to the planes of the
+ * quadrics of the vertices it merges. The seed's `D` measures how far vertices move, not
+ * how far the surface does: on 13 linear splits of CGAL's organic meshes simplified to 1/4,
+ * the factor lowers the mean Hausdorff error from 0.0128 to 0.0090 `d_B` (worst 0.037 to
+ * 0.031) and raises the share of ideal vertices from 88.0 % to 89.0 % and the median scaled
+ * Jacobian from 0.886 to 0.901 (see the simplification chapter of the manual).
  * - `V`: share of ideal vertices (valence 4 inside, 3 on the boundary) among the
  *   vertices whose valence the operation changes, before and after. The valences
  *   after are predicted combinatorially (no dry run): for quMerge of `a` and `c` the
@@ -159,7 +177,10 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * <b>Smoothing.</b> After each operation, `local_smoothing_iterations` Gauss-Seidel passes of
  * the seed's importance-weighted centroidal smoothing (4.3.3.1) move the vertices of the
  * quads around the kept vertices to the weighted average of their face centroids,
- * projected to their tangent plane (sum of the face normals); a move that would fail the
+ * projected to their tangent plane (sum of the face normals), then moved along the normal
+ * to the minimum of the vertex's quadric on that line, by at most the length of the tangent
+ * move (not in the seed: the tangent-plane projection alone shrinks curved parts step after
+ * step); a move that would fail the
  * operators' exact corner test on an incident quad is halved twice, then dropped; border
  * and feature vertices stay. The candidates of the two-ring are re-evaluated after it.
  * Once more at the end, as the seed reports is fastest (4.3.4):
@@ -192,6 +213,7 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  *   \cgalParamNBegin{cost_offset} \cgalParamDescription{the constant `a`} \cgalParamDefault{0.01} \cgalParamNEnd
  *   \cgalParamNBegin{valence_penalty} \cgalParamDescription{the constant `beta`} \cgalParamDefault{100} \cgalParamNEnd
  *   \cgalParamNBegin{irregular_vertex_factor} \cgalParamDescription{the factor `c` (at least 1)} \cgalParamDefault{8} \cgalParamNEnd
+ *   \cgalParamNBegin{geometric_error_scale} \cgalParamDescription{the scale `k` of the geometric error factor, relative to `d_B` (0: none)} \cgalParamDefault{2e-4} \cgalParamNEnd
  *   \cgalParamNBegin{local_smoothing_iterations} \cgalParamDescription{smoothing passes after each operation} \cgalParamDefault{1} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none)} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
@@ -229,6 +251,9 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
   s.irregular_factor = choose_parameter(get_parameter(np, internal_np::irregular_vertex_factor), 8.);
   if(!(s.irregular_factor >= 1.) || !std::isfinite(s.irregular_factor))
     throw Bad_input_error(Bad_input_error::OTHER, "qcoarsen: irregular_vertex_factor must be a finite number >= 1");
+  s.error_scale = choose_parameter(get_parameter(np, internal_np::geometric_error_scale), 2e-4);
+  if(!(s.error_scale >= 0.) || !std::isfinite(s.error_scale))
+    throw Bad_input_error(Bad_input_error::OTHER, "qcoarsen: geometric_error_scale must be a finite number >= 0");
   s.local_smoothing_iterations = choose_parameter(get_parameter(np, internal_np::local_smoothing_iterations), 1u);
   s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
   s.edge_rotations = choose_parameter(get_parameter(np, internal_np::edge_rotations), true);

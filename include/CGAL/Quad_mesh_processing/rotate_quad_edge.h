@@ -81,11 +81,19 @@ bool rotation_end_centroid(typename boost::graph_traits<PolygonMesh>::vertex_des
   return is_finite_point(p);
 }
 
-template <typename PolygonMesh, typename VPM, typename ECM, typename GT>
+// The default adjustment of the relaxed end positions of check_rotate_quad_edge(): none.
+struct No_rotation_relaxation
+{
+  template <typename Vertex, typename Point>
+  void operator()(Vertex, Point&) const {}
+};
+
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Relax = No_rotation_relaxation>
 Operation_result check_rotate_quad_edge(
     typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir, const PolygonMesh& pm,
     const VPM& vpm, const ECM& ecm, const GT& gt,
-    Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan)
+    Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan,
+    const Relax& relax = Relax())
 {
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
@@ -160,7 +168,10 @@ Operation_result check_rotate_quad_edge(
   Point relaxed[2];
   bool can_move[2];
   for(std::size_t i = 0; i < 2; ++i)
+  {
     can_move[i] = rotation_end_centroid(ends[i], ends[1 - i], pm, vpm, ecm, relaxed[i]);
+    if(can_move[i]) relax(ends[i], relaxed[i]);
+  }
   const double steps[3] = { 1., 0.5, 0. };
   for(double t : steps)
   {

@@ -53,6 +53,7 @@ struct Settings
   double max_error = std::numeric_limits<double>::infinity();
   double a = 0.01, beta = 100.;
   double irregular_factor = 8.;
+  double error_scale = 2e-4; // 0: the cost without the geometric error factor
   unsigned int local_smoothing_iterations = 1;
   bool edge_rotations = true;
   unsigned int smoothing_iterations = 5;
@@ -495,6 +496,21 @@ public:
     return E;
   }
 
+  // The root mean square distance of a point to the planes of a sum of quadrics (the trace of
+  // A is the total weight of the planes, their normals being unit vectors), accumulated
+  // quadric by quadric: the geometric error factor of the cost.
+  struct Rms_error
+  {
+    double e = 0., w = 0.;
+    void add(const Quadric& q, const Vec& x)
+    {
+      const Eigen::Vector3d X(x[0], x[1], x[2]);
+      e += X.dot(q.A() * X) + 2. * q.b().dot(X) + q.c();
+      w += q.A().trace();
+    }
+    double value() const { return (w > 0. && e > 0.) ? std::sqrt(e / w) : 0.; }
+  };
+
   std::size_t val(vertex_descriptor v) const { return std::size_t(get(vinfo_, v) >> 2); }
 
   // ---------------------------------------------------------------- candidate costs
@@ -566,6 +582,14 @@ public:
       Aa = m ? s / m : 1.;
     }
     E = combine(before_, after_, D, Ab, Aa);
+    if(s_.error_scale > 0.)
+    {
+      Rms_error r;
+      r.add((*quadrics_)[a], pm);
+      r.add((*quadrics_)[c], pm);
+      const double g = 1. + r.value() / (s_.error_scale * diag_);
+      E *= g * g;
+    }
     return std::isfinite(E);
   }
 
@@ -639,6 +663,14 @@ public:
       Aa += 0.5 * ((has_x && tangent_dir(sub(cb, ca), n, t)) ? align_term(x, true, t) : 1.);
     }
     E = combine(before_, after_, D, Ab, Aa);
+    if(s_.error_scale > 0.)
+    {
+      Rms_error ra, rb;
+      for(vertex_descriptor v : { a, d, e }) ra.add((*quadrics_)[v], ca);
+      for(vertex_descriptor v : { b, c, g }) rb.add((*quadrics_)[v], cb);
+      const double gg = 1. + (std::max)(ra.value(), rb.value()) / (s_.error_scale * diag_);
+      E *= gg * gg;
+    }
     return std::isfinite(E);
   }
 
@@ -815,8 +847,18 @@ public:
     {
       if(s == 1 ? !ok1 : !ok2) continue;
       Operators::Edge_rotation_plan<PolygonMesh, Point>& plan = rot_plan_;
+      auto relax = [this](vertex_descriptor x, Point& c) {
+        Vec n;
+        if(!vertex_normal(x, n)) return;
+        const Vec p = P(x);
+        Vec cv{ { CGAL::to_double(c[0]), CGAL::to_double(c[1]), CGAL::to_double(c[2]) } };
+        cv = sub(cv, mul(n, dot(sub(cv, p), n)));
+        cv = quadric_normal_offset(x, p, cv, n);
+        c = Point(cv[0], cv[1], cv[2]);
+      };
       const Operation_result r = Operators::check_rotate_quad_edge(
-          h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan);
+          h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan,
+          relax);
       if(!r) { ++report_.rotation_refusals; continue; }
       if(!Operators::edge_rotation_quality(plan).acceptable(rotation_quality_)) { ++report_.rotation_quality_refusals; continue; }
       Operators::apply_rotate_quad_edge(plan, pm_, vpm_);
@@ -841,9 +883,40 @@ public:
     }
   }
 
+  // c moved along the unit normal n to the minimum of the quadric of v on that line, by at
+  // most the distance from the old position p to c
+  Vec quadric_normal_offset(vertex_descriptor v, const Vec& p, const Vec& c, const Vec& n) const
+  {
+    const Quadric& Q = (*quadrics_)[v];
+    const Eigen::Vector3d N(n[0], n[1], n[2]), C(c[0], c[1], c[2]);
+    const double nAn = N.dot(Q.A() * N);
+    if(!(nAn > 0.)) return c;
+    double t = -(N.dot(Q.A() * C) + Q.b().dot(N)) / nAn;
+    const double lim = norm(sub(c, p));
+    t = (std::max)(-lim, (std::min)(lim, t));
+    return std::isfinite(t) ? add(c, mul(n, t)) : c;
+  }
+
+  // the unit normal at v (the sum of the unit reference normals of its quads); false if none
+  bool vertex_normal(vertex_descriptor v, Vec& n) const
+  {
+    n = Vec{ { 0., 0., 0. } };
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+    {
+      if(is_border(h, pm_)) continue;
+      std::array<double, 3> rn;
+      if(!Operators::quad_reference_normal(Operators::quad_points(face(h, pm_), pm_, vpm_), rn)) return false;
+      Vec un{ { rn[0], rn[1], rn[2] } };
+      normalize(un);
+      n = add(n, un);
+    }
+    return normalize(n);
+  }
+
   // one Gauss-Seidel pass of the importance-weighted centroidal smoothing of seed 4.3.3.1
-  // on the vertices vs, projected to their tangent plane; a move is kept only if every
-  // incident quad passes the exact corner test of the operators (halved twice otherwise)
+  // on the vertices vs, projected to their tangent plane and corrected along the normal by
+  // their quadric (quadric_normal_offset()); a move is kept only if every incident quad
+  // passes the exact corner test of the operators (halved twice otherwise)
   void smooth_local(const std::vector<vertex_descriptor>& vs)
   {
     for(vertex_descriptor v : vs)
@@ -880,7 +953,11 @@ public:
       if(!ok || !(w > 0.)) continue;
       c = mul(c, 1. / w);
       const Vec p = P(v);
-      if(normalize(n)) c = sub(c, mul(n, dot(sub(c, p), n)));
+      if(normalize(n))
+      {
+        c = sub(c, mul(n, dot(sub(c, p), n)));
+        c = quadric_normal_offset(v, p, c, n);
+      }
       for(double step : { 1., 0.5, 0.25 })
       {
         const Vec q = add(p, mul(sub(c, p), step));
