@@ -170,6 +170,9 @@ public:
 
   /// the quadric of `v`.
   Quadric operator[](vertex_descriptor v) const { return get(map_, v); }
+  /// the quadric of `v`, as the property map gives it (a reference for the maps of
+  /// `Surface_mesh` and `Polyhedron_3`): no copy, valid until the next `set()`.
+  typename boost::property_traits<Map>::reference at(vertex_descriptor v) const { return get(map_, v); }
   /// replaces the quadric of `v` (e.g. by the sum of the quadrics of merged vertices).
   void set(vertex_descriptor v, const Quadric& q) { put(map_, v, q); }
 

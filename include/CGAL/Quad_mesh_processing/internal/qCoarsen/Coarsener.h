@@ -504,9 +504,13 @@ public:
     double e = 0., w = 0.;
     void add(const Quadric& q, const Vec& x)
     {
-      const Eigen::Vector3d X(x[0], x[1], x[2]);
-      e += X.dot(q.A() * X) + 2. * q.b().dot(X) + q.c();
-      w += q.A().trace();
+      const Eigen::Matrix3d& A = q.A();
+      const Eigen::Vector3d& b = q.b();
+      const double ax = A(0, 0) * x[0] + A(0, 1) * x[1] + A(0, 2) * x[2];
+      const double ay = A(1, 0) * x[0] + A(1, 1) * x[1] + A(1, 2) * x[2];
+      const double az = A(2, 0) * x[0] + A(2, 1) * x[1] + A(2, 2) * x[2];
+      e += x[0] * (ax + 2. * b[0]) + x[1] * (ay + 2. * b[1]) + x[2] * (az + 2. * b[2]) + q.c();
+      w += A(0, 0) + A(1, 1) + A(2, 2);
     }
     double value() const { return (w > 0. && e > 0.) ? std::sqrt(e / w) : 0.; }
   };
@@ -585,8 +589,8 @@ public:
     if(s_.error_scale > 0.)
     {
       Rms_error r;
-      r.add((*quadrics_)[a], pm);
-      r.add((*quadrics_)[c], pm);
+      r.add(quadrics_->at(a), pm);
+      r.add(quadrics_->at(c), pm);
       const double g = 1. + r.value() / (s_.error_scale * diag_);
       E *= g * g;
     }
@@ -666,8 +670,8 @@ public:
     if(s_.error_scale > 0.)
     {
       Rms_error ra, rb;
-      for(vertex_descriptor v : { a, d, e }) ra.add((*quadrics_)[v], ca);
-      for(vertex_descriptor v : { b, c, g }) rb.add((*quadrics_)[v], cb);
+      for(vertex_descriptor v : { a, d, e }) ra.add(quadrics_->at(v), ca);
+      for(vertex_descriptor v : { b, c, g }) rb.add(quadrics_->at(v), cb);
       const double gg = 1. + (std::max)(ra.value(), rb.value()) / (s_.error_scale * diag_);
       E *= gg * gg;
     }
@@ -887,7 +891,7 @@ public:
   // most the distance from the old position p to c
   Vec quadric_normal_offset(vertex_descriptor v, const Vec& p, const Vec& c, const Vec& n) const
   {
-    const Quadric& Q = (*quadrics_)[v];
+    const Quadric& Q = quadrics_->at(v);
     const Eigen::Vector3d N(n[0], n[1], n[2]), C(c[0], c[1], c[2]);
     const double nAn = N.dot(Q.A() * N);
     if(!(nAn > 0.)) return c;
