@@ -53,6 +53,16 @@ public:
     return (std::max)(0., x.dot(A_ * x) + 2. * b_.dot(x) + c_);
   }
 
+  /// the total weight of the planes (the trace of `A`, their normals being unit vectors).
+  double weight() const { return A_.trace(); }
+
+  /// `Q(p) / weight()`, the weighted mean squared distance of `p` to the planes (0 without planes).
+  double mean_squared_distance(const std::array<double, 3>& p) const
+  {
+    const double w = weight();
+    return w > 0. ? error(p) / w : 0.;
+  }
+
   /// The minimizer of `Q`, if `A` is well conditioned (smallest eigenvalue at
   /// least `1e-8` times the largest); `false` otherwise (a plane or a line of
   /// minimizers: the caller chooses a fallback).
@@ -168,11 +178,9 @@ public:
     }
   }
 
-  /// the quadric of `v`.
-  Quadric operator[](vertex_descriptor v) const { return get(map_, v); }
   /// the quadric of `v`, as the property map gives it (a reference for the maps of
-  /// `Surface_mesh` and `Polyhedron_3`): no copy, valid until the next `set()`.
-  typename boost::property_traits<Map>::reference at(vertex_descriptor v) const { return get(map_, v); }
+  /// `Surface_mesh` and `Polyhedron_3`, valid until the next `set()`).
+  typename boost::property_traits<Map>::reference operator[](vertex_descriptor v) const { return get(map_, v); }
   /// replaces the quadric of `v` (e.g. by the sum of the quadrics of merged vertices).
   void set(vertex_descriptor v, const Quadric& q) { put(map_, v, q); }
 

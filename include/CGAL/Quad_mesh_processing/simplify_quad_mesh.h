@@ -484,8 +484,7 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   auto qem = [&](vertex_descriptor u, vertex_descriptor w, const std::array<double, 3>& m) {
     Quadric q = quadric(u); // a copy: reading w's entry may move the cache
     q += quadric(w);
-    const double area = q.A().trace(); // sum of the plane weights (unit normals)
-    return area > 0. ? q.error(m) / area : 0.;
+    return q.mean_squared_distance(m);
   };
   // Distances to the ideal valence of two vertices u, w and of the vertex they merge into,
   // which loses `lost` edges besides the one joining u and w.

@@ -496,24 +496,13 @@ public:
     return E;
   }
 
-  // The root mean square distance of a point to the planes of a sum of quadrics (the trace of
-  // A is the total weight of the planes, their normals being unit vectors), accumulated
-  // quadric by quadric: the geometric error factor of the cost.
-  struct Rms_error
+  // the geometric error factor of the cost, (1 + e / (k d_B))^2, from the mean squared
+  // distance e^2 of the merged position to the planes of the merged quadrics
+  double error_factor(double mean_squared_distance) const
   {
-    double e = 0., w = 0.;
-    void add(const Quadric& q, const Vec& x)
-    {
-      const Eigen::Matrix3d& A = q.A();
-      const Eigen::Vector3d& b = q.b();
-      const double ax = A(0, 0) * x[0] + A(0, 1) * x[1] + A(0, 2) * x[2];
-      const double ay = A(1, 0) * x[0] + A(1, 1) * x[1] + A(1, 2) * x[2];
-      const double az = A(2, 0) * x[0] + A(2, 1) * x[1] + A(2, 2) * x[2];
-      e += x[0] * (ax + 2. * b[0]) + x[1] * (ay + 2. * b[1]) + x[2] * (az + 2. * b[2]) + q.c();
-      w += A(0, 0) + A(1, 1) + A(2, 2);
-    }
-    double value() const { return (w > 0. && e > 0.) ? std::sqrt(e / w) : 0.; }
-  };
+    const double g = 1. + std::sqrt(mean_squared_distance) / (s_.error_scale * diag_);
+    return g * g;
+  }
 
   std::size_t val(vertex_descriptor v) const { return std::size_t(get(vinfo_, v) >> 2); }
 
@@ -588,11 +577,9 @@ public:
     E = combine(before_, after_, D, Ab, Aa);
     if(s_.error_scale > 0.)
     {
-      Rms_error r;
-      r.add(quadrics_->at(a), pm);
-      r.add(quadrics_->at(c), pm);
-      const double g = 1. + r.value() / (s_.error_scale * diag_);
-      E *= g * g;
+      Quadric q = (*quadrics_)[a];
+      q += (*quadrics_)[c];
+      E *= error_factor(q.mean_squared_distance(pm));
     }
     return std::isfinite(E);
   }
@@ -669,11 +656,12 @@ public:
     E = combine(before_, after_, D, Ab, Aa);
     if(s_.error_scale > 0.)
     {
-      Rms_error ra, rb;
-      for(vertex_descriptor v : { a, d, e }) ra.add(quadrics_->at(v), ca);
-      for(vertex_descriptor v : { b, c, g }) rb.add(quadrics_->at(v), cb);
-      const double gg = 1. + (std::max)(ra.value(), rb.value()) / (s_.error_scale * diag_);
-      E *= gg * gg;
+      Quadric qa = (*quadrics_)[a], qb = (*quadrics_)[b];
+      qa += (*quadrics_)[d];
+      qa += (*quadrics_)[e];
+      qb += (*quadrics_)[c];
+      qb += (*quadrics_)[g];
+      E *= error_factor((std::max)(qa.mean_squared_distance(ca), qb.mean_squared_distance(cb)));
     }
     return std::isfinite(E);
   }
@@ -854,10 +842,7 @@ public:
       auto relax = [this](vertex_descriptor x, Point& c) {
         Vec n;
         if(!vertex_normal(x, n)) return;
-        const Vec p = P(x);
-        Vec cv{ { CGAL::to_double(c[0]), CGAL::to_double(c[1]), CGAL::to_double(c[2]) } };
-        cv = sub(cv, mul(n, dot(sub(cv, p), n)));
-        cv = quadric_normal_offset(x, p, cv, n);
+        const Vec cv = relax_on_quadric(x, P(x), to_vec(c), n);
         c = Point(cv[0], cv[1], cv[2]);
       };
       const Operation_result r = Operators::check_rotate_quad_edge(
@@ -887,11 +872,13 @@ public:
     }
   }
 
-  // c moved along the unit normal n to the minimum of the quadric of v on that line, by at
-  // most the distance from the old position p to c
-  Vec quadric_normal_offset(vertex_descriptor v, const Vec& p, const Vec& c, const Vec& n) const
+  // The relaxed position of v (now at p, unit normal n) for a target c: c projected to the
+  // tangent plane at p, then moved along n to the minimum of the quadric of v on that line,
+  // by at most the length of the tangent move (the projection alone shrinks curved parts)
+  Vec relax_on_quadric(vertex_descriptor v, const Vec& p, Vec c, const Vec& n) const
   {
-    const Quadric& Q = quadrics_->at(v);
+    c = sub(c, mul(n, dot(sub(c, p), n)));
+    const Quadric& Q = (*quadrics_)[v];
     const Eigen::Vector3d N(n[0], n[1], n[2]), C(c[0], c[1], c[2]);
     const double nAn = N.dot(Q.A() * N);
     if(!(nAn > 0.)) return c;
@@ -919,7 +906,7 @@ public:
 
   // one Gauss-Seidel pass of the importance-weighted centroidal smoothing of seed 4.3.3.1
   // on the vertices vs, projected to their tangent plane and corrected along the normal by
-  // their quadric (quadric_normal_offset()); a move is kept only if every incident quad
+  // their quadric (relax_on_quadric()); a move is kept only if every incident quad
   // passes the exact corner test of the operators (halved twice otherwise)
   void smooth_local(const std::vector<vertex_descriptor>& vs)
   {
@@ -957,11 +944,7 @@ public:
       if(!ok || !(w > 0.)) continue;
       c = mul(c, 1. / w);
       const Vec p = P(v);
-      if(normalize(n))
-      {
-        c = sub(c, mul(n, dot(sub(c, p), n)));
-        c = quadric_normal_offset(v, p, c, n);
-      }
+      if(normalize(n)) c = relax_on_quadric(v, p, c, n);
       for(double step : { 1., 0.5, 0.25 })
       {
         const Vec q = add(p, mul(sub(c, p), step));
