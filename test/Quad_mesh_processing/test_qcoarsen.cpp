@@ -14,6 +14,7 @@
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/qcoarsen.h>
+#include <CGAL/Quad_mesh_processing/internal/spatially_sorted_copy.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
@@ -62,14 +63,15 @@ Topo topo(const Mesh& m)
 // The invariants every run must keep; returns the statistics of the result.
 template <class Mesh, class NP>
 QMP::Quad_mesh_statistics run_checked(Mesh& m, const std::string& what, std::size_t target, const NP& np,
-                                     QMP::Simplification_report* out = nullptr, Recording_visitor* vout = nullptr)
+                                     QMP::Simplification_report* out = nullptr, Recording_visitor* vout = nullptr,
+                                     unsigned int seed = 3u)
 {
   const Topo t0 = topo(m);
   const std::size_t f0 = count_faces(m);
   Recording_visitor vis;
   if(vout) vis.cancel_after = vout->cancel_after;
   const QMP::Simplification_report r =
-      QMP::qcoarsen(m, np.visitor(std::ref(vis)).random_seed(3u));
+      QMP::qcoarsen(m, np.visitor(std::ref(vis)).random_seed(seed));
   const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
   QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
   const Topo t1 = topo(m);
@@ -351,28 +353,55 @@ void test_concurrency()
 #endif
 }
 
-// Attribute awareness: with importance 3 on the left half of a grid and 1 on the right
-// half, the right half is coarsened first (D is importance-weighted), so more faces stay on the left.
+// Attribute awareness: with importance 3 on the left half of a 16 x 16 grid and 1 on the right
+// half, D is three times larger on the left, so more faces stay there. On a regular grid every
+// first operation of a region creates irregular vertices and the next ones nearby repair them,
+// so a run grows from where it starts and the split between the halves varies much from one
+// tie-breaking seed to the next (left 54-99 of 128 over seeds 0-5 with the default cost): the
+// test sums 16 seeds. Measured (the same on Surface_mesh and Polyhedron_3): the seed's cost
+// (irregular_vertex_factor 1) 1418 vs 618 faces; the default cost (factor 8), which weighs the
+// valences more, 1245 vs 788; without the importance map 977 vs 1062.
 template <class Mesh>
 void test_importance()
 {
   const std::string what = std::string("grid 16x16 with importance, ") + mesh_name<Mesh>();
-  Mesh m;
-  QMP::make_quad_grid(16, 16, m, 16., 16.);
-  auto vpm = get(CGAL::vertex_point, m);
-  auto imp = get(CGAL::dynamic_face_property_t<double>(), m);
-  auto cx = [&](typename boost::graph_traits<Mesh>::face_descriptor f) {
-    double x = 0.;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) x += 0.25 * get(vpm, target(h, m)).x();
-    return x;
-  };
-  for(auto f : faces(m)) put(imp, f, cx(f) < 8. ? 3. : 1.);
-  run_checked(m, what, 128, QMP::parameters::target_face_count(std::size_t(128), QMP::parameters::face_importance_map(imp)));
-  std::size_t left = 0, right = 0;
-  for(auto f : faces(m)) (cx(f) < 8. ? left : right) += 1;
-  std::cout << what << ": " << left << " faces on the important half, " << right << " on the other" << std::endl;
-  // measured 83 vs 45 (without the importance map the halves are about even)
-  QMP_EXPECT(2 * left > 3 * right, what << ": the important half keeps more faces: " << left << " vs " << right);
+  std::size_t sum[3][2] = { { 0, 0 }, { 0, 0 }, { 0, 0 } }; // seed's cost, default cost, no importance
+  for(unsigned int seed = 0; seed < 16; ++seed)
+    for(int variant = 0; variant < 3; ++variant)
+    {
+      Mesh m;
+      QMP::make_quad_grid(16, 16, m, 16., 16.);
+      auto vpm = get(CGAL::vertex_point, m);
+      auto imp = get(CGAL::dynamic_face_property_t<double>(), m);
+      auto cx = [&](typename boost::graph_traits<Mesh>::face_descriptor f) {
+        double x = 0.;
+        for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) x += 0.25 * get(vpm, target(h, m)).x();
+        return x;
+      };
+      for(auto f : faces(m)) put(imp, f, cx(f) < 8. ? 3. : 1.);
+      const std::string w = what + (variant == 0 ? " seed's cost" : variant == 1 ? " default cost" : " no importance") +
+                            ", seed " + std::to_string(seed);
+      if(variant == 0)
+        run_checked(m, w, 128,
+                    QMP::parameters::target_face_count(std::size_t(128), QMP::parameters::face_importance_map(
+                                                           imp, QMP::parameters::irregular_vertex_factor(1.))),
+                    nullptr, nullptr, seed);
+      else if(variant == 1)
+        run_checked(m, w, 128, QMP::parameters::target_face_count(std::size_t(128), QMP::parameters::face_importance_map(imp)),
+                    nullptr, nullptr, seed);
+      else
+        run_checked(m, w, 128, QMP::parameters::target_face_count(std::size_t(128)), nullptr, nullptr, seed);
+      for(auto f : faces(m)) sum[variant][cx(f) < 8. ? 0 : 1] += 1;
+    }
+  for(int variant = 0; variant < 3; ++variant)
+    std::cout << what << (variant == 0 ? ", seed's cost: " : variant == 1 ? ", default cost: " : ", no importance: ")
+              << sum[variant][0] << " faces on the important half, " << sum[variant][1] << " on the other (16 seeds)" << std::endl;
+  QMP_EXPECT(2 * sum[0][0] > 3 * sum[0][1], what << ", seed's cost: the important half keeps 1.5 times as many faces: "
+                                             << sum[0][0] << " vs " << sum[0][1]);
+  QMP_EXPECT(4 * sum[1][0] > 5 * sum[1][1], what << ", default cost: the important half keeps more faces: "
+                                                 << sum[1][0] << " vs " << sum[1][1]);
+  QMP_EXPECT(4 * sum[2][0] < 5 * sum[2][1] && 4 * sum[2][1] < 5 * sum[2][0],
+             what << ", no importance: the halves keep about as many faces: " << sum[2][0] << " vs " << sum[2][1]);
 }
 
 // The options beyond the seed: irregular_vertex_factor(1) is the seed's cost, local smoothing and
@@ -490,6 +519,127 @@ void test_fast_attributes()
   QMP_EXPECT(misaligned * 20 <= n, what << ": " << misaligned << " of " << n << " faces not aligned to a principal direction");
 }
 
+// Spatial sorting (the default) and its copies: the copy of the spatial sorting is exact (the
+// same faces as vertex cycles, the same points, the feature edges carried over); in place
+// (spatial_sorting(false)) the faces the run does not touch keep their descriptors, and with or
+// without sorting the caller's property maps stay usable (a Surface_mesh keeps them through
+// the copy back; ASan checks the accesses). Bad input (not quad-only, a NaN coordinate, empty)
+// is rejected with Bad_input_error before anything changes.
+template <class Mesh>
+void test_spatial_sorting()
+{
+  typedef typename boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::string what = std::string("spatial sorting, ") + mesh_name<Mesh>();
+  {
+    // the copy and the copy back: the same soup up to the order of the elements
+    Mesh m, work, back;
+    QMP::make_quad_grid(7, 5, m, 7., 5.);
+    auto canonical = [](const Soup& soup) {
+      std::multiset<std::vector<std::array<double, 3>>> faces;
+      for(const auto& f : soup.faces)
+      {
+        std::vector<std::array<double, 3>> c;
+        for(std::size_t i : f) c.push_back(soup.points[i]);
+        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end()); // the cycle from its smallest corner
+        faces.insert(c);
+      }
+      return faces;
+    };
+    QMP::internal::Spatially_sorted_copy<Mesh> sorted(m, get(CGAL::vertex_point, m), Kernel());
+    QMP_EXPECT(CGAL::is_valid_polygon_mesh(sorted.work()), what << ": the copy is a valid halfedge graph");
+    QMP_EXPECT(canonical(to_soup(sorted.work())) == canonical(to_soup(m)), what << ": the copy has the faces of the mesh");
+    std::size_t first_border = 0, n = 0;
+    for(vertex_descriptor v : vertices(sorted.work()))
+    {
+      ++n;
+      if(is_border(v, sorted.work()) && is_border(halfedge(v, sorted.work()), sorted.work())) ++first_border;
+    }
+    std::size_t border_vertices = 0;
+    for(vertex_descriptor v : vertices(sorted.work())) if(is_border(v, sorted.work())) ++border_vertices;
+    QMP_EXPECT_EQ(first_border, border_vertices, what << ": a border vertex keeps its border halfedge");
+    QMP_EXPECT_EQ(n, count_vertices(m), what << ": vertex count");
+    const auto before = canonical(to_soup(m));
+    sorted.copy_back([](auto, auto) {});
+    QMP_EXPECT(CGAL::is_valid_polygon_mesh(m), what << ": the copy back is a valid halfedge graph");
+    QMP_EXPECT(canonical(to_soup(m)) == before, what << ": the copy back has the same faces");
+  }
+  {
+    // in place: the faces far from every operation keep their descriptors and the values the
+    // caller's map gives them; with and without sorting the map stays usable
+    for(const bool sort : { false, true })
+    {
+      Mesh m;
+      QMP::make_split_icosahedron(3, m);
+      const std::size_t f0 = count_faces(m);
+      // the corners as the caller's vertex ids (the final smoothing moves every vertex)
+      auto vid = get(CGAL::dynamic_vertex_property_t<int>(), m);
+      int next_id = 1;
+      for(vertex_descriptor v : vertices(m)) put(vid, v, next_id++);
+      auto corners = [&](face_descriptor f) {
+        std::vector<int> c;
+        for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) c.push_back(get(vid, target(h, m)));
+        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+        return c;
+      };
+      auto user = get(CGAL::dynamic_face_property_t<int>(), m);
+      std::vector<std::vector<int>> by_id(1);
+      for(face_descriptor f : faces(m))
+      {
+        put(user, f, int(by_id.size()));
+        by_id.push_back(corners(f));
+      }
+      run_checked(m, what + (sort ? " sorted" : " in place"), f0 / 2,
+                  QMP::parameters::target_face_count(f0 / 2, QMP::parameters::spatial_sorting(sort)));
+      std::size_t kept = 0, total = 0;
+      for(face_descriptor f : faces(m))
+      {
+        const int id = get(user, f);
+        if(id > 0 && std::size_t(id) < by_id.size() && by_id[std::size_t(id)] == corners(f)) ++kept;
+        put(user, f, -1);
+        total += std::size_t(get(user, f) == -1);
+      }
+      QMP_EXPECT_EQ(total, count_faces(m), what << ": the caller's face map is usable afterwards");
+      std::cout << what << (sort ? " sorted" : " in place") << ": " << kept << " of " << count_faces(m)
+                << " faces keep their descriptor and map value" << std::endl;
+      if(!sort) QMP_EXPECT(kept > 0, what << ": in place, untouched faces keep their descriptors and map values");
+    }
+  }
+  {
+    // bad input: rejected before anything changes, with and without sorting
+    for(const bool sort : { false, true })
+    {
+      Mesh tri;
+      QMP::make_quad_cube(3, tri, 1.);
+      CGAL::Polygon_mesh_processing::triangulate_faces(tri);
+      const std::size_t f0 = count_faces(tri);
+      bool thrown = false;
+      try { QMP::qcoarsen(tri, QMP::parameters::target_face_count(std::size_t(4), QMP::parameters::spatial_sorting(sort))); }
+      catch(const QMP::Bad_input_error& e) { thrown = (e.reason() == QMP::Bad_input_error::NOT_QUAD); }
+      QMP_EXPECT(thrown, what << ": a triangle mesh is rejected as not quad-only");
+      QMP_EXPECT_EQ(count_faces(tri), f0, what << ": the rejected triangle mesh is unchanged");
+
+      Mesh nan;
+      QMP::make_quad_cube(3, nan, 1.);
+      auto vpm = get(CGAL::vertex_point, nan);
+      const auto p = get(vpm, *vertices(nan).begin());
+      put(vpm, *vertices(nan).begin(), decltype(p)(std::numeric_limits<double>::quiet_NaN(), p.y(), p.z()));
+      const Soup s0 = to_soup(nan);
+      thrown = false;
+      try { QMP::qcoarsen(nan, QMP::parameters::target_face_count(std::size_t(6), QMP::parameters::spatial_sorting(sort))); }
+      catch(const QMP::Bad_input_error& e) { thrown = (e.reason() == QMP::Bad_input_error::NON_FINITE); }
+      QMP_EXPECT(thrown, what << ": a NaN coordinate is rejected");
+      QMP_EXPECT(to_soup(nan).faces == s0.faces, what << ": the rejected mesh is unchanged");
+
+      Mesh empty;
+      thrown = false;
+      try { QMP::qcoarsen(empty, QMP::parameters::spatial_sorting(sort)); }
+      catch(const QMP::Bad_input_error& e) { thrown = (e.reason() == QMP::Bad_input_error::EMPTY); }
+      QMP_EXPECT(thrown, what << ": an empty mesh is rejected");
+    }
+  }
+}
+
 template <class Mesh>
 void run_all()
 {
@@ -505,6 +655,7 @@ void run_all()
   test_feature_quality<Mesh>();
   test_determinism_and_cancel<Mesh>();
   test_concurrency<Mesh>();
+  test_spatial_sorting<Mesh>();
 }
 
 // The alignment term of seed 4.3.3, (2 <x, c>^2 - 1)^2: 1 for aligned (0 or 90 degrees), 0 at 45 degrees,

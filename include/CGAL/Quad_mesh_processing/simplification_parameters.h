@@ -23,6 +23,7 @@ namespace internal_np {
 using namespace CGAL::internal_np;
 enum target_face_count_t { target_face_count };
 enum max_relative_error_t { max_relative_error };
+enum spatial_sorting_t { spatial_sorting };
 } // namespace internal_np
 
 namespace parameters {
@@ -47,6 +48,12 @@ CGAL_QMP_NAMED_PARAMETER(target_face_count)
 /// bounding-box diagonal of the input: a deletion whose new vertex positions are
 /// farther than this from the input surface is refused. Default: infinite.
 CGAL_QMP_NAMED_PARAMETER(max_relative_error)
+/// \ingroup PkgQuadMeshProcessingRef
+/// whether the simplification algorithms work on a copy of the mesh laid out in a spatially
+/// coherent order, copied back at the end (`bool`); ignored with a user `vertex_point_map`.
+/// Default: `true`. See `qcoarsen()`, "Spatial sorting": the descriptors of the mesh are all
+/// new afterwards; `false` simplifies in place.
+CGAL_QMP_NAMED_PARAMETER(spatial_sorting)
 
 } // namespace parameters
 

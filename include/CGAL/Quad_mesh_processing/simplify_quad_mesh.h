@@ -17,6 +17,7 @@
 #include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
+#include <CGAL/Quad_mesh_processing/internal/spatially_sorted_copy.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -263,132 +264,23 @@ struct Changed_vertex_collector
 } // namespace QMS
 } // namespace internal
 
-/*!
- * \ingroup PkgQuadMeshProcessingRef
- *
- * simplifies the quad mesh `pmesh` with QMS, the global quad-only
- * simplification of seed section 4.2: polychord collapses are preferred
- * (state "polychord" of figure 4.8); when no acceptable polychord collapse
- * is left, quad vertex merges (`collapse_diagonal()`) unwind the knots (state
- * "quad"), after which the polychords are inspected again. Doublets are
- * removed by the operators in the same transaction as the collapse that
- * creates them. All validity decisions (topology, features, inversions) are
- * the operators'; a refused candidate is skipped. Polychord collapses are
- * called with `number_of_relaxation_steps(3)`: when the groups pinned to
- * feature vertices would fold a quad, the free groups are relaxed before the
- * collapse is refused (see `collapse_polychord()`).
- *
- * <b>Priority.</b> A candidate deletion gets the score
- * `S = alpha_v s(E_v) + alpha_q exp(-E_q) + alpha_d exp(-E_d)` and the
- * highest score goes first, where
- * - `E_v` is the seed's valence term: for every group of merging vertices the
- *   change of `|valence - ideal|` from each member to the merged vertex
- *   (positive when the merged vertex is closer to the ideal valence, 4
- *   inside, 3 on the boundary), worst case plus average over the groups; for a
- *   quad vertex merge the two other corners, which lose an edge, are counted
- *   too; `s(x) = 1 - exp(-x)` for `x >= 0` and `-(1 - exp(x))` otherwise, so a
- *   deterioration is penalized as much as an improvement is rewarded;
- * - `E_q` is the worst QEM error of the merged groups at their new position
- *   (the midpoint), with memoryless quadrics on the 4-triangle centroid split
- *   of the current one-rings (`local_vertex_quadric()`), divided by the area
- *   of the quadrics and by the squared mean edge length of the input;
- * - `E_d` is the longest collapsed edge (the diagonal for a quad) divided by
- *   the mean edge length of the input.
- * The seed writes the geometric terms as `1 - exp(-E)` and prefers the
- * maximum, which taken literally would favour the largest error; we use
- * `exp(-E)` so that all three terms favour the same deletions (small error,
- * short edges, better valences).
- *
- * A polychord collapse is acceptable only if no merged vertex gets farther
- * from its ideal valence than all of its members were ("threshold tolerance"
- * of the seed: no valence deterioration). Self-intersecting polychords are
- * never collapsed (the operator refuses them); quad vertex merges unwind them.
- *
- * <b>Quality guard</b> (not in the seed, off by default, named parameter
- * `feature_quality_guard`): a valid collapse that touches a
- * feature curve or the border (a vertex of the quads it changes is on a
- * feature or border edge) is also refused when the worst scaled Jacobian of
- * the quads it leaves (the quads that replace the polychord's neighbours, or
- * the quads around the merged vertex) would fall below `min(0.3, the worst of
- * the quads they replace)`. An operation may keep a bad quad bad, but may not
- * make a good region bad: there, where the operators pin vertices to the
- * curves, the valence terms alone prefer merges that leave a quad with a flat
- * corner (one quad alone on one side of a straight feature line). Away from
- * the constraints the guard is off: at coarse levels on curved surfaces the
- * scaled Jacobian of good quads falls with their non-planarity, and the guard
- * then refused the collapses that keep the shape (a torus remeshed to 576
- * quads: Hausdorff 0.16 `d_B` with the guard everywhere, 0.0097 without). If
- * the guard alone stops the simplification more than 5 % above
- * `target_face_count`, it is switched off for the rest of the run (`Quad_simplification_report::quality_guard_released`).
- * It is off by default because on the seed's inputs (linear splits of CAD tessellations, whose
- * feature curves keep every vertex) it leads QMS into states where the operators refuse every
- * collapse left: the split of a triangulated cube with 12 x 12 quads per side and sharp edges,
- * simplified to 150 quads, stops at 478 with it and at 159 without. On the isotropic,
- * paired mesh of `remesh_by_simplification()`'s pre-remeshing it removes the flat corners
- * (fandisk remeshed to 5,000 quads: worst scaled Jacobian 0 -> 0.300, Hausdorff 0.0060 -> 0.0040
- * `d_B`).
- *
- * <b>Stop.</b> When the face count reaches `target_face_count` (a deletion
- * that would go below it is skipped, so the result is at or just above the
- * target), when no candidate is applicable, or when the visitor cancels.
- * With `max_relative_error`, a deletion whose new vertex positions lie
- * farther than that fraction of the input's bounding-box diagonal from the
- * input surface is skipped (a bound on the vertex error, not on the full
- * Hausdorff distance).
- *
- * <b>Smoothing.</b> At the end, `smooth_quad_mesh()` relaxes the vertices
- * (`number_of_iterations` passes, default 5; 0 disables it) on the input
- * surface and its feature curves (seed section 4.2.4.3).
- *
- * <b>Quad state.</b> The quad vertex merges (both diagonals of every quad)
- * form one mutable priority queue; after each merge the candidates of the
- * faces around the changed vertices are scored again. After a merge that does
- * not improve the valences (valence term <= 0), the polychords through the
- * changed region are scored, and the best acceptable one is collapsed, which
- * returns the algorithm to the polychord state (figure 4.8: c, d, b).
- *
- * <b>Cost.</b> A pass of the polychord state scores all polychords
- * (`O(n log n)`); within a pass, polychords with a face that an applied
- * collapse deleted or modified are skipped until the next pass. The quad state
- * costs `O(n log n)` to build its queue and `O(log n)` plus the size of the
- * changed region (and of the polychords through it) per merge.
- *
- * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
- * \cgalNamedParamsBegin
- *   \cgalParamNBegin{target_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::target_face_count()`} \cgalParamDefault{0} \cgalParamNEnd
- *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`} \cgalParamDefault{infinite} \cgalParamNEnd
- *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
- *   \cgalParamNBegin{feature_quality_guard} \cgalParamDescription{`Quad_mesh_processing::parameters::feature_quality_guard()`} \cgalParamDefault{`false`} \cgalParamNEnd
- *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
- *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
- *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
- *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
- *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
- * \cgalNamedParamsEnd
- *
- * The result is deterministic, also with descriptors that compare and hash
- * by address (`Polyhedron_3`): candidates are ordered by score, ties by
- * their position in the iteration order of the mesh or, for faces created
- * during the run, by the order in which they are reached from the changed
- * vertices.
- *
- * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`).
- */
-template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
-Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+namespace internal {
+namespace QMS {
+
+// simplify_quad_mesh() in place
+template <typename PolygonMesh, typename NamedParameters>
+Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  using namespace internal::QMS;
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
   typedef typename GTr::vertex_descriptor vertex_descriptor;
   typedef typename GTr::face_descriptor face_descriptor;
-  typedef typename GetGeomTraits<PolygonMesh, CGAL_NP_CLASS>::type Traits;
+  typedef typename GetGeomTraits<PolygonMesh, NamedParameters>::type Traits;
   typedef typename Traits::Point_3 Point_3;
 
   const auto t0 = std::chrono::steady_clock::now();
-  require_valid_quad_mesh(pmesh, np);
 
   auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
   typedef CGAL::Static_boolean_property_map<typename GTr::edge_descriptor, false> No_ecm;
@@ -822,6 +714,163 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   visitor.on_finished(report);
   return report;
+}
+
+} // namespace QMS
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * simplifies the quad mesh `pmesh` with QMS, the global quad-only
+ * simplification of seed section 4.2: polychord collapses are preferred
+ * (state "polychord" of figure 4.8); when no acceptable polychord collapse
+ * is left, quad vertex merges (`collapse_diagonal()`) unwind the knots (state
+ * "quad"), after which the polychords are inspected again. Doublets are
+ * removed by the operators in the same transaction as the collapse that
+ * creates them. All validity decisions (topology, features, inversions) are
+ * the operators'; a refused candidate is skipped. Polychord collapses are
+ * called with `number_of_relaxation_steps(3)`: when the groups pinned to
+ * feature vertices would fold a quad, the free groups are relaxed before the
+ * collapse is refused (see `collapse_polychord()`).
+ *
+ * <b>Priority.</b> A candidate deletion gets the score
+ * `S = alpha_v s(E_v) + alpha_q exp(-E_q) + alpha_d exp(-E_d)` and the
+ * highest score goes first, where
+ * - `E_v` is the seed's valence term: for every group of merging vertices the
+ *   change of `|valence - ideal|` from each member to the merged vertex
+ *   (positive when the merged vertex is closer to the ideal valence, 4
+ *   inside, 3 on the boundary), worst case plus average over the groups; for a
+ *   quad vertex merge the two other corners, which lose an edge, are counted
+ *   too; `s(x) = 1 - exp(-x)` for `x >= 0` and `-(1 - exp(x))` otherwise, so a
+ *   deterioration is penalized as much as an improvement is rewarded;
+ * - `E_q` is the worst QEM error of the merged groups at their new position
+ *   (the midpoint), with memoryless quadrics on the 4-triangle centroid split
+ *   of the current one-rings (`local_vertex_quadric()`), divided by the area
+ *   of the quadrics and by the squared mean edge length of the input;
+ * - `E_d` is the longest collapsed edge (the diagonal for a quad) divided by
+ *   the mean edge length of the input.
+ * The seed writes the geometric terms as `1 - exp(-E)` and prefers the
+ * maximum, which taken literally would favour the largest error; we use
+ * `exp(-E)` so that all three terms favour the same deletions (small error,
+ * short edges, better valences).
+ *
+ * A polychord collapse is acceptable only if no merged vertex gets farther
+ * from its ideal valence than all of its members were ("threshold tolerance"
+ * of the seed: no valence deterioration). Self-intersecting polychords are
+ * never collapsed (the operator refuses them); quad vertex merges unwind them.
+ *
+ * <b>Quality guard</b> (not in the seed, off by default, named parameter
+ * `feature_quality_guard`): a valid collapse that touches a
+ * feature curve or the border (a vertex of the quads it changes is on a
+ * feature or border edge) is also refused when the worst scaled Jacobian of
+ * the quads it leaves (the quads that replace the polychord's neighbours, or
+ * the quads around the merged vertex) would fall below `min(0.3, the worst of
+ * the quads they replace)`. An operation may keep a bad quad bad, but may not
+ * make a good region bad: there, where the operators pin vertices to the
+ * curves, the valence terms alone prefer merges that leave a quad with a flat
+ * corner (one quad alone on one side of a straight feature line). Away from
+ * the constraints the guard is off: at coarse levels on curved surfaces the
+ * scaled Jacobian of good quads falls with their non-planarity, and the guard
+ * then refused the collapses that keep the shape (a torus remeshed to 576
+ * quads: Hausdorff 0.16 `d_B` with the guard everywhere, 0.0097 without). If
+ * the guard alone stops the simplification more than 5 % above
+ * `target_face_count`, it is switched off for the rest of the run (`Quad_simplification_report::quality_guard_released`).
+ * It is off by default because on the seed's inputs (linear splits of CAD tessellations, whose
+ * feature curves keep every vertex) it leads QMS into states where the operators refuse every
+ * collapse left: the split of a triangulated cube with 12 x 12 quads per side and sharp edges,
+ * simplified to 150 quads, stops at 478 with it and at 159 without. On the isotropic,
+ * paired mesh of `remesh_by_simplification()`'s pre-remeshing it removes the flat corners
+ * (fandisk remeshed to 5,000 quads: worst scaled Jacobian 0 -> 0.300, Hausdorff 0.0060 -> 0.0040
+ * `d_B`).
+ *
+ * <b>Stop.</b> When the face count reaches `target_face_count` (a deletion
+ * that would go below it is skipped, so the result is at or just above the
+ * target), when no candidate is applicable, or when the visitor cancels.
+ * With `max_relative_error`, a deletion whose new vertex positions lie
+ * farther than that fraction of the input's bounding-box diagonal from the
+ * input surface is skipped (a bound on the vertex error, not on the full
+ * Hausdorff distance).
+ *
+ * <b>Smoothing.</b> At the end, `smooth_quad_mesh()` relaxes the vertices
+ * (`number_of_iterations` passes, default 5; 0 disables it) on the input
+ * surface and its feature curves (seed section 4.2.4.3).
+ *
+ * <b>Quad state.</b> The quad vertex merges (both diagonals of every quad)
+ * form one mutable priority queue; after each merge the candidates of the
+ * faces around the changed vertices are scored again. After a merge that does
+ * not improve the valences (valence term <= 0), the polychords through the
+ * changed region are scored, and the best acceptable one is collapsed, which
+ * returns the algorithm to the polychord state (figure 4.8: c, d, b).
+ *
+ * <b>Cost.</b> A pass of the polychord state scores all polychords
+ * (`O(n log n)`); within a pass, polychords with a face that an applied
+ * collapse deleted or modified are skipped until the next pass. The quad state
+ * costs `O(n log n)` to build its queue and `O(log n)` plus the size of the
+ * changed region (and of the polychords through it) per merge.
+ *
+ * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
+ * \cgalNamedParamsBegin
+ *   \cgalParamNBegin{target_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::target_face_count()`} \cgalParamDefault{0} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`} \cgalParamDefault{infinite} \cgalParamNEnd
+ *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
+ *   \cgalParamNBegin{feature_quality_guard} \cgalParamDescription{`Quad_mesh_processing::parameters::feature_quality_guard()`} \cgalParamDefault{`false`} \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
+ *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
+ *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{`Quad_mesh_processing::parameters::spatial_sorting()`: simplify a copy laid out along a Hilbert curve of the points, copied back at the end (all descriptors of `pmesh` are new afterwards, the values of its other property maps are lost); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
+ *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
+ *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
+ * \cgalNamedParamsEnd
+ *
+ * The result is deterministic, also with descriptors that compare and hash
+ * by address (`Polyhedron_3`): candidates are ordered by score, ties by
+ * their position in the iteration order of the mesh (with spatial sorting, of
+ * the copy) or, for faces created during the run, by the order in which they
+ * are reached from the changed vertices.
+ *
+ * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`).
+ */
+template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef CGAL::Static_boolean_property_map<typename GTr::edge_descriptor, false> No_ecm;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::edge_is_constrained_t, CGAL_NP_CLASS, No_ecm>::type ECM;
+  typedef typename GetGeomTraits<PolygonMesh, CGAL_NP_CLASS>::type Traits;
+
+  require_valid_quad_mesh(pmesh, np);
+  // spatial sorting, as in qcoarsen()
+  constexpr bool can_sort = is_default_parameter<CGAL_NP_CLASS, internal_np::vertex_point_t>::value &&
+                            std::is_default_constructible<PolygonMesh>::value;
+  if constexpr(can_sort)
+  {
+    if(choose_parameter(get_parameter(np, internal_np::spatial_sorting), true))
+    {
+      internal::Spatially_sorted_copy<PolygonMesh> sorted(pmesh, get(CGAL::vertex_point, pmesh),
+                                                          choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
+      PolygonMesh& work = sorted.work();
+      if constexpr(!std::is_same<ECM, No_ecm>::value)
+      {
+        ECM ecm = get_parameter(np, internal_np::edge_is_constrained);
+        auto wecm = get(CGAL::dynamic_edge_property_t<bool>(), work);
+        for(auto e : edges(pmesh)) put(wecm, sorted.work_edge(e), bool(get(ecm, e)));
+        const Quad_simplification_report r = internal::QMS::simplify_in_place(work, np.edge_is_constrained_map(wecm));
+        sorted.copy_back([&](auto ew, auto ep) { put(ecm, ep, bool(get(wecm, ew))); });
+        return r;
+      }
+      else
+      {
+        const Quad_simplification_report r = internal::QMS::simplify_in_place(work, np);
+        sorted.copy_back([](auto, auto) {});
+        return r;
+      }
+    }
+  }
+  return internal::QMS::simplify_in_place(pmesh, np);
 }
 
 } // namespace Quad_mesh_processing

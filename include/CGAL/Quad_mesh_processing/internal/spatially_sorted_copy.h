@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Copyright (c) 2026 The Quad_mesh_processing authors.
+
+#ifndef CGAL_QUAD_MESH_PROCESSING_INTERNAL_SPATIALLY_SORTED_COPY_H
+#define CGAL_QUAD_MESH_PROCESSING_INTERNAL_SPATIALLY_SORTED_COPY_H
+
+#include <CGAL/Surface_mesh/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_processing {
+namespace internal {
+
+// The simplification algorithms walk the neighbourhood of every operation, so their speed
+// depends on how close in memory the elements of a neighbourhood are. Meshes read from files
+// and meshes made by refinement (the linear quad split appends the new vertices and faces at
+// the end) scatter them: on the split of CGAL's bunny00.off (226k quads) simplified to 10k by
+// qcoarsen(), a copy in the order below makes the run 22 % faster (simplification 7.9 -> 6.4 s,
+// final smoothing 1.1 -> 0.6 s, attributes 0.9 -> 0.7 s).
+//
+// copy_halfedge_structure() copies the halfedge structure of `in` into the empty mesh `out`,
+// exactly (any structure a halfedge graph can hold, with borders and isolated vertices), with
+// the vertices created in the order of `vertex_order` and the faces in the order of
+// `face_order` (each a permutation of all the elements); the edges are created in the order
+// in which they are met around the faces of `face_order`, then the remaining ones. `vmap`,
+// `hmap` and `fmap` (read-write property maps of `in`) receive the descriptor of `out` that
+// each element became.
+template <typename PolygonMesh, typename VMap, typename HMap, typename FMap>
+void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
+                             const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
+                             const std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order,
+                             VMap vmap, HMap hmap, FMap fmap)
+{
+  typedef boost::graph_traits<PolygonMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+
+  for(auto v : vertex_order) put(vmap, v, add_vertex(out));
+  for(auto f : face_order) put(fmap, f, add_face(out));
+  // every halfedge of `in` is mapped exactly once, with its opposite
+  const halfedge_descriptor unset = GT::null_halfedge();
+  for(auto h : halfedges(in)) put(hmap, h, unset);
+  std::vector<halfedge_descriptor> order;
+  order.reserve(num_halfedges(in));
+  auto new_edge = [&](halfedge_descriptor h) {
+    if(get(hmap, h) != unset) return;
+    const halfedge_descriptor a = halfedge(add_edge(out), out);
+    put(hmap, h, a);
+    put(hmap, opposite(h, in), opposite(a, out));
+    order.push_back(h);
+    order.push_back(opposite(h, in));
+  };
+  for(auto f : face_order)
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, in), in)) new_edge(h);
+  for(auto e : edges(in)) new_edge(halfedge(e, in));
+  for(halfedge_descriptor h : order)
+  {
+    const halfedge_descriptor a = get(hmap, h);
+    set_target(a, get(vmap, target(h, in)), out);
+    set_next(a, get(hmap, next(h, in)), out);
+    set_face(a, is_border(h, in) ? GT::null_face() : get(fmap, face(h, in)), out);
+  }
+  for(auto v : vertex_order)
+  {
+    const halfedge_descriptor h = halfedge(v, in);
+    set_halfedge(get(vmap, v), h == GT::null_halfedge() ? GT::null_halfedge() : get(hmap, h), out);
+  }
+  for(auto f : face_order) set_halfedge(get(fmap, f), get(hmap, halfedge(f, in)), out);
+}
+
+// The vertices of `pm` along a Hilbert curve of their points (`CGAL::hilbert_sort()`, median
+// policy: deterministic), and the faces by the first of their vertices in that order, then by
+// the vertex that follows it in the face. The points must be finite.
+template <typename PolygonMesh, typename VPM, typename GT>
+void spatial_orders(const PolygonMesh& pm, VPM vpm, const GT&,
+                    std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
+                    std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  typedef typename GT::Point_3 Point;
+  typedef std::pair<Point, std::size_t> Item;
+  std::vector<vertex_descriptor> vs(vertices(pm).begin(), vertices(pm).end());
+  std::vector<Item> items;
+  items.reserve(vs.size());
+  for(std::size_t i = 0; i < vs.size(); ++i) items.emplace_back(Point(get(vpm, vs[i])), i);
+  typedef CGAL::First_of_pair_property_map<Item> Item_point;
+  CGAL::hilbert_sort(items.begin(), items.end(), CGAL::Spatial_sort_traits_adapter_3<GT, Item_point>(Item_point()));
+  vertex_order.clear();
+  vertex_order.reserve(vs.size());
+  auto rank = get(CGAL::dynamic_vertex_property_t<std::size_t>(), const_cast<PolygonMesh&>(pm));
+  for(std::size_t r = 0; r < items.size(); ++r)
+  {
+    vertex_order.push_back(vs[items[r].second]);
+    put(rank, vs[items[r].second], r);
+  }
+  // key: the first vertex of the face in the vertex order, then the vertex that follows it in
+  // the face (distinct for the faces around a manifold vertex)
+  typedef std::pair<std::size_t, std::size_t> Key;
+  std::vector<std::pair<Key, face_descriptor>> fs;
+  fs.reserve(num_faces(pm));
+  for(face_descriptor f : faces(pm))
+  {
+    Key k((std::numeric_limits<std::size_t>::max)(), 0);
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const std::size_t r = get(rank, target(h, pm));
+      if(r < k.first) k = Key(r, get(rank, target(next(h, pm), pm)));
+    }
+    fs.emplace_back(k, f);
+  }
+  std::stable_sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  face_order.clear();
+  face_order.reserve(fs.size());
+  for(const auto& p : fs) face_order.push_back(p.second);
+}
+
+// Empties `pm`; a Surface_mesh keeps its property maps (the ones its user holds stay valid).
+template <typename PolygonMesh>
+void clear_keeping_property_maps(PolygonMesh& pm)
+{
+  CGAL::clear(pm);
+}
+template <typename P>
+void clear_keeping_property_maps(CGAL::Surface_mesh<P>& pm)
+{
+  pm.clear_without_removing_property_maps();
+}
+
+// A copy of a mesh in spatial order for an algorithm that simplifies it, and the copy back.
+// The constructor makes `work()`, a copy of `pm` of the same type with the orders of
+// spatial_orders(), with the points of `vpm` in its internal
+// vertex_point map; work_edge() and work_face() give the element of the copy that an element
+// of `pm` became. copy_back() empties `pm` (a Surface_mesh keeps its property maps) and copies
+// `work()` into it in the order of `work()`, the points into its internal vertex_point map;
+// `on_edge(e_work, e_pm)` is called for every edge, for the caller's edge maps.
+template <typename PolygonMesh>
+class Spatially_sorted_copy
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::edge_descriptor edge_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_halfedge_property_t<halfedge_descriptor>>::type HMap;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<face_descriptor>>::type FMap;
+
+public:
+  template <typename VPM, typename GT>
+  Spatially_sorted_copy(PolygonMesh& pm, VPM vpm, const GT& gt)
+    : pm_(pm), hmap_(get(CGAL::dynamic_halfedge_property_t<halfedge_descriptor>(), pm)),
+      fmap_(get(CGAL::dynamic_face_property_t<face_descriptor>(), pm))
+  {
+    std::vector<vertex_descriptor> vorder;
+    std::vector<face_descriptor> forder;
+    spatial_orders(pm, vpm, gt, vorder, forder);
+    auto vmap = get(CGAL::dynamic_vertex_property_t<vertex_descriptor>(), pm);
+    copy_halfedge_structure(pm, work_, vorder, forder, vmap, hmap_, fmap_);
+    auto wvpm = get(CGAL::vertex_point, work_);
+    for(vertex_descriptor v : vorder) put(wvpm, get(vmap, v), get(vpm, v));
+  }
+
+  PolygonMesh& work() { return work_; }
+  edge_descriptor work_edge(edge_descriptor e) const { return edge(get(hmap_, halfedge(e, pm_)), work_); }
+  face_descriptor work_face(face_descriptor f) const { return get(fmap_, f); }
+
+  template <typename EdgeFunction>
+  void copy_back(EdgeFunction on_edge)
+  {
+    clear_keeping_property_maps(pm_);
+    std::vector<vertex_descriptor> vorder(vertices(work_).begin(), vertices(work_).end());
+    std::vector<face_descriptor> forder(faces(work_).begin(), faces(work_).end());
+    auto vmap = get(CGAL::dynamic_vertex_property_t<vertex_descriptor>(), work_);
+    auto hmap = get(CGAL::dynamic_halfedge_property_t<halfedge_descriptor>(), work_);
+    auto fmap = get(CGAL::dynamic_face_property_t<face_descriptor>(), work_);
+    copy_halfedge_structure(work_, pm_, vorder, forder, vmap, hmap, fmap);
+    auto wvpm = get(CGAL::vertex_point, work_);
+    auto pvpm = get(CGAL::vertex_point, pm_);
+    for(vertex_descriptor v : vorder) put(pvpm, get(vmap, v), get(wvpm, v));
+    for(edge_descriptor e : edges(work_)) on_edge(e, edge(get(hmap, halfedge(e, work_)), pm_));
+  }
+
+private:
+  PolygonMesh& pm_;
+  PolygonMesh work_;
+  HMap hmap_;
+  FMap fmap_;
+};
+
+} // namespace internal
+} // namespace Quad_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_QUAD_MESH_PROCESSING_INTERNAL_SPATIALLY_SORTED_COPY_H
