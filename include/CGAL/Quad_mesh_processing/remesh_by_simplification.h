@@ -502,11 +502,16 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   report.time_split = secs(t, t2);
 
   const std::size_t quarter = (std::max)(std::size_t(1), (target_faces + 2) / 4);
+  // The simplifiers run in place (spatial_sorting(false)): the base mesh is small (fandisk to
+  // 5,000 quads: 2,906 quads, simplified in 0.12 s), so the sorted copy saves nothing here. The
+  // results depend on the element order: with the sorted copy, fandisk to 5,000 quads with QMS
+  // gives 94.93 % ideal and 0.0088 d_B instead of 95.01 % and 0.0046 d_B (and 95.11 % and
+  // 0.0037 d_B instead of 95.2 % and 0.0056 d_B with qCoarsen).
   if(method == Simplification_method::QMS)
   {
     const Quad_simplification_report r = simplify_quad_mesh(
         output, parameters::feature_quality_guard(report.preprocessed_faces > 0,
-                                                  parameters::target_face_count(quarter)
+                                                  parameters::target_face_count(quarter, parameters::spatial_sorting(false))
                                                       .edge_is_constrained_map(output_features)
                                                       .number_of_iterations(5u)));
     report.polychord_collapses = r.polychord_collapses;
@@ -517,7 +522,7 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
     // without qCoarsen's interleaved rotations, which cost accuracy at this reduction (torus of
     // the tests: Hausdorff 0.02 -> 0.07-0.14 d_B); the rotation pass below runs on its result
     const Simplification_report r = qcoarsen(
-        output, parameters::edge_rotations(false, parameters::target_face_count(quarter)
+        output, parameters::edge_rotations(false, parameters::target_face_count(quarter, parameters::spatial_sorting(false))
                                                       .edge_is_constrained_map(output_features).number_of_iterations(5u)));
     report.quad_edge_merges = r.qe_merges;
     report.diagonal_collapses = r.qu_merges;
