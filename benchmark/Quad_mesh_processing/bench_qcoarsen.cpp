@@ -7,8 +7,8 @@
 // policies on the triangulated split (2 triangles per quad) reduced to 2N
 // triangles, i.e. the same surface reduced by the same share of its faces.
 // QMS (simplify_quad_mesh()) on the same split to the same count is reported in
-// the same table.
-// Usage: bench_qcoarsen [mesh.off [N]]
+// the same table; with `in-place`, both are run again with spatial_sorting(false).
+// Usage: bench_qcoarsen [mesh.off [N [in-place]]]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -75,6 +75,20 @@ int main(int argc, char** argv)
   const Quad_run qc = run_quads([&](Mesh& m) { r = QMP::qcoarsen(m, QMP::parameters::target_face_count(target)); });
   QMP::Quad_simplification_report rq;
   const Quad_run qms = run_quads([&](Mesh& m) { rq = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(target)); });
+  // with a third argument `in-place`: both again without the spatially sorted copy
+  const bool in_place = argc > 3 && std::string(argv[3]) == "in-place";
+  QMP::Simplification_report r_ip;
+  QMP::Quad_simplification_report rq_ip;
+  Quad_run qc_ip, qms_ip;
+  if(in_place)
+  {
+    qc_ip = run_quads([&](Mesh& m) {
+      r_ip = QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::spatial_sorting(false)));
+    });
+    qms_ip = run_quads([&](Mesh& m) {
+      rq_ip = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(target, QMP::parameters::spatial_sorting(false)));
+    });
+  }
 
   // CGAL Garland-Heckbert edge collapse on the triangulated split
   Mesh tri = split;
@@ -104,6 +118,11 @@ int main(int argc, char** argv)
   };
   print_quads("qcoarsen (quads)", qc, r.faces_after, rate_qc);
   print_quads("QMS (quads)", qms, rq.final_faces, rate_qms);
+  if(in_place)
+  {
+    print_quads("qcoarsen in place (quads)", qc_ip, r_ip.faces_after, double(q0 - r_ip.faces_after) / qc_ip.seconds);
+    print_quads("QMS in place (quads)", qms_ip, rq_ip.final_faces, double(q0 - rq_ip.final_faces) / qms_ip.seconds);
+  }
   std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10.5f\n", "CGAL GH edge_collapse (tris)", t_faces0, t_faces1,
               t_gh, rate_gh, "-", "-", "-", hd_gh);
   std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f, (QMS / CGAL): %.3f\n", rate_qc / rate_gh,
@@ -118,5 +137,5 @@ int main(int argc, char** argv)
   std::cout << r;
   std::printf("QMS: %zu polychord and %zu diagonal collapses, %zu quality refusals, %.3f s\n", rq.polychord_collapses,
               rq.diagonal_collapses, rq.quality_refusals, rq.seconds);
-  return qc.valid && qms.valid ? EXIT_SUCCESS : EXIT_FAILURE;
+  return qc.valid && qms.valid && (!in_place || (qc_ip.valid && qms_ip.valid)) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

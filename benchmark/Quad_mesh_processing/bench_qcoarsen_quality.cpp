@@ -8,9 +8,10 @@
 // keeps its sharp edges (PMP::detect_sharp_edges(), 30 degrees) as constraints.
 // The figures of the simplification chapter of the manual ("Geometric error in the
 // cost") come from this program.
-// Usage: bench_qcoarsen_quality [D [geometric_error_scale|default [mesh[:f] ...]]]
+// Usage: bench_qcoarsen_quality [--in-place] [D [geometric_error_scale|default [mesh[:f] ...]]]
 // (the scale defaults to qcoarsen()'s; listed meshes, by their name in CGAL's data/meshes, replace
-// the two sets, `:f` keeping the sharp edges: e.g. `4 default elephant armadillo bunny00 fandisk:f`).
+// the two sets, `:f` keeping the sharp edges: e.g. `4 default elephant armadillo bunny00 fandisk:f`;
+// `--in-place` runs qcoarsen() with spatial_sorting(false)).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -39,7 +40,7 @@ struct Row
 };
 
 // one mesh: false if it cannot be read or simplified
-static bool run(const std::string& name, bool features, std::size_t divisor, double scale, Row& row)
+static bool run(const std::string& name, bool features, std::size_t divisor, double scale, bool sort, Row& row)
 {
   Mesh m;
   const std::string file = std::string(QMP_CGAL_DATA_DIR) + "/meshes/" + name + ".off";
@@ -52,9 +53,11 @@ static bool run(const std::string& name, bool features, std::size_t divisor, dou
     const Mesh split = m;
     const std::size_t target = m.number_of_faces() / divisor;
     if(scale < 0.)
-      QMP::qcoarsen(m, QMP::parameters::target_face_count(target).edge_is_constrained_map(ecm));
+      QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::spatial_sorting(sort))
+                           .edge_is_constrained_map(ecm));
     else
-      QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::geometric_error_scale(scale))
+      QMP::qcoarsen(m, QMP::parameters::target_face_count(
+                           target, QMP::parameters::geometric_error_scale(scale, QMP::parameters::spatial_sorting(sort)))
                            .edge_is_constrained_map(ecm));
     const auto s = QMP::compute_statistics(m);
     row.ideal = s.valence.percent_ideal;
@@ -72,8 +75,18 @@ static bool run(const std::string& name, bool features, std::size_t divisor, dou
   }
 }
 
-int main(int argc, char** argv)
+int main(int argc_in, char** argv_in)
 {
+  // --in-place anywhere: qcoarsen() without the spatially sorted copy
+  bool sort = true;
+  std::vector<char*> args;
+  for(int i = 0; i < argc_in; ++i)
+  {
+    if(std::string(argv_in[i]) == "--in-place") sort = false;
+    else args.push_back(argv_in[i]);
+  }
+  const int argc = int(args.size());
+  char** argv = args.data();
   const std::size_t divisor = argc > 1 ? std::size_t(std::atol(argv[1])) : 4;
   const double scale = (argc > 2 && std::string(argv[2]) != "default") ? std::atof(argv[2]) : -1.;
   if(divisor < 1) { std::fprintf(stderr, "the divisor must be at least 1\n"); return EXIT_FAILURE; }
@@ -103,8 +116,8 @@ int main(int argc, char** argv)
     add_set("organic, no features", organic, false);
     add_set("CAD, sharp edges (30 deg) kept", cad, true);
   }
-  std::printf("# qcoarsen() on linear splits to 1/%zu, geometric_error_scale %s\n", divisor,
-              scale < 0. ? "default" : std::to_string(scale).c_str());
+  std::printf("# qcoarsen() on linear splits to 1/%zu, geometric_error_scale %s, %s\n", divisor,
+              scale < 0. ? "default" : std::to_string(scale).c_str(), sort ? "spatially sorted copy" : "in place");
   std::printf("%-26s %18s %8s %8s %8s %10s\n", "mesh", "quads", "ideal %", "SJ min", "SJ med", "Hausdorff");
   for(const auto& set : sets)
   {
@@ -115,7 +128,7 @@ int main(int argc, char** argv)
     for(const auto& mesh : set.second)
     {
       Row r;
-      if(!run(mesh.first, mesh.second, divisor, scale, r)) continue;
+      if(!run(mesh.first, mesh.second, divisor, scale, sort, r)) continue;
       ++n;
       mean.ideal += r.ideal;
       mean.sj_min += r.sj_min;

@@ -195,7 +195,7 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * and whose faces and edges follow them; the result is copied back into `pmesh`. Every
  * operation walks a neighbourhood, and meshes read from files or refined (the linear quad
  * split appends its new elements at the end) scatter neighbourhoods in memory: on the split of
- * CGAL's `bunny00.off` (226k quads) to 10k quads, the run takes 18 % less time, copies and
+ * CGAL's `bunny00.off` (226k quads) to 10k quads, the run takes 14 % less time, copies and
  * validation included. The copies are exact (connectivity, points, `edge_is_constrained_map`,
  * the importance and alignment maps). They change what the caller sees: every descriptor of
  * `pmesh` is new afterwards, the values of its other property maps are lost (a `Surface_mesh`

@@ -27,8 +27,9 @@ namespace internal {
 // depends on how close in memory the elements of a neighbourhood are. Meshes read from files
 // and meshes made by refinement (the linear quad split appends the new vertices and faces at
 // the end) scatter them: on the split of CGAL's bunny00.off (226k quads) simplified to 10k by
-// qcoarsen(), a copy in the order below makes the run 22 % faster (simplification 7.9 -> 6.4 s,
-// final smoothing 1.1 -> 0.6 s, attributes 0.9 -> 0.7 s).
+// qcoarsen(), a copy in the order below takes 14 % off the run, copies included (8.85-9.04 ->
+// 7.67-7.76 s; simplification 7.1-7.4 -> 6.1-6.2 s, final smoothing 0.77-0.85 -> 0.51 s,
+// attributes 0.83 -> 0.72 s).
 //
 // copy_halfedge_structure() copies the halfedge structure of `in` into the empty mesh `out`,
 // exactly (any structure a halfedge graph can hold, with borders and isolated vertices), with
