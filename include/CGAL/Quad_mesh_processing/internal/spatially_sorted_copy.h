@@ -38,6 +38,16 @@ namespace internal {
 // in which they are met around the faces of `face_order`, then the remaining ones. `vmap`,
 // `hmap` and `fmap` (read-write property maps of `in`) receive the descriptor of `out` that
 // each element became.
+// Reserves room in `pm` for `nv` vertices, `ne` edges and `nf` faces where the mesh type can.
+template <typename PolygonMesh>
+void reserve_elements(PolygonMesh&, std::size_t, std::size_t, std::size_t) {}
+template <typename P>
+void reserve_elements(CGAL::Surface_mesh<P>& pm, std::size_t nv, std::size_t ne, std::size_t nf)
+{
+  typedef typename CGAL::Surface_mesh<P>::size_type size_type;
+  pm.reserve(size_type(nv), size_type(ne), size_type(nf));
+}
+
 template <typename PolygonMesh, typename VMap, typename HMap, typename FMap>
 void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
                              const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
@@ -47,6 +57,7 @@ void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
   typedef boost::graph_traits<PolygonMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
 
+  reserve_elements(out, vertex_order.size(), std::size_t(num_edges(in)), face_order.size());
   for(auto v : vertex_order) put(vmap, v, add_vertex(out));
   for(auto f : face_order) put(fmap, f, add_face(out));
   // every halfedge of `in` is mapped exactly once, with its opposite

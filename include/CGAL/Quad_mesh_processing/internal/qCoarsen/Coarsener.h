@@ -264,6 +264,8 @@ public:
     {
       // initial queue: every face
       std::vector<face_descriptor> all(faces(pm_).begin(), faces(pm_).end());
+      // the heap stays below the compaction bound of push() (live entries: at most 4 per face)
+      heap_.reserve(8 * nfaces_ + 1025);
       push_candidates(all);
       const double total = double(nfaces_ - s_.target);
       while(!heap_.empty())
