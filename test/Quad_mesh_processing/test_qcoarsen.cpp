@@ -606,6 +606,24 @@ void test_spatial_sorting()
     }
   }
   {
+    // the caller's dynamic map made first keeps its own storage after a sorted run: a dynamic
+    // map of the same type made afterwards does not alias it (the copy back must not restart
+    // the numbering of anonymous property maps)
+    Mesh m;
+    QMP::make_split_icosahedron(2, m);
+    auto first = get(CGAL::dynamic_face_property_t<int>(), m);
+    const std::size_t f0 = count_faces(m);
+    QMP::qcoarsen(m, QMP::parameters::target_face_count(f0 / 2));
+    for(face_descriptor f : faces(m)) put(first, f, 7);
+    {
+      auto later = get(CGAL::dynamic_face_property_t<int>(), m);
+      for(face_descriptor f : faces(m)) put(later, f, 1);
+    }
+    std::size_t kept = 0;
+    for(face_descriptor f : faces(m)) kept += std::size_t(get(first, f) == 7);
+    QMP_EXPECT_EQ(kept, count_faces(m), what << ": a dynamic map made after the run does not alias the caller's");
+  }
+  {
     // bad input: rejected before anything changes, with and without sorting
     for(const bool sort : { false, true })
     {

@@ -139,6 +139,10 @@ void spatial_orders(const PolygonMesh& pm, VPM vpm, const GT&,
 }
 
 // Empties `pm`; a Surface_mesh keeps its property maps (the ones its user holds stay valid).
+// Not with clear_without_removing_property_maps(): it restarts the numbering of the anonymous
+// property maps (the dynamic ones), so that a dynamic map made afterwards could get the name,
+// hence the storage, of one the caller holds, and remove it when it is destroyed. Removing
+// every element and collecting the garbage keeps the numbering.
 template <typename PolygonMesh>
 void clear_keeping_property_maps(PolygonMesh& pm)
 {
@@ -147,7 +151,14 @@ void clear_keeping_property_maps(PolygonMesh& pm)
 template <typename P>
 void clear_keeping_property_maps(CGAL::Surface_mesh<P>& pm)
 {
-  pm.clear_without_removing_property_maps();
+  typedef CGAL::Surface_mesh<P> SM;
+  const std::vector<typename SM::Face_index> fs(pm.faces().begin(), pm.faces().end());
+  for(auto f : fs) pm.remove_face(f);
+  const std::vector<typename SM::Edge_index> es(pm.edges().begin(), pm.edges().end());
+  for(auto e : es) pm.remove_edge(e);
+  const std::vector<typename SM::Vertex_index> vs(pm.vertices().begin(), pm.vertices().end());
+  for(auto v : vs) pm.remove_vertex(v);
+  pm.collect_garbage();
 }
 
 // A copy of a mesh in spatial order for an algorithm that simplifies it, and the copy back.
