@@ -560,7 +560,7 @@ void test_spatial_sorting()
     QMP_EXPECT_EQ(first_border, border_vertices, what << ": a border vertex keeps its border halfedge");
     QMP_EXPECT_EQ(n, count_vertices(m), what << ": vertex count");
     const auto before = canonical(to_soup(m));
-    sorted.copy_back([](auto, auto) {});
+    sorted.copy_back();
     QMP_EXPECT(CGAL::is_valid_polygon_mesh(m), what << ": the copy back is a valid halfedge graph");
     QMP_EXPECT(canonical(to_soup(m)) == before, what << ": the copy back has the same faces");
   }

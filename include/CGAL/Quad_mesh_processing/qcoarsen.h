@@ -316,17 +316,13 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
     if(choose_parameter(get_parameter(np, internal_np::spatial_sorting), true))
     {
       constexpr bool has_ecm = !std::is_same<ECM, Default_ECM>::value;
-      typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_edge_property_t<bool>>::type Work_ECM;
-      typedef std::conditional_t<has_ecm, Work_ECM, Default_ECM> WECM;
       internal::Spatially_sorted_copy<PolygonMesh> sorted(pmesh, vpm, gt);
       PolygonMesh& work = sorted.work();
-      auto make_ecm = [&]() -> WECM {
-        if constexpr(has_ecm) return get(CGAL::dynamic_edge_property_t<bool>(), work);
-        else return Default_ECM();
-      };
-      WECM wecm = make_ecm();
-      if constexpr(has_ecm)
-        for(auto e : edges(pmesh)) put(wecm, sorted.work_edge(e), bool(get(ecm, e)));
+      // the feature edges of the copy (without a map, none: the engine is then the same type as in place)
+      auto wecm = [&]() {
+        if constexpr(has_ecm) return sorted.work_edge_map(ecm);
+        else return ecm;
+      }();
       // the attribute maps of the copy (the constant defaults when none is given: then the
       // engine is the same type as in place)
       auto wimp = [&]() {
@@ -354,10 +350,8 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
           return ualign;
       }();
       const Simplification_report r = run_on(work, VPM(get(CGAL::vertex_point, work)), wecm, wimp, walign);
-      sorted.copy_back([&](auto ew, auto ep) {
-        if constexpr(has_ecm) put(ecm, ep, bool(get(wecm, ew)));
-        (void)ew; (void)ep;
-      });
+      if constexpr(has_ecm) sorted.copy_back(ecm, wecm);
+      else sorted.copy_back();
       return r;
     }
   }

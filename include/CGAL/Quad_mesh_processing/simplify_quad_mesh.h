@@ -856,16 +856,15 @@ Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_
       if constexpr(!std::is_same<ECM, No_ecm>::value)
       {
         ECM ecm = get_parameter(np, internal_np::edge_is_constrained);
-        auto wecm = get(CGAL::dynamic_edge_property_t<bool>(), work);
-        for(auto e : edges(pmesh)) put(wecm, sorted.work_edge(e), bool(get(ecm, e)));
+        auto wecm = sorted.work_edge_map(ecm);
         const Quad_simplification_report r = internal::QMS::simplify_in_place(work, np.edge_is_constrained_map(wecm));
-        sorted.copy_back([&](auto ew, auto ep) { put(ecm, ep, bool(get(wecm, ew))); });
+        sorted.copy_back(ecm, wecm);
         return r;
       }
       else
       {
         const Quad_simplification_report r = internal::QMS::simplify_in_place(work, np);
-        sorted.copy_back([](auto, auto) {});
+        sorted.copy_back();
         return r;
       }
     }

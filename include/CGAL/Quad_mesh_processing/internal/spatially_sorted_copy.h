@@ -30,14 +30,7 @@ namespace internal {
 // qcoarsen(), a copy in the order below takes 14 % off the run, copies included (8.85-9.04 ->
 // 7.67-7.76 s; simplification 7.1-7.4 -> 6.1-6.2 s, final smoothing 0.77-0.85 -> 0.51 s,
 // attributes 0.83 -> 0.72 s).
-//
-// copy_halfedge_structure() copies the halfedge structure of `in` into the empty mesh `out`,
-// exactly (any structure a halfedge graph can hold, with borders and isolated vertices), with
-// the vertices created in the order of `vertex_order` and the faces in the order of
-// `face_order` (each a permutation of all the elements); the edges are created in the order
-// in which they are met around the faces of `face_order`, then the remaining ones. `vmap`,
-// `hmap` and `fmap` (read-write property maps of `in`) receive the descriptor of `out` that
-// each element became.
+
 // Reserves room in `pm` for `nv` vertices, `ne` edges and `nf` faces where the mesh type can.
 template <typename PolygonMesh>
 void reserve_elements(PolygonMesh&, std::size_t, std::size_t, std::size_t) {}
@@ -48,6 +41,14 @@ void reserve_elements(CGAL::Surface_mesh<P>& pm, std::size_t nv, std::size_t ne,
   pm.reserve(size_type(nv), size_type(ne), size_type(nf));
 }
 
+// copy_halfedge_structure() copies the halfedge structure of `in` into the empty mesh `out`,
+// exactly (any structure a halfedge graph can hold, with borders and isolated vertices), with
+// the vertices created in the order of `vertex_order` and the faces in the order of
+// `face_order` (each a permutation of all the elements); the edges are created in the order
+// in which they are met around the faces of `face_order`, then the remaining ones. `vmap`,
+// `hmap` and `fmap` (read-write property maps of `in`) receive the descriptor of `out` that
+// each element became. (CGAL::copy_face_graph() cannot be used: it creates the vertices in the
+// order of the edges, not in a given order, and shifts the halfedge of every face.)
 template <typename PolygonMesh, typename VMap, typename HMap, typename FMap>
 void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
                              const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
@@ -95,7 +96,7 @@ void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
 // policy: deterministic), and the faces by the first of their vertices in that order, then by
 // the vertex that follows it in the face. The points must be finite.
 template <typename PolygonMesh, typename VPM, typename GT>
-void spatial_orders(const PolygonMesh& pm, VPM vpm, const GT&,
+void spatial_orders(PolygonMesh& pm, VPM vpm, const GT&,
                     std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
                     std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order)
 {
@@ -111,7 +112,7 @@ void spatial_orders(const PolygonMesh& pm, VPM vpm, const GT&,
   CGAL::hilbert_sort(items.begin(), items.end(), CGAL::Spatial_sort_traits_adapter_3<GT, Item_point>(Item_point()));
   vertex_order.clear();
   vertex_order.reserve(vs.size());
-  auto rank = get(CGAL::dynamic_vertex_property_t<std::size_t>(), const_cast<PolygonMesh&>(pm));
+  auto rank = get(CGAL::dynamic_vertex_property_t<std::size_t>(), pm);
   for(std::size_t r = 0; r < items.size(); ++r)
   {
     vertex_order.push_back(vs[items[r].second]);
@@ -165,9 +166,10 @@ void clear_keeping_property_maps(CGAL::Surface_mesh<P>& pm)
 // The constructor makes `work()`, a copy of `pm` of the same type with the orders of
 // spatial_orders(), with the points of `vpm` in its internal
 // vertex_point map; work_edge() and work_face() give the element of the copy that an element
-// of `pm` became. copy_back() empties `pm` (a Surface_mesh keeps its property maps) and copies
-// `work()` into it in the order of `work()`, the points into its internal vertex_point map;
-// `on_edge(e_work, e_pm)` is called for every edge, for the caller's edge maps.
+// of `pm` became, and work_edge_map() carries an edge map of `pm` (the feature edges) over to
+// the copy. copy_back() empties `pm` (a Surface_mesh keeps its property maps) and copies
+// `work()` into it in the order of `work()`, the points into its internal vertex_point map and,
+// given an edge map of `pm` and the carried map, the values of the carried map back into it.
 template <typename PolygonMesh>
 class Spatially_sorted_copy
 {
@@ -180,6 +182,8 @@ class Spatially_sorted_copy
   typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<face_descriptor>>::type FMap;
 
 public:
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_edge_property_t<bool>>::type Work_edge_map;
+
   template <typename VPM, typename GT>
   Spatially_sorted_copy(PolygonMesh& pm, VPM vpm, const GT& gt)
     : pm_(pm), hmap_(get(CGAL::dynamic_halfedge_property_t<halfedge_descriptor>(), pm)),
@@ -198,8 +202,27 @@ public:
   edge_descriptor work_edge(edge_descriptor e) const { return edge(get(hmap_, halfedge(e, pm_)), work_); }
   face_descriptor work_face(face_descriptor f) const { return get(fmap_, f); }
 
+  template <typename EdgeMap>
+  Work_edge_map work_edge_map(EdgeMap em)
+  {
+    Work_edge_map w = get(CGAL::dynamic_edge_property_t<bool>(), work_);
+    for(edge_descriptor e : edges(pm_)) put(w, work_edge(e), bool(get(em, e)));
+    return w;
+  }
+
+  void copy_back()
+  {
+    copy_back_impl([](edge_descriptor, edge_descriptor) {});
+  }
+  template <typename EdgeMap>
+  void copy_back(EdgeMap em, const Work_edge_map& carried)
+  {
+    copy_back_impl([&](edge_descriptor ew, edge_descriptor ep) { put(em, ep, bool(get(carried, ew))); });
+  }
+
+private:
   template <typename EdgeFunction>
-  void copy_back(EdgeFunction on_edge)
+  void copy_back_impl(EdgeFunction on_edge)
   {
     clear_keeping_property_maps(pm_);
     std::vector<vertex_descriptor> vorder(vertices(work_).begin(), vertices(work_).end());
@@ -214,7 +237,6 @@ public:
     for(edge_descriptor e : edges(work_)) on_edge(e, edge(get(hmap, halfedge(e, work_)), pm_));
   }
 
-private:
   PolygonMesh& pm_;
   PolygonMesh work_;
   HMap hmap_;
