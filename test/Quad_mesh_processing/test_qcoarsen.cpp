@@ -18,6 +18,7 @@
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <functional>
@@ -265,6 +266,103 @@ void test_feature_quality()
     QMP_EXPECT_EQ(g1.first, g0.first, what << ": feature corners");
     QMP_EXPECT_EQ(g1.second, g0.second, what << ": feature curves");
   }
+}
+
+// The worst corner between two constrained (feature or border) edges over the quads of m:
+// the sine of the corner angle, signed by the Newell normal of the quad (1 if there is none).
+template <class Mesh, class ECM>
+double worst_constrained_corner(const Mesh& m, const ECM& ecm)
+{
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor H;
+  auto vpm = get(CGAL::vertex_point, m);
+  auto constrained = [&](H h) { return get(ecm, edge(h, m)) || is_border(opposite(h, m), m); };
+  double worst = 1.;
+  for(auto f : faces(m))
+  {
+    CGAL::Epick::Vector_3 n(0., 0., 0.);
+    for(H h : CGAL::halfedges_around_face(halfedge(f, m), m))
+    {
+      const auto p = get(vpm, source(h, m)), q = get(vpm, target(h, m));
+      n = n + CGAL::Epick::Vector_3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
+                                    (p.x() - q.x()) * (p.y() + q.y()));
+    }
+    n = n / std::sqrt(n.squared_length());
+    for(H h : CGAL::halfedges_around_face(halfedge(f, m), m))
+    {
+      if(!constrained(h) || !constrained(next(h, m))) continue;
+      const auto v = get(vpm, target(h, m));
+      const auto e1 = get(vpm, target(next(h, m), m)) - v, e2 = get(vpm, source(h, m)) - v;
+      worst = (std::min)(worst, (CGAL::cross_product(e1, e2) * n) / std::sqrt(e1.squared_length() * e2.squared_length()));
+    }
+  }
+  return worst;
+}
+
+// Structural corners: a fold (two planes at a dihedral of 147 degrees, the crease slightly
+// wavy) triangulated with skinny triangles along the crease (crease vertices 0.25 apart, the
+// next rows 1 apart), split
+// and simplified to 1/4 with the crease as a feature. The split quads of the skinny triangles
+// are bad (0.24), and they must not excuse a corner between two constrained edges that is
+// flat: such a corner (a quad alone on one side of the straight crease) stays flat, because
+// the smoothing keeps crease and border vertices on their lines. Every such corner keeps a
+// sine of at least min(0.3, the worst one of the input). Without the separate comparison of
+// these corners in the quality guards, the worst was 0.011 here (0.9998 with it).
+template <class Mesh>
+void test_structural_corners()
+{
+  const std::string what = std::string("fold with a skinny crease, ") + mesh_name<Mesh>();
+  typedef CGAL::Epick::Point_3 Point;
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> tris;
+  const int n = 40, rows = 4; // crease vertices 0..n at x = i / 4; rows k = 1..rows per side at x = j, y = +-k, z = -0.3 k
+  for(int i = 0; i <= n; ++i) pts.push_back(Point(0.25 * i, 0., 0.03 * std::sin(0.7 * i)));
+  auto row_vertex = [&](int side, int k, int j) { return std::size_t(n + 1 + ((side * rows + (k - 1)) * (n / 4 + 1)) + j); };
+  for(int side = 0; side < 2; ++side)
+    for(int k = 1; k <= rows; ++k)
+      for(int j = 0; j <= n / 4; ++j) pts.push_back(Point(double(j), side == 0 ? double(k) : -double(k), -0.3 * k));
+  for(int side = 0; side < 2; ++side)
+  {
+    auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
+      if(side == 0) tris.push_back({ a, b, c });
+      else tris.push_back({ a, c, b });
+    };
+    // the crease fans: crease vertices 4j .. 4j+4 to the row vertex j (or j+1)
+    for(int j = 0; j < n / 4; ++j)
+    {
+      for(int i = 4 * j; i < 4 * j + 2; ++i) tri(std::size_t(i), std::size_t(i + 1), row_vertex(side, 1, j));
+      tri(std::size_t(4 * j + 2), row_vertex(side, 1, j + 1), row_vertex(side, 1, j));
+      for(int i = 4 * j + 2; i < 4 * j + 4; ++i) tri(std::size_t(i), std::size_t(i + 1), row_vertex(side, 1, j + 1));
+    }
+    for(int k = 1; k < rows; ++k)
+      for(int j = 0; j < n / 4; ++j)
+      {
+        tri(row_vertex(side, k, j), row_vertex(side, k, j + 1), row_vertex(side, k + 1, j + 1));
+        tri(row_vertex(side, k, j), row_vertex(side, k + 1, j + 1), row_vertex(side, k + 1, j));
+      }
+  }
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, tris, m);
+  QMP_EXPECT(CGAL::is_valid_polygon_mesh(m) && count_faces(m) == tris.size(), what << ": the fold is a valid mesh");
+  auto ecm = get(CGAL::dynamic_edge_property_t<bool>(), m);
+  std::size_t crease = 0;
+  for(auto e : edges(m))
+  {
+    const auto p = get(CGAL::vertex_point, m, source(e, m)), q = get(CGAL::vertex_point, m, target(e, m));
+    put(ecm, e, p.y() == 0. && q.y() == 0.);
+    crease += (p.y() == 0. && q.y() == 0.) ? 1 : 0;
+  }
+  QMP_EXPECT_EQ(crease, std::size_t(n), what << ": crease edges");
+  QMP::linear_quad_split(m, CGAL::parameters::edge_is_constrained_map(ecm));
+  const double worst_quad_before = QMP::compute_statistics(m).scaled_jacobian.min;
+  const double before = worst_constrained_corner(m, ecm);
+  QMP_EXPECT(worst_quad_before < 0.3, what << ": the split has bad quads (" << worst_quad_before << ")");
+  const std::size_t target = count_faces(m) / 4;
+  run_checked(m, what, target, QMP::parameters::target_face_count(target, CGAL::parameters::edge_is_constrained_map(ecm)));
+  const double after = worst_constrained_corner(m, ecm);
+  std::cout << what << ": worst quad of the split " << worst_quad_before << ", worst constrained corner " << before
+            << " -> " << after << std::endl;
+  QMP_EXPECT(after >= (std::min)(0.3, before) - 1e-9,
+             what << ": worst corner between constrained edges " << after << ", expected >= min(0.3, " << before << ")");
 }
 
 template <class Mesh>
@@ -671,6 +769,7 @@ void run_all()
   test_importance<Mesh>();
   test_feature_cube<Mesh>();
   test_feature_quality<Mesh>();
+  test_structural_corners<Mesh>();
   test_determinism_and_cancel<Mesh>();
   test_concurrency<Mesh>();
   test_spatial_sorting<Mesh>();

@@ -164,6 +164,11 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * edges, simplified to 1/4, the guard of the qeMerge and the merged doublet quads raise the
  * minimum scaled Jacobian from 0 (269 quads below 0.05, flat corners between two feature
  * edges) to 0.28 and the median from 0.81 to 0.85, for 0.7 points fewer ideal vertices.
+ * Corners between two feature or border edges (structural corners) are compared on their
+ * own, in both merges and in the edge rotations: the worst of them after must be at least
+ * `min(bound, the worst of them before)`. No smoothing moves such a corner off its curves, so
+ * a flat one stays flat, and a bad quad of the region (the split of a skinny triangle) must not
+ * excuse it (fandisk at 1/4: worst quad 0.024 -> 0.304).
  * qeMerge uses the operator's placement (group centroids).
  * The quadrics of merged vertices are summed and never recomputed after smoothing.
  *

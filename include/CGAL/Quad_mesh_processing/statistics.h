@@ -80,16 +80,11 @@ struct Quad_mesh_statistics
   Polychords polychords;
 };
 
-/*!
- * \ingroup PkgQuadMeshProcessingRef
- *
- * returns the scaled Jacobian of the quad with corners `p[0..3]` in face order:
- * `n = unit(cross(p2 - p0, p3 - p1))`; at corner `i`, `e1 = p(i+1) - p(i)`,
- * `e2 = p(i-1) - p(i)`, `sj_i = dot(n, cross(e1, e2)) / (|e1| |e2|)`; the
- * result is `min_i sj_i`. A zero-length edge or a zero normal gives 0.
- */
+namespace internal {
+
+// The four corner terms sj_i of scaled_jacobian() (all 0 for a zero normal).
 template <typename Point_3>
-double scaled_jacobian(const std::array<Point_3, 4>& p)
+std::array<double, 4> corner_scaled_jacobians(const std::array<Point_3, 4>& p)
 {
   auto sub = [](const Point_3& a, const Point_3& b) {
     return std::array<double, 3>{ CGAL::to_double(a.x()) - CGAL::to_double(b.x()),
@@ -102,19 +97,37 @@ double scaled_jacobian(const std::array<Point_3, 4>& p)
   auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   };
+  std::array<double, 4> sj{ { 0., 0., 0., 0. } };
   std::array<double, 3> n = cross(sub(p[2], p[0]), sub(p[3], p[1]));
   const double nl = std::sqrt(dot(n, n));
-  if(!(nl > 0.)) return 0.;
+  if(!(nl > 0.)) return sj;
   for(double& c : n) c /= nl;
-  double sj = 1.;
   for(int i = 0; i < 4; ++i)
   {
     const std::array<double, 3> e1 = sub(p[(i + 1) % 4], p[i]);
     const std::array<double, 3> e2 = sub(p[(i + 3) % 4], p[i]);
     const double l = std::sqrt(dot(e1, e1)) * std::sqrt(dot(e2, e2));
-    const double s = (l > 0.) ? dot(n, cross(e1, e2)) / l : 0.;
-    sj = (std::min)(sj, s);
+    sj[std::size_t(i)] = (l > 0.) ? dot(n, cross(e1, e2)) / l : 0.;
   }
+  return sj;
+}
+
+} // namespace internal
+
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ *
+ * returns the scaled Jacobian of the quad with corners `p[0..3]` in face order:
+ * `n = unit(cross(p2 - p0, p3 - p1))`; at corner `i`, `e1 = p(i+1) - p(i)`,
+ * `e2 = p(i-1) - p(i)`, `sj_i = dot(n, cross(e1, e2)) / (|e1| |e2|)`; the
+ * result is `min_i sj_i`. A zero-length edge or a zero normal gives 0.
+ */
+template <typename Point_3>
+double scaled_jacobian(const std::array<Point_3, 4>& p)
+{
+  const std::array<double, 4> c = internal::corner_scaled_jacobians(p);
+  double sj = 1.;
+  for(double x : c) sj = (std::min)(sj, x);
   return sj;
 }
 

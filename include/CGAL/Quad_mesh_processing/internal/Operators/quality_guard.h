@@ -9,6 +9,8 @@
 // min(bound, the second): an operation may keep a bad quad bad, but may not
 // make a good region bad (a flat corner between two feature edges, a quad
 // alone on one side of a straight line).
+//
+// Structural corners (structural_corners.h) are compared on their own.
 
 #ifndef CGAL_QUAD_MESH_PROCESSING_INTERNAL_OPERATORS_QUALITY_GUARD_H
 #define CGAL_QUAD_MESH_PROCESSING_INTERNAL_OPERATORS_QUALITY_GUARD_H
@@ -19,6 +21,7 @@
 #include <CGAL/Quad_mesh_processing/statistics.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/refinement_helpers.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/structural_corners.h>
 
 #include <CGAL/boost/graph/iterator.h>
 
@@ -36,7 +39,13 @@ struct Quality_change
 {
   double before = 1.;
   double after = 1.;
-  bool acceptable(double bound = default_quality_bound) const { return after >= (std::min)(bound, before); }
+  // the worst corner terms of scaled_jacobian() between two constrained edges (1: none, or not measured)
+  double structural_before = 1.;
+  double structural_after = 1.;
+  bool acceptable(double bound = default_quality_bound) const
+  {
+    return after >= (std::min)(bound, before) && structural_after >= (std::min)(bound, structural_before);
+  }
 };
 
 // A vertex on a feature edge or on the border.
@@ -72,21 +81,26 @@ bool touches_constraints(const Polychord_collapse_plan<PolygonMesh, Point>& plan
 
 // The quads around the merged pair of a planned quad vertex merge (without the merged quad):
 // before with their corners, after with the merged vertex at the planned position; the two quads
-// through a removed doublet count before, the quad merged from them counts after.
-template <typename PolygonMesh, typename VPM, typename Point>
+// through a removed doublet count before, the quad merged from them counts after. With `ecm`,
+// also the structural corners of the quads around the pair (the edges keep their flags; the two
+// edges to b, resp. d, become one with the union of their flags) and of the quads merged from
+// doublets.
+template <typename PolygonMesh, typename VPM, typename Point, typename ECM>
 Quality_change diagonal_collapse_quality(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm,
-                                         const VPM& vpm)
+                                         const VPM& vpm, const ECM* ecm)
 {
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::vertex_descriptor vertex_descriptor;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
   Quality_change q;
   const typename GTr::face_descriptor f0 = face(plan.h, pm);
+  const bool flag_b = plan.feature_ab || plan.feature_cb, flag_d = plan.feature_ad || plan.feature_cd;
   for(vertex_descriptor x : { plan.a, plan.c })
     for(halfedge_descriptor k : CGAL::halfedges_around_target(x, pm))
     {
       if(is_border(k, pm) || face(k, pm) == f0) continue;
       std::array<Point, 4> p, pn;
+      std::array<bool, 4> cb{ { false, false, false, false } }, ca = cb;
       bool through_doublet = false;
       halfedge_descriptor t = k;
       for(std::size_t i = 0; i < 4; ++i, t = next(t, pm))
@@ -95,9 +109,25 @@ Quality_change diagonal_collapse_quality(const Diagonal_collapse_plan<PolygonMes
         if((plan.doublet_b && w == plan.b) || (plan.doublet_d && w == plan.d)) through_doublet = true;
         p[i] = get(vpm, w);
         pn[i] = (w == plan.a || w == plan.c) ? plan.position : p[i];
+        if(ecm)
+        {
+          // the edge w -> target(next(t))
+          const halfedge_descriptor g = next(t, pm);
+          cb[i] = is_constrained_edge(g, pm, *ecm);
+          const vertex_descriptor u = source(g, pm), v = target(g, pm);
+          const bool merged_end = u == plan.a || u == plan.c || v == plan.a || v == plan.c;
+          if(merged_end && (u == plan.b || v == plan.b)) ca[i] = cb[i] || flag_b;
+          else if(merged_end && (u == plan.d || v == plan.d)) ca[i] = cb[i] || flag_d;
+          else ca[i] = cb[i];
+        }
       }
       q.before = (std::min)(q.before, scaled_jacobian(p));
       if(!through_doublet) q.after = (std::min)(q.after, scaled_jacobian(pn));
+      if(ecm)
+      {
+        q.structural_before = (std::min)(q.structural_before, worst_structural_corner(p, cb));
+        if(!through_doublet) q.structural_after = (std::min)(q.structural_after, worst_structural_corner(pn, ca));
+      }
     }
   for(int i = 0; i < 2; ++i)
   {
@@ -105,8 +135,26 @@ Quality_change diagonal_collapse_quality(const Diagonal_collapse_plan<PolygonMes
     const auto& m = i == 0 ? plan.merged_b : plan.merged_d;
     const std::array<Point, 4> p = { plan.position, get(vpm, m[1]), get(vpm, m[2]), get(vpm, m[3]) };
     q.after = (std::min)(q.after, scaled_jacobian(p));
+    if(!ecm) continue;
+    // its edges exist: m[1] and m[3] are joined to a or to c (the merged vertex m[0])
+    auto flag = [&](vertex_descriptor u, vertex_descriptor v) {
+      const std::pair<halfedge_descriptor, bool> e = halfedge(u, v, pm);
+      return e.second && is_constrained_edge(e.first, pm, *ecm);
+    };
+    const std::array<bool, 4> c = { flag(plan.a, m[1]) || flag(plan.c, m[1]), flag(m[1], m[2]), flag(m[2], m[3]),
+                                    flag(m[3], plan.a) || flag(m[3], plan.c) };
+    q.structural_after = (std::min)(q.structural_after, worst_structural_corner(p, c));
   }
   return q;
+}
+
+template <typename PolygonMesh, typename VPM, typename Point>
+Quality_change diagonal_collapse_quality(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm,
+                                         const VPM& vpm)
+{
+  return diagonal_collapse_quality(
+      plan, pm, vpm,
+      static_cast<const Static_boolean_property_map<typename boost::graph_traits<PolygonMesh>::edge_descriptor, false>*>(nullptr));
 }
 
 // The quads of a planned polychord collapse: before, the strip and the faces around the merged
@@ -134,17 +182,38 @@ Quality_change polychord_collapse_quality(const Polychord_collapse_plan<PolygonM
 
 // The quads of a planned local rebuild (the quad edge merge): before, the replaced region
 // and the outside quads with a moving corner; after, the new quads and those outside quads
-// with their corners at the planned positions.
-template <typename PolygonMesh, typename VPM, typename Point>
-Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm)
+// with their corners at the planned positions. With `ecm`, also their structural corners (the
+// flags of the new quads' edges: a kept edge keeps its own, a new one takes the plan's flag, or
+// is a border edge when no new quad is on its other side). Call after plan.validate().
+template <typename PolygonMesh, typename VPM, typename Point, typename ECM>
+Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
+                                     const ECM* ecm)
 {
   Quality_change q;
-  for(auto f : plan.region) q.before = (std::min)(q.before, scaled_jacobian(quad_points<VPM>(f, pm, vpm)));
+  for(auto f : plan.region)
+  {
+    const std::array<Point, 4> p = quad_points<VPM>(f, pm, vpm);
+    q.before = (std::min)(q.before, scaled_jacobian(p));
+    if(ecm) q.structural_before = (std::min)(q.structural_before, worst_structural_corner(p, constrained_edges(f, pm, *ecm)));
+  }
   for(const auto& Q : plan.quads)
   {
     const std::array<Point, 4> p = { plan.pos[std::size_t(Q[0])], plan.pos[std::size_t(Q[1])], plan.pos[std::size_t(Q[2])],
                                      plan.pos[std::size_t(Q[3])] };
     q.after = (std::min)(q.after, scaled_jacobian(p));
+    if(!ecm) continue;
+    std::array<bool, 4> c{ { false, false, false, false } };
+    for(std::size_t i = 0; i < 4; ++i)
+    {
+      const int u = Q[i], v = Q[(i + 1) % 4];
+      if(const auto* kh = plan.kept.find(directed_key(u, v))) { c[i] = is_constrained_edge(*kh, pm, *ecm); continue; }
+      const bool* fl = plan.edge_flags.find(undirected_key(u, v));
+      bool twin = false; // a new quad on the other side
+      for(const auto& R : plan.quads)
+        for(std::size_t j = 0; j < 4 && !twin; ++j) twin = R[j] == v && R[(j + 1) % 4] == u;
+      c[i] = (fl && *fl) || !twin;
+    }
+    q.structural_after = (std::min)(q.structural_after, worst_structural_corner(p, c));
   }
   for(std::size_t i = 0; i < plan.vd.size(); ++i)
   {
@@ -154,9 +223,50 @@ Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& pl
       if(is_border(h, pm)) continue;
       const auto g = face(h, pm);
       if(std::find(plan.region.begin(), plan.region.end(), g) != plan.region.end()) continue;
-      q.before = (std::min)(q.before, scaled_jacobian(quad_points<VPM>(g, pm, vpm)));
-      q.after = (std::min)(q.after, scaled_jacobian(plan.new_corners(g, pm, vpm)));
+      const std::array<Point, 4> p = quad_points<VPM>(g, pm, vpm), pn = plan.new_corners(g, pm, vpm);
+      q.before = (std::min)(q.before, scaled_jacobian(p));
+      q.after = (std::min)(q.after, scaled_jacobian(pn));
+      if(ecm)
+      {
+        const std::array<bool, 4> c = constrained_edges(g, pm, *ecm);
+        q.structural_before = (std::min)(q.structural_before, worst_structural_corner(p, c));
+        q.structural_after = (std::min)(q.structural_after, worst_structural_corner(pn, c));
+      }
     }
+  }
+  return q;
+}
+
+template <typename PolygonMesh, typename VPM, typename Point>
+Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm)
+{
+  return local_rebuild_quality(
+      plan, pm, vpm,
+      static_cast<const Static_boolean_property_map<typename boost::graph_traits<PolygonMesh>::edge_descriptor, false>*>(nullptr));
+}
+
+// The two quads of a planned edge rotation and the outside quads whose corners move; with
+// the mesh, also the structural corners of the two old and the two new quads (the moved
+// ends are neither feature nor border vertices, so the outside quads have none that moves).
+template <typename PolygonMesh, typename Point, typename VPM, typename ECM>
+Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm,
+                                     const VPM& vpm, const ECM& ecm)
+{
+  Quality_change q;
+  for(const auto& p : plan.old_quads) q.before = (std::min)(q.before, scaled_jacobian(p));
+  for(const auto& p : plan.new_quads) q.after = (std::min)(q.after, scaled_jacobian(p));
+  std::array<bool, 6> c;
+  for(std::size_t i = 0; i < 6; ++i) c[i] = is_constrained_edge(plan.H[i], pm, ecm);
+  // old quads (hex0..hex3) and (hex3..hex0), new ones from hex[s] and hex[s+3]; the rotated
+  // edge and the new diagonal are neither feature nor border edges
+  for(std::size_t k = 0; k < 2; ++k)
+  {
+    const std::size_t o = 3 * k, n = std::size_t(plan.s) + 3 * k;
+    std::array<bool, 4> co{ { c[o], c[o + 1], c[o + 2], false } }, cn{ { c[n % 6], c[(n + 1) % 6], c[(n + 2) % 6], false } };
+    std::array<Point, 4> po;
+    for(std::size_t i = 0; i < 4; ++i) po[i] = get(vpm, plan.hex[(o + i) % 6]);
+    q.structural_before = (std::min)(q.structural_before, worst_structural_corner(po, co));
+    q.structural_after = (std::min)(q.structural_after, worst_structural_corner(plan.new_quads[k], cn));
   }
   return q;
 }

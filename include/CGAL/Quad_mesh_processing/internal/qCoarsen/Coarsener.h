@@ -851,7 +851,7 @@ public:
           h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan,
           relax);
       if(!r) { ++report_.rotation_refusals; continue; }
-      if(!Operators::edge_rotation_quality(plan).acceptable(rotation_quality_)) { ++report_.rotation_quality_refusals; continue; }
+      if(!Operators::edge_rotation_quality(plan, pm_, vpm_, ecm_).acceptable(rotation_quality_)) { ++report_.rotation_quality_refusals; continue; }
       Operators::apply_rotate_quad_edge(plan, pm_, vpm_);
       for(std::size_t i : { std::size_t(0), std::size_t(3), std::size_t(s), std::size_t(s) + 3 }) refresh_info(plan.hex[i]);
       if(touched) touched->insert(touched->end(), plan.hex.begin(), plan.hex.end());
@@ -968,7 +968,7 @@ public:
   // it, fandisk at 1/4 kept 374 merges that left a quad below 0.01).
   bool quality_ok(const Operators::Diagonal_collapse_plan<PolygonMesh, Point>& plan) const
   {
-    return Operators::diagonal_collapse_quality(plan, pm_, vpm_).acceptable(quality_bound_);
+    return Operators::diagonal_collapse_quality(plan, pm_, vpm_, &ecm_).acceptable(quality_bound_);
   }
 
   // The same guard for the qeMerge (Operators::local_rebuild_quality()): the new quads and
@@ -978,7 +978,7 @@ public:
   template <typename Plan>
   bool qe_quality_ok(const Plan& plan) const
   {
-    return Operators::local_rebuild_quality(plan, pm_, vpm_).acceptable(quality_bound_);
+    return Operators::local_rebuild_quality(plan, pm_, vpm_, &ecm_).acceptable(quality_bound_);
   }
 
   bool check_error(const Vec& p)
