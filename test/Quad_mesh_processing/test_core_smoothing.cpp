@@ -3,7 +3,8 @@
 // smooth_quad_mesh(): quality improves, vertices stay on the reference surface
 // and curves, corners and constrained vertices stay, no quad is ever inverted.
 // improve_quad_shapes(): a quad with a corner close to 180 degrees is repaired by
-// moving single vertices; constrained and border vertices stay.
+// moving single vertices; constrained and border vertices stay. With the mean objective
+// the median rises, the worst quad keeps its floor and the vertices stay on the reference.
 
 #include "test_mesh_types.h"
 
@@ -221,9 +222,90 @@ void test_worst_quads()
   }
 }
 
+// Shape_objective::mean_quad: on a planar grid with jittered interior vertices the median and
+// the mean scaled Jacobian rise, the worst quad stays at least min(0.5, its value before), the
+// border stays; on a cube projected onto the sphere the vertices stay on the reference and no
+// quad inverts; a threshold of 0 moves nothing.
+template <class Mesh>
+void test_mean_quads()
+{
+  const std::string what = std::string("improve_quad_shapes mean_quad, ") + mesh_name<Mesh>();
+  auto mean_sj = [](const Mesh& m) {
+    double s = 0.;
+    std::size_t n = 0;
+    auto vpm = get(CGAL::vertex_point, m);
+    for(auto f : faces(m)) { s += QMP::scaled_jacobian(QMP::internal::Operators::quad_points(f, m, vpm)); ++n; }
+    return s / double(n);
+  };
+  {
+    Mesh m;
+    QMP::make_quad_grid(12, 12, m, 12., 12.);
+    auto vpm = get(CGAL::vertex_point, m);
+    CGAL::Random rng(7);
+    for(auto v : vertices(m))
+      if(!QMP::internal::is_boundary_vertex(v, m))
+      {
+        const Point_3 p = get(vpm, v);
+        put(vpm, v, Point_3(p.x() + rng.get_double(-0.3, 0.3), p.y() + rng.get_double(-0.3, 0.3), 0.));
+      }
+    std::vector<Point_3> border;
+    for(auto v : vertices(m)) if(QMP::internal::is_boundary_vertex(v, m)) border.push_back(get(vpm, v));
+    const auto before = QMP::compute_statistics(m).scaled_jacobian;
+    const double mean_before = mean_sj(m);
+    const std::size_t moves = QMP::improve_quad_shapes(m, static_cast<const QMP::Reference_surface<Kernel>*>(nullptr),
+                                                       QMP::parameters::shape_objective(QMP::Shape_objective::mean_quad));
+    const auto after = QMP::compute_statistics(m).scaled_jacobian;
+    const double mean_after = mean_sj(m);
+    std::cout << what << ": jittered grid, " << moves << " moves, SJ min " << before.min << " -> " << after.min << ", median "
+              << before.median << " -> " << after.median << ", mean " << mean_before << " -> " << mean_after << std::endl;
+    QMP_EXPECT(moves > 0, what << ": moves");
+    QMP_EXPECT(after.median > before.median + 0.05 && after.median > 0.97, what << ": median " << before.median << " -> " << after.median);
+    QMP_EXPECT(mean_after > mean_before, what << ": mean " << mean_before << " -> " << mean_after);
+    QMP_EXPECT(after.min >= (std::min)(0.5, before.min), what << ": worst quad " << before.min << " -> " << after.min);
+    QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": valid");
+    std::size_t k = 0;
+    for(auto v : vertices(m))
+    {
+      QMP_EXPECT(get(vpm, v).z() == 0., what << ": stays in the plane");
+      if(QMP::internal::is_boundary_vertex(v, m)) QMP_EXPECT(get(vpm, v) == border[k++], what << ": a border vertex moved");
+    }
+    // a threshold of 0: no vertex has a mean below it
+    const Soup s0 = to_soup(m);
+    QMP_EXPECT_EQ(QMP::improve_quad_shapes(m, static_cast<const QMP::Reference_surface<Kernel>*>(nullptr),
+                                           QMP::parameters::shape_objective(QMP::Shape_objective::mean_quad,
+                                                                            QMP::parameters::quality_threshold(0.))),
+                  0u, what << ": threshold 0");
+    const Soup s1 = to_soup(m);
+    QMP_EXPECT(s0.points == s1.points, what << ": threshold 0 leaves the mesh unchanged");
+  }
+  {
+    Mesh ref;
+    QMP::make_split_icosahedron(4, ref, 1.);
+    auto rp = get(CGAL::vertex_point, ref);
+    for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
+    const QMP::Reference_surface<Kernel> reference(ref);
+    Mesh m;
+    QMP::make_quad_cube(6, m, 2.);
+    auto vpm = get(CGAL::vertex_point, m);
+    for(auto v : vertices(m)) put(vpm, v, reference.project(CGAL::ORIGIN + (get(vpm, v) - Point_3(1, 1, 1))));
+    const auto before = QMP::compute_statistics(m).scaled_jacobian;
+    QMP::improve_quad_shapes(m, &reference, QMP::parameters::shape_objective(QMP::Shape_objective::mean_quad));
+    const auto after = QMP::compute_statistics(m).scaled_jacobian;
+    std::cout << what << ": projected cube, SJ min " << before.min << " -> " << after.min << ", median " << before.median << " -> "
+              << after.median << std::endl;
+    QMP_EXPECT(all_quads_positive(m) && QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": projected cube valid");
+    QMP_EXPECT(after.median > before.median, what << ": projected cube median " << before.median << " -> " << after.median);
+    QMP_EXPECT(after.min >= (std::min)(0.5, before.min), what << ": projected cube worst " << before.min << " -> " << after.min);
+    double worst = 0.;
+    for(auto v : vertices(m)) worst = std::max(worst, reference.squared_distance(get(vpm, v)));
+    QMP_EXPECT(worst < 1e-20, what << ": on the reference, d^2 = " << worst);
+  }
+}
+
 int main()
 {
   test_worst_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_worst_quads<Polyhedron>());
+  test_mean_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_mean_quads<Polyhedron>());
   test_plane<SM>(); QMP_ALSO_ON_POLYHEDRON(test_plane<Polyhedron>());
   test_cube_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_cube_features<Polyhedron>());
   test_sphere_never_inverts<SM>(); QMP_ALSO_ON_POLYHEDRON(test_sphere_never_inverts<Polyhedron>());

@@ -538,6 +538,31 @@ void test_parameters()
   QMP_EXPECT_EQ(count_faces(m3), f0, what << ": the rejected call leaves the mesh unchanged");
 }
 
+// The mean-quality shape passes after the final smoothing (shape_iterations): the split
+// icosahedron (a sphere) simplified to 1/4 with the default 3 sweeps and with none ends with the
+// same connectivity (the passes only move vertices), a higher median scaled Jacobian, a worst
+// quad no lower than min(0.5, the worst without them), and every vertex as close to the input.
+template <class Mesh>
+void test_shape_iterations()
+{
+  const std::string what = std::string("split icosahedron, shape iterations, ") + mesh_name<Mesh>();
+  Mesh m[2];
+  for(Mesh& x : m) QMP::make_split_icosahedron(3, x);
+  const Mesh input = m[0];
+  const std::size_t target = count_faces(m[0]) / 4;
+  run_checked(m[0], what + " 3", target, QMP::parameters::target_face_count(target));
+  run_checked(m[1], what + " 0", target, QMP::parameters::target_face_count(target, QMP::parameters::shape_iterations(0u)));
+  const Soup s0 = to_soup(m[0]), s1 = to_soup(m[1]);
+  QMP_EXPECT(s0.faces == s1.faces, what << ": the same faces with and without the shape passes");
+  QMP_EXPECT(s0.points != s1.points, what << ": the shape passes moved vertices");
+  const auto a = QMP::compute_statistics(m[0]).scaled_jacobian, b = QMP::compute_statistics(m[1]).scaled_jacobian;
+  std::cout << what << ": SJ median " << b.median << " -> " << a.median << ", min " << b.min << " -> " << a.min << std::endl;
+  QMP_EXPECT(a.median > b.median + 0.01, what << ": median " << b.median << " -> " << a.median);
+  QMP_EXPECT(a.min >= (std::min)(0.5, b.min), what << ": worst quad " << b.min << " -> " << a.min);
+  const double e0 = QMP::hausdorff_error(input, m[0], 4000).relative, e1 = QMP::hausdorff_error(input, m[1], 4000).relative;
+  QMP_EXPECT(e0 <= 1.25 * e1, what << ": Hausdorff " << e1 << " -> " << e0);
+}
+
 // The geometric error factor of the cost (geometric_error_scale): on a flat grid with a narrow bump,
 // simplified to 1/4, the quadric error keeps the operations off the bump, so the Hausdorff error is
 // much lower than with the factor left out (0); a negative or NaN scale is rejected.
@@ -762,6 +787,7 @@ void run_all()
   test_parameters<Mesh>();
   test_fast_attributes<Mesh>();
   test_geometric_error<Mesh>();
+  test_shape_iterations<Mesh>();
   test_torus<Mesh>();
   test_torus_regular_steps<Mesh>();
   test_cube<Mesh>();

@@ -23,15 +23,28 @@
 namespace CGAL {
 namespace Quad_mesh_processing {
 
+/*!
+ * \ingroup PkgQuadMeshProcessingRef
+ * What `improve_quad_shapes()` maximizes at a vertex.
+ */
+enum class Shape_objective
+{
+  worst_quad, ///< the smallest scaled Jacobian of the vertex's quads (raises the worst quads)
+  mean_quad   ///< the mean scaled Jacobian of the vertex's quads, the worst one kept above a floor (raises the median)
+};
+
 namespace internal_np {
 using namespace CGAL::internal_np;
 enum quality_threshold_t { quality_threshold };
+enum shape_objective_t { shape_objective };
 } // namespace internal_np
 
 namespace parameters {
 using namespace CGAL::parameters;
 /// the scaled Jacobian below which `improve_quad_shapes()` moves the vertices of a quad (`double`).
 CGAL_QMP_NAMED_PARAMETER(quality_threshold)
+/// what `improve_quad_shapes()` maximizes at a vertex (`Shape_objective`).
+CGAL_QMP_NAMED_PARAMETER(shape_objective)
 } // namespace parameters
 
 /*!
@@ -56,11 +69,25 @@ CGAL_QMP_NAMED_PARAMETER(quality_threshold)
  * shapes on average, but next to irregular vertices a centroid can leave a
  * corner close to 180 degrees; this pass removes most of these.
  *
+ * With `shape_objective(Shape_objective::mean_quad)` (not in the seed) the
+ * pass raises the typical quad instead: it visits the vertices whose incident
+ * quads have a mean scaled Jacobian below `quality_threshold` (default 0.99
+ * in this mode) and maximizes that mean by the same pattern search, in the
+ * tangent plane; only the best position is projected onto `reference`. The
+ * projected position is committed when it strictly raises the mean, keeps the
+ * smallest scaled Jacobian of the incident quads at least `min(0.5, its value
+ * before)`, and passes the exact corner test. Centroidal smoothing balances
+ * the edge lengths around a vertex but not the angles, and on a mesh coarsened
+ * from a linear split the angles are what the median scaled Jacobian lacks:
+ * elephant at 1/4 of its split, after qCoarsen's smoothing, median 0.931, then
+ * 0.955 after two sweeps of this mode, with the same Hausdorff error.
+ *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
  * \tparam Kernel the kernel of the reference surface
  * \param reference the surface the vertices stay on (may be `nullptr`: the moves stay in the tangent plane)
  * \cgalNamedParamsBegin
- *   \cgalParamNBegin{quality_threshold} \cgalParamDescription{quads with a smaller scaled Jacobian are improved} \cgalParamDefault{0.5} \cgalParamNEnd
+ *   \cgalParamNBegin{shape_objective} \cgalParamDescription{what is maximized at a vertex} \cgalParamDefault{`Shape_objective::worst_quad`} \cgalParamNEnd
+ *   \cgalParamNBegin{quality_threshold} \cgalParamDescription{vertices whose quads have a smaller scaled Jacobian (the smallest; the mean with `mean_quad`) are moved} \cgalParamDefault{0.5; 0.99 with `mean_quad`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{number of sweeps} \cgalParamDefault{3} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{the ends of constrained edges never move} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_is_constrained_map} \cgalParamDescription{constrained vertices never move} \cgalParamDefault{none} \cgalParamNEnd
@@ -89,7 +116,13 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
                               CGAL::Constant_property_map<typename GT::edge_descriptor, bool>(false));
   auto vcm = choose_parameter(get_parameter(np, internal_np::vertex_is_constrained),
                               CGAL::Constant_property_map<vertex_descriptor, bool>(false));
-  const double threshold = choose_parameter(get_parameter(np, internal_np::quality_threshold), 0.5);
+  const Shape_objective objective =
+      choose_parameter(get_parameter(np, internal_np::shape_objective), Shape_objective::worst_quad);
+  const bool mean_mode = objective == Shape_objective::mean_quad;
+  const double threshold = choose_parameter(get_parameter(np, internal_np::quality_threshold), mean_mode ? 0.99 : 0.5);
+  // the smallest scaled Jacobian of the quads of a vertex moved by the mean objective stays at
+  // least min(mean_floor, its value before)
+  const double mean_floor = 0.5;
   const unsigned int sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 3u);
 
   auto to_a = [](const Point& p) { return V3{ CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) }; };
@@ -98,14 +131,22 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
 
   std::vector<face_descriptor> ring;
   std::vector<V3> ring_normals;
-  // smallest scaled Jacobian of the ring quads with v at q
+  // the objective at v moved to q: the smallest scaled Jacobian of the ring quads (worst_quad),
+  // or their mean, -1 when their smallest falls below ring_floor (mean_quad)
+  double ring_floor = 0.;
   auto ring_quality = [&](vertex_descriptor v, const Point& q) {
     const Point old = get(vpm, v);
     put(vpm, v, q);
-    double s = 1.;
-    for(face_descriptor f : ring) s = (std::min)(s, scaled_jacobian(internal::Operators::quad_points(f, pmesh, vpm)));
+    double s = 1., sum = 0.;
+    for(face_descriptor f : ring)
+    {
+      const double x = scaled_jacobian(internal::Operators::quad_points(f, pmesh, vpm));
+      s = (std::min)(s, x);
+      sum += x;
+    }
     put(vpm, v, old);
-    return s;
+    if(!mean_mode) return s;
+    return s < ring_floor ? -1. : sum / double(ring.size());
   };
 
   std::size_t moves = 0;
@@ -119,15 +160,23 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
       // combinatorial tests and the current quality first: most vertices stop here
       ring.clear();
       bool free = true;
-      double q0 = 1.;
+      double q0 = 1., sum0 = 0.;
       for(auto h : CGAL::halfedges_around_target(v, pmesh))
       {
         if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, edge(h, pmesh))) { free = false; break; }
         if(!internal::Operators::is_quad_face(face(h, pmesh), pmesh)) { free = false; break; }
         ring.push_back(face(h, pmesh));
-        q0 = (std::min)(q0, scaled_jacobian(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm)));
+        const double x = scaled_jacobian(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm));
+        q0 = (std::min)(q0, x);
+        sum0 += x;
       }
-      if(!free || ring.size() < 3 || !(q0 < threshold)) continue;
+      if(!free || ring.size() < 3) continue;
+      if(mean_mode)
+      {
+        ring_floor = (std::min)(mean_floor, q0);
+        q0 = sum0 / double(ring.size());
+      }
+      if(!(q0 < threshold)) continue;
       ring_normals.clear();
       double mean_edge = 0.;
       for(auto h : CGAL::halfedges_around_target(v, pmesh))
@@ -168,7 +217,8 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
           const double c = std::cos(0.25 * 3.14159265358979323846 * k), s = std::sin(0.25 * 3.14159265358979323846 * k);
           V3 x;
           for(int i = 0; i < 3; ++i) x[i] = best[i] + step * (c * t1[i] + s * t2[i]);
-          const Point xp = reference ? reference->project(to_p(x)) : to_p(x);
+          // the mean objective searches the tangent plane and projects the best position only
+          const Point xp = reference && !mean_mode ? reference->project(to_p(x)) : to_p(x);
           const double qx = ring_quality(v, xp);
           if(qx > cand_q) { cand_q = qx; cand_best = to_a(xp); }
         }
@@ -176,6 +226,11 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
         else step *= 0.5;
       }
       if(!(best_q > q0)) continue;
+      if(mean_mode && reference)
+      {
+        best = to_a(reference->project(to_p(best)));
+        if(!(ring_quality(v, to_p(best)) > q0)) continue;
+      }
       const Point bp = to_p(best);
       if(!internal::ring_valid_at(v, bp, ring, ring_normals, pmesh, vpm, gt, internal::no_quality_test)) continue;
       put(vpm, v, bp);

@@ -35,6 +35,7 @@ enum valence_penalty_t { valence_penalty };
 enum irregular_vertex_factor_t { irregular_vertex_factor };
 enum geometric_error_scale_t { geometric_error_scale };
 enum local_smoothing_iterations_t { local_smoothing_iterations };
+enum shape_iterations_t { shape_iterations };
 enum edge_rotations_t { edge_rotations };
 } // namespace internal_np
 
@@ -73,6 +74,10 @@ CGAL_QMP_QC_PARAM(geometric_error_scale)
 /// passes of the importance-weighted centroidal smoothing (seed 4.3.3.1) applied to the vertices of the
 /// one-ring quads of each operation (`unsigned int`). Default: 1; 0 smooths only at the end.
 CGAL_QMP_QC_PARAM(local_smoothing_iterations)
+/// \ingroup PkgQuadMeshProcessingRef
+/// sweeps of `improve_quad_shapes()` with `Shape_objective::mean_quad` after the final smoothing of
+/// `qcoarsen()` (`unsigned int`). Default: 3; 0 leaves them out.
+CGAL_QMP_QC_PARAM(shape_iterations)
 /// \ingroup PkgQuadMeshProcessingRef
 /// whether `qcoarsen()` applies valence-improving `rotate_quad_edge()` rotations around each
 /// operation and over the whole mesh before the final smoothing (`bool`). Default: `true`;
@@ -193,6 +198,11 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * Once more at the end, as the seed reports is fastest (4.3.4):
  * `smooth_quad_mesh()` with the importance as face weights, projected onto the
  * input (`Reference_surface` of the input with its feature edges); it never inverts a quad.
+ * Then (not in the seed) `improve_quad_shapes()` raises the worst quads (below 0.5), and
+ * `shape_iterations` sweeps of it with `Shape_objective::mean_quad` raise the typical one:
+ * each free vertex moves, in its tangent plane and projected onto the input, to where the mean
+ * scaled Jacobian of its quads is largest, the worst of them kept at least `min(0.5, before)`
+ * (elephant at 1/4: median 0.931 -> 0.958, Hausdorff 0.0075 -> 0.0070 d_B).
  *
  * <b>Spatial sorting</b> (not in the seed). With `spatial_sorting` (the default) and the
  * internal vertex points, the simplification runs on a copy of `pmesh` (of the same type)
@@ -237,7 +247,8 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  *   \cgalParamNBegin{irregular_vertex_factor} \cgalParamDescription{the factor `c` (at least 1)} \cgalParamDefault{8} \cgalParamNEnd
  *   \cgalParamNBegin{geometric_error_scale} \cgalParamDescription{the scale `k` of the geometric error factor, relative to `d_B` (0: none)} \cgalParamDefault{2e-4} \cgalParamNEnd
  *   \cgalParamNBegin{local_smoothing_iterations} \cgalParamDescription{smoothing passes after each operation} \cgalParamDefault{1} \cgalParamNEnd
- *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none)} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none, and no shape improvement)} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{shape_iterations} \cgalParamDescription{sweeps of the mean-quality shape improvement after the final smoothing (0: none)} \cgalParamDefault{3} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
  *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{whether to simplify a spatially sorted copy (see above); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{random_seed} \cgalParamDescription{seed of the tie-breaking between equal costs (`unsigned int`)} \cgalParamDefault{0} \cgalParamNEnd
@@ -281,6 +292,7 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
     throw Bad_input_error(Bad_input_error::OTHER, "qcoarsen: geometric_error_scale must be a finite number >= 0");
   s.local_smoothing_iterations = choose_parameter(get_parameter(np, internal_np::local_smoothing_iterations), 1u);
   s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
+  s.shape_iterations = choose_parameter(get_parameter(np, internal_np::shape_iterations), 3u);
   s.edge_rotations = choose_parameter(get_parameter(np, internal_np::edge_rotations), true);
   s.seed = choose_parameter(get_parameter(np, internal_np::random_seed), 0u);
   s.parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;

@@ -57,6 +57,7 @@ struct Settings
   unsigned int local_smoothing_iterations = 1;
   bool edge_rotations = true;
   unsigned int smoothing_iterations = 5;
+  unsigned int shape_iterations = 3; // sweeps of improve_quad_shapes() with the mean objective
   unsigned int seed = 0;
   bool parallel = false; // the reference of the final smoothing built on another thread (only with TBB)
 };
@@ -321,6 +322,12 @@ public:
               .number_of_iterations(s_.smoothing_iterations));
       report_.shape_moves = improve_quad_shapes(
           pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
+      if(s_.shape_iterations > 0)
+        report_.shape_moves += improve_quad_shapes(
+            pm_, ref_.get(),
+            parameters::shape_objective(Shape_objective::mean_quad,
+                                        parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
+                                            .number_of_iterations(s_.shape_iterations)));
       report_.time_smoothing = seconds_since(t2);
     }
     report_.faces_after = nfaces_;
