@@ -122,14 +122,21 @@ void test_cube_features()
   QMP_EXPECT(worst_curve < 1e-20, what << ": feature vertices on the feature curves, d^2 = " << worst_curve);
 }
 
+// 3840 quads with their vertices on the unit sphere (the reference of the sphere tests)
+template <class Mesh>
+void make_unit_sphere(Mesh& ref)
+{
+  QMP::make_split_icosahedron(4, ref, 1.);
+  auto rp = get(CGAL::vertex_point, ref);
+  for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
+}
+
 template <class Mesh>
 void test_sphere_never_inverts()
 {
   const std::string what = std::string("sphere, ") + mesh_name<Mesh>();
   Mesh ref;
-  QMP::make_split_icosahedron(4, ref, 1.); // 3840 quads near the unit sphere
-  auto rp = get(CGAL::vertex_point, ref);
-  for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
+  make_unit_sphere(ref);
   const QMP::Reference_surface<Kernel> reference(ref);
   Mesh m;
   QMP::make_quad_cube(5, m, 2.);
@@ -280,9 +287,7 @@ void test_mean_quads()
   }
   {
     Mesh ref;
-    QMP::make_split_icosahedron(4, ref, 1.);
-    auto rp = get(CGAL::vertex_point, ref);
-    for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
+    make_unit_sphere(ref);
     const QMP::Reference_surface<Kernel> reference(ref);
     Mesh m;
     QMP::make_quad_cube(6, m, 2.);
