@@ -17,6 +17,7 @@
 #include <CGAL/Quad_mesh_processing/merge_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/improve_quad_shapes.h>
+#include <CGAL/Quad_mesh_processing/improve_valences.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 
@@ -301,7 +302,15 @@ public:
     else if(!cancelled)
       report_.stop_reason = Simplification_report::target_reached;
     if(cancelled) report_.stop_reason = Simplification_report::cancelled;
-    if(!cancelled && s_.edge_rotations) rotate_all();
+    if(!cancelled && s_.edge_rotations)
+    {
+      rotate_all();
+      // then the sweeps of improve_valences_by_edge_rotations(), whose pairs of rotations cancel
+      // the 3-5 pairs two edges apart that no single rotation removes (the cached valences are
+      // not used after this point)
+      report_.edge_rotations += improve_valences_by_edge_rotations(
+          pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_));
+    }
     report_.time_simplification = seconds_since(t1);
 
     wait_for_reference();
