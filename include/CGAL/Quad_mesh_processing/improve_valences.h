@@ -61,8 +61,11 @@ namespace Quad_mesh_processing {
  * them before)`: near a straight feature line, the valence rule alone rotates
  * edges into quads with a flat corner (fandisk remeshed to 5,000 quads: the
  * base mesh went from no quad below 0.1 to 7, each split into children with a
- * corner of almost 180 degrees). Rotating an edge back in the pair sweep is not
- * guarded (it restores the previous quads).
+ * corner of almost 180 degrees). The corners between two feature or border
+ * edges of the two quads are compared on their own in the same way (as in
+ * `qcoarsen()`: a bad quad must not excuse a flat corner that no smoothing can
+ * move). Rotating an edge back in the pair sweep is not guarded (it restores
+ * the previous quads).
  * Deterministic: edges are visited in the order of `edges(pmesh)`.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
@@ -99,8 +102,8 @@ std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP
   const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
   // the guarded rotation (the pair sweep rotates back with rotate_quad_edge() itself)
   auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) {
-    return internal::Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [](const auto& plan) {
-      return internal::Operators::edge_rotation_quality(plan).acceptable(internal::Operators::default_rotation_quality_bound);
+    return internal::Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [&](const auto& plan) {
+      return internal::Operators::edge_rotation_quality(plan, pmesh, vpm, ecm).acceptable(internal::Operators::default_rotation_quality_bound);
     });
   };
   auto rotatable = [&](typename GTr::edge_descriptor e) {
