@@ -182,7 +182,7 @@ Quality_change polychord_collapse_quality(const Polychord_collapse_plan<PolygonM
 
 // The quads of a planned local rebuild (the quad edge merge): before, the replaced region
 // and the outside quads with a moving corner; after, the new quads and those outside quads
-// with their corners at the planned positions. With `ecm`, also their structural corners (the
+// with their corners at the planned positions. With `ecm` (not null), also their structural corners (the
 // flags of the new quads' edges: a kept edge keeps its own, a new one takes the plan's flag, or
 // is a border edge when no new quad is on its other side). Call after plan.validate().
 template <typename PolygonMesh, typename VPM, typename Point, typename ECM>
@@ -237,16 +237,8 @@ Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& pl
   return q;
 }
 
-template <typename PolygonMesh, typename VPM, typename Point>
-Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm)
-{
-  return local_rebuild_quality(
-      plan, pm, vpm,
-      static_cast<const Static_boolean_property_map<typename boost::graph_traits<PolygonMesh>::edge_descriptor, false>*>(nullptr));
-}
-
-// The two quads of a planned edge rotation and the outside quads whose corners move; with
-// the mesh, also the structural corners of the two old and the two new quads (the moved
+// The two quads of a planned edge rotation and the outside quads whose corners move, and the
+// structural corners of the two old and the two new quads (the moved
 // ends are neither feature nor border vertices, so the outside quads have none that moves).
 template <typename PolygonMesh, typename Point, typename VPM, typename ECM>
 Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm,
@@ -271,15 +263,6 @@ Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point
   return q;
 }
 
-// The two quads of a planned edge rotation and the outside quads whose corners move.
-template <typename PolygonMesh, typename Point>
-Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point>& plan)
-{
-  Quality_change q;
-  for(const auto& p : plan.old_quads) q.before = (std::min)(q.before, scaled_jacobian(p));
-  for(const auto& p : plan.new_quads) q.after = (std::min)(q.after, scaled_jacobian(p));
-  return q;
-}
 
 // The guard's measure of a planned deletion, by the type of its plan (QMS's acceptance test).
 template <typename PolygonMesh, typename VPM, typename Point>
