@@ -226,6 +226,15 @@ public:
       o.degree = 1;
       o.kappa = 2.;
       o.refine = true;
+      // the refit by side: twice, with quadrics where they are significant (planes over
+      // R = 8 sigma miss the curvature of the sides), on four times the points of the
+      // search, and without the points within one sigma of the line, which the noise
+      // carries past the edge (see the manual, "Noisy Input")
+      o.refine_iterations = 2;
+      o.refine_degree = 2;
+      o.refine_f_test = 4.;
+      o.refine_neighbors = 4 * o.max_neighbors;
+      o.refine_gap = 1.;
       o.skip_parallel = true;
       // tilted noise sheets pass the wedge test: acute wedges only without noise
       o.wedges = false;

@@ -48,6 +48,12 @@ struct Rmls_options
   std::uint64_t seed = 0;
   int degree = 2;                  // polynomial degree of the forward-search fits
   bool refine = false;             // refit the two surfaces of an edge projection on the points of their side of the edge
+  int refine_iterations = 1;       // with refine: refits, each from the pair of the one before
+  int refine_degree = -1;          // with refine: polynomial degree of the refits (-1: `degree`)
+  double refine_f_test = 0.;       // with refine_degree 2: a side keeps its plane unless the quadric's
+                                   // F statistic exceeds this (0: always the quadric)
+  std::size_t refine_neighbors = 0; // with refine: the refits use up to this many points of the ball (0: `max_neighbors`)
+  double refine_gap = 0.;          // with refine: the points nearer the line than refine_gap * noise are left out
   double min_refit_angle_deg = 0.; // with refine: no edge where the refit surfaces differ by less (0: no test)
   bool skip_parallel = false;      // a surface parallel to an earlier one is skipped (else the search stops)
   bool wedges = true;              // two surfaces forming an acute wedge are distinct whatever their normal angle
@@ -81,31 +87,40 @@ public:
   /// when it was prepared (see prepare_sparse_search()) and holds enough of their points.
   void neighbors(const Vec3& x, double r, std::vector<std::size_t>& out) const
   {
+    neighbors(x, r, opt_.max_neighbors, out);
+  }
+
+  /// the same, thinned to at most `cap` points.
+  void neighbors(const Vec3& x, double r, std::size_t cap, std::vector<std::size_t>& out) const
+  {
     if(sparse_ && r >= sparse_radius_)
     {
       sparse_->in_ball(to_point(x), r, out);
-      if(out.size() >= opt_.max_neighbors)
+      if(out.size() >= cap)
       {
         for(std::size_t& k : out) k = sparse_ids_[k];   // increasing, as the subset is
-        thin(out);
+        thin(out, cap);
         return;
       }
     }
     search_.in_ball(to_point(x), r, out);
-    thin(out);
+    thin(out, cap);
   }
 
   /// keeps every k-th of the sorted indices `out` so that at most `max_neighbors` are left.
-  void thin(std::vector<std::size_t>& out) const
+  void thin(std::vector<std::size_t>& out) const { thin(out, opt_.max_neighbors); }
+
+  /// keeps every k-th of the sorted indices `out` so that at most `cap` are left.
+  static void thin(std::vector<std::size_t>& out, std::size_t cap)
   {
-    if(out.size() > opt_.max_neighbors)
+    if(out.size() > cap)
     {
       // deterministic thinning; the indices are sorted and the input order is
       // unrelated to the geometry for scans and samplings alike
-      const double step = double(out.size()) / double(opt_.max_neighbors);
+      const double step = double(out.size()) / double(cap);
       std::vector<std::size_t> thin;
-      thin.reserve(opt_.max_neighbors);
-      for(std::size_t k = 0; k < opt_.max_neighbors; ++k) thin.push_back(out[std::size_t(double(k) * step)]);
+      thin.reserve(cap);
+      for(std::size_t k = 0; k < cap; ++k) thin.push_back(out[std::size_t(double(k) * step)]);
       out.swap(thin);
     }
   }
@@ -296,50 +311,27 @@ public:
   /// residuals (a point within the bands of both surfaces is left out, or
   /// goes to the closer one) selects the points by their noise along the edge
   /// and tilts the two fits, which rounds the edge (see the user manual).
+  ///
+  /// With `refine_iterations` > 1 the sides and bands are chosen again from the
+  /// refit pair: the band of a first fit tilted by a few degrees cuts the noise of
+  /// one end of its side, and the refit inherits part of the tilt. Points nearer
+  /// the line than `refine_gap` noise sigmas are left out of every refit: the
+  /// noise carries points of both sides past the edge, and these bend the fits
+  /// outwards (a quadric most). Returns false, leaving a and b as they are, when
+  /// the first refit fails; a later one that fails keeps the refit before it.
   bool refine_pair(const Vec3& p, Local_surface& a, Local_surface& b, const std::vector<std::size_t>* ball = nullptr) const
   {
     std::vector<std::size_t> own;
-    if(!ball) neighbors(p, opt_.radius, own);
-    const std::vector<std::size_t>& nb = ball ? *ball : own;
-    // one refit: a second one, from the refit pair, moved fandisk's projections away from the
-    // truth again (user manual)
-    const double band = (std::max)((std::max)(a.band, b.band), 2.5 * opt_.noise);
-    Vec3 d, y;
-    if(!plane_line(a, b, p, d, y) || !((y - p).norm() < opt_.radius)) return false;
-    // the half-plane of each surface from the line, towards its unambiguous points
-    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
-    double sa = 0., sb = 0.;
-    std::vector<std::pair<double, double>> off(nb.size());   // |offset| from a and from b
-    for(std::size_t k = 0; k < nb.size(); ++k)
+    const std::size_t cap = opt_.refine_neighbors > 0 ? opt_.refine_neighbors : opt_.max_neighbors;
+    if(!ball || cap != opt_.max_neighbors) neighbors(p, opt_.radius, cap, own);
+    const std::vector<std::size_t>& nb = (ball && cap == opt_.max_neighbors) ? *ball : own;
+    const double noise_band = 2.5 * opt_.noise;
+    for(int it = 0; it < (std::max)(1, opt_.refine_iterations); ++it)
     {
-      const Vec3& q = pts_[nb[k]];
-      const double da = std::abs(a.value(q)), db = std::abs(b.value(q));
-      off[k] = std::make_pair(da, db);
-      const Vec3 w = q - y;
-      if(da < band && db >= band) sa += w.dot(ua);
-      else if(db < band && da >= band) sb += w.dot(ub);
+      // the first band also holds the forward search's bands; the refits have none of their own
+      const double band = it == 0 ? (std::max)((std::max)(a.band, b.band), noise_band) : noise_band;
+      if(!(band > 0) || !refit_sides(p, nb, band, a, b)) return it > 0;
     }
-    if(sa == 0. || sb == 0.) return false;
-    if(sa < 0.) ua = -ua;
-    if(sb < 0.) ub = -ub;
-    std::vector<std::size_t> ia, ib;
-    for(std::size_t k = 0; k < nb.size(); ++k)
-    {
-      Vec3 w = pts_[nb[k]] - y;
-      w -= w.dot(d) * d;
-      if(!(w.norm() > 0.)) continue;
-      const bool on_a = w.dot(ua) > w.dot(ub);
-      if((on_a ? off[k].first : off[k].second) >= band) continue;
-      (on_a ? ia : ib).push_back(nb[k]);
-    }
-    if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return false;
-    Local_surface fa, fb;
-    if(!fit_local_surface(pts_, ia, opt_.radius, opt_.degree, fa) ||
-       !fit_local_surface(pts_, ib, opt_.radius, opt_.degree, fb)) return false;
-    fa.band = a.band; fa.support = ia.size();
-    fb.band = b.band; fb.support = ib.size();
-    a = fa;
-    b = fb;
     return true;
   }
 
@@ -368,6 +360,75 @@ public:
   }
 
 private:
+  // One refit of refine_pair(): the points of nb within `band` of a (of b) on its side of
+  // the line where a and b meet, at least refine_gap noise sigmas from it, fitted again.
+  bool refit_sides(const Vec3& p, const std::vector<std::size_t>& nb, double band,
+                   Local_surface& a, Local_surface& b) const
+  {
+    Vec3 d, y;
+    if(!plane_line(a, b, p, d, y) || !((y - p).norm() < opt_.radius)) return false;
+    // the half-plane of each surface from the line, towards its unambiguous points
+    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
+    double sa = 0., sb = 0.;
+    std::vector<std::pair<double, double>> off(nb.size());   // |offset| from a and from b
+    for(std::size_t k = 0; k < nb.size(); ++k)
+    {
+      const Vec3& q = pts_[nb[k]];
+      const double da = std::abs(a.value(q)), db = std::abs(b.value(q));
+      off[k] = std::make_pair(da, db);
+      const Vec3 w = q - y;
+      if(da < band && db >= band) sa += w.dot(ua);
+      else if(db < band && da >= band) sb += w.dot(ub);
+    }
+    if(sa == 0. || sb == 0.) return false;
+    if(sa < 0.) ua = -ua;
+    if(sb < 0.) ub = -ub;
+    const double gap = opt_.refine_gap * opt_.noise;
+    std::vector<std::size_t> ia, ib;
+    for(std::size_t k = 0; k < nb.size(); ++k)
+    {
+      Vec3 w = pts_[nb[k]] - y;
+      w -= w.dot(d) * d;
+      if(!(w.norm() > 0.)) continue;
+      const bool on_a = w.dot(ua) > w.dot(ub);
+      if((on_a ? off[k].first : off[k].second) >= band) continue;
+      if(w.dot(on_a ? ua : ub) < gap) continue;
+      (on_a ? ia : ib).push_back(nb[k]);
+    }
+    if(ia.size() < opt_.min_points || ib.size() < opt_.min_points) return false;
+    Local_surface fa, fb;
+    if(!refit(ia, fa) || !refit(ib, fb)) return false;
+    fa.band = a.band; fa.support = ia.size();
+    fb.band = b.band; fb.support = ib.size();
+    a = fa;
+    b = fb;
+    return true;
+  }
+
+  // The fit of one side in refit_sides(). With refine_f_test > 0, the quadric replaces the plane
+  // only where its three more coefficients are significant: F = ((RSS_plane - RSS_quadric) / 3) /
+  // (RSS_quadric / (n - 6)) above the threshold (4: about the 1 % level). On a flat side the
+  // quadric only adds variance, which a shallow edge amplifies (two planes at 135 degrees, noise
+  // 0.02 d_B: mean distance 0.0050 d_B with planes, 0.0091 with quadrics, 0.0045 with the test).
+  bool refit(const std::vector<std::size_t>& idx, Local_surface& s) const
+  {
+    const int degree = opt_.refine_degree >= 0 ? opt_.refine_degree : opt_.degree;
+    if(degree < 2 || !(opt_.refine_f_test > 0.)) return fit_local_surface(pts_, idx, opt_.radius, degree, s);
+    Local_surface plane, quadric;
+    if(!fit_local_surface(pts_, idx, opt_.radius, 1, plane)) return false;
+    s = plane;
+    if(idx.size() <= 6 || !fit_local_surface(pts_, idx, opt_.radius, degree, quadric)) return true;
+    double r1 = 0., r2 = 0.;
+    for(std::size_t j : idx)
+    {
+      const double v1 = plane.value(pts_[j]), v2 = quadric.value(pts_[j]);
+      r1 += v1 * v1;
+      r2 += v2 * v2;
+    }
+    if((r1 - r2) / 3. > opt_.refine_f_test * r2 / (double(idx.size()) - 6.)) s = quadric;
+    return true;
+  }
+
   // The line where the reference planes of a and b meet: its unit direction d and its point y
   // level with x. False when the planes are within 3 degrees of parallel (no line to speak of).
   static bool plane_line(const Local_surface& a, const Local_surface& b, const Vec3& x, Vec3& d, Vec3& y)
