@@ -106,6 +106,61 @@ static void test_two_planes_refit()
   }
 }
 
+// The refit by side of Rmls_engine::refine_pair() on its own: Newton projections of points near
+// the crease of two half-planes at 90 degrees (noise uniform in a ball of radius 0.02 d_B, 40000
+// points, R = 8 sigma holds about 1000 of them), with the engine options of the noisy mode.
+// The refit of the session of 2026-12-22 (two refits, up to 4 x max_neighbors points, no points
+// within one sigma of the line, quadrics by F test) against the single refit before it, on the
+// same sample: the median distance of the projections to the crease. Measured 0.0066 -> 0.0033
+// d_B (a denser wedge, 2000 points in the ball and three refits: 0.0048 -> 0.0012).
+static void test_refit_by_side()
+{
+  namespace FC = QMP::internal::Feature_curves;
+  const std::string tag = "refit by side, two noisy half-planes at 90 degrees: ";
+  const double dB = std::sqrt(3.), l = 0.02 * dB, sigma = l / std::sqrt(5.);
+  std::vector<Point> pts = two_planes_points(40000, 90., l, 31);
+  FC::Rmls_options o;
+  o.radius = 8. * sigma;
+  o.noise = sigma;
+  o.degree = 1;
+  o.kappa = 2.;
+  o.refine = true;
+  o.skip_parallel = true;
+  o.wedges = false;
+  o.min_refit_angle_deg = 20.;
+  FC::Rmls_options single = o;
+  o.refine_iterations = 2;
+  o.refine_degree = 2;
+  o.refine_f_test = 4.;
+  o.refine_neighbors = 4 * o.max_neighbors;
+  o.refine_gap = 1.;
+  double median[2] = {0., 0.};
+  for(int variant = 0; variant < 2; ++variant)
+  {
+    FC::Rmls_engine<K> engine(pts, variant == 0 ? single : o);
+    const std::vector<FC::Vec3>& P = engine.points();
+    std::vector<double> err;
+    for(std::size_t i = 0; i < P.size(); i += 3)
+    {
+      const FC::Vec3& p = P[i];
+      if(p.x() < 0.25 || p.x() > 0.75 || std::hypot(p.y(), p.z()) > 0.5 * o.radius) continue;
+      std::vector<std::size_t> ball;
+      std::vector<FC::Local_surface> sf = engine.surfaces(p, i, 1., &ball);
+      FC::Vec3 e;
+      if(engine.project_to_edge(p, sf, e, &ball)) err.push_back(std::hypot(e.y(), e.z()) / dB);
+    }
+    expect(err.size() > 200, tag + "more than 200 projections, got " + std::to_string(err.size()));
+    if(err.empty()) return;
+    std::nth_element(err.begin(), err.begin() + std::ptrdiff_t(err.size() / 2), err.end());
+    median[variant] = err[err.size() / 2];
+    std::cout << tag << (variant == 0 ? "single refit" : "default refit") << ": " << err.size()
+              << " projections, median distance " << median[variant] << " d_B" << std::endl;
+  }
+  expect(median[1] < 0.6 * median[0] && median[1] < 0.0045,
+         tag + "median distance below 0.6 times the single refit's and below 0.0045 d_B, got " + str(median[0]) +
+           " -> " + str(median[1]) + " d_B");
+}
+
 // Balls of radius R holding many times max_neighbors points are gathered from a kd-tree on a
 // fixed subset of the points (Rmls_engine::prepare_sparse_search()): exactly max_neighbors
 // points of the ball, in increasing index order; smaller balls and sparse clouds use the full
@@ -206,6 +261,7 @@ int main()
   test_two_planes_refit();
   test_two_planes_dense();
 #endif
+  test_refit_by_side();
   test_sparse_search();
   test_cube_coarse_clean();
   return report();
