@@ -194,6 +194,7 @@ public:
     std::nth_element(counts.begin(), counts.begin() + std::ptrdiff_t(probes / 2), counts.end());
     const std::size_t m = counts[probes / 2] / (4 * opt_.max_neighbors);
     if(m < 2) return;
+    sparse_stride_ = m;
     std::vector<Point_3> subset;
     for(std::size_t i = 0; i < n; ++i)
       if(i % m == 0)
@@ -206,6 +207,9 @@ public:
 
   /// the number of points of the sparse search, 0 when there is none.
   std::size_t sparse_search_size() const { return sparse_ ? sparse_ids_.size() : 0; }
+
+  /// the stride m of the sparse search (it holds every m-th point), 1 when there is none.
+  std::size_t sparse_stride() const { return sparse_ ? sparse_stride_ : 1; }
 
   /// The RMLS surfaces of the neighbourhood of x, largest first. If `ball` is given, it
   /// receives that neighbourhood (for project_to_edge(), which refits in the same ball).
@@ -414,10 +418,14 @@ private:
   {
     const int degree = opt_.refine_degree >= 0 ? opt_.refine_degree : opt_.degree;
     if(degree < 2 || !(opt_.refine_f_test > 0.)) return fit_local_surface(pts_, idx, opt_.radius, degree, s);
-    Local_surface plane, quadric;
-    if(!fit_local_surface(pts_, idx, opt_.radius, 1, plane)) return false;
+    // the quadric's reference plane is the least-squares plane of the same points
+    Local_surface quadric;
+    if(!fit_local_surface(pts_, idx, opt_.radius, degree, quadric)) return false;
+    Local_surface plane = quadric;
+    plane.degree = 1;
+    for(double& c : plane.c) c = 0.;
     s = plane;
-    if(idx.size() <= 6 || !fit_local_surface(pts_, idx, opt_.radius, degree, quadric)) return true;
+    if(quadric.degree < 2 || idx.size() <= 6) return true;
     double r1 = 0., r2 = 0.;
     for(std::size_t j : idx)
     {
@@ -577,6 +585,7 @@ private:
   std::unique_ptr<Point_search<GeomTraits>> sparse_;  // see prepare_sparse_search()
   std::vector<std::size_t> sparse_ids_;               // point index of each subset entry
   double sparse_radius_ = 0;
+  std::size_t sparse_stride_ = 1;
 };
 
 } // namespace Feature_curves
