@@ -306,7 +306,7 @@ public:
     // On noisy input dense enough for the sparse search (every m-th point), only the candidates
     // of that subset are projected: the fits of neighbouring candidates share most of their
     // R-balls of at least 4 m max_neighbors points, so their projections are nearly the same
-    // points (fandisk, 500000 points, noise 0.01 d_B, m = 2: 46.2 -> 22.8 s, F1@0.01 0.967 ->
+    // points (fandisk, 500000 points, noise 0.01 d_B, m = 2: stage 2 46.2 -> 21.0 s, F1@0.01 0.967 ->
     // 0.962; see the manual, "Noisy Input")
     const std::size_t stride = noisy_ ? rmls_->sparse_stride() : 1;
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
