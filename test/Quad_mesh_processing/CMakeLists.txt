@@ -31,9 +31,9 @@ option(QMP_UNITY_TESTS "Compile the tests of one suite as one translation unit" 
 # instantiations (the core suite: 205 s instead of 259 s of compile time at -O0 with ASan +
 # UBSan) and shorter runs; the Release run covers Polyhedron_3.
 # QMP_SANITIZE_SUITES: the suites a sanitized build (QMP_SANITIZE) builds and registers, or
-# "all". scripts/test.sh (CI) sanitizes "core;operators" by default: the generic mesh code
-# (validity, split, smoothing, statistics, every transactional operator) within the 30-minute
-# budget; QMP_SANITIZE_SUITES=all scripts/test.sh sanitizes every suite (about 27 min more).
+# "all". scripts/test.sh (CI) sanitizes "core;operators;feature_curves" by default: the generic
+# mesh code (validity, split, smoothing, statistics, every transactional operator) and the
+# feature curves (whose largest clouds stay in the Release run) within the 30-minute budget; QMP_SANITIZE_SUITES=all scripts/test.sh sanitizes every suite (about 27 min more).
 set(QMP_SANITIZE_SUITES "all" CACHE STRING "Test suites of a sanitized build (a list, or all)")
 option(QMP_TESTS_SURFACE_MESH_ONLY "Run the tests on Surface_mesh only (not also on Polyhedron_3)" OFF)
 set(QMP_TEST_SUITE_OF_refinement operators)
