@@ -290,11 +290,7 @@ public:
                        const std::vector<std::size_t>* ball = nullptr) const
   {
     if(sf.size() < 2) return false;
-    std::vector<std::size_t> order(sf.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::vector<double> d(sf.size());
-    for(std::size_t k = 0; k < sf.size(); ++k) d[k] = sf[k].distance(p);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+    const std::vector<std::size_t> order = by_distance(sf, p);
     Local_surface a = sf[order[0]], b = sf[order[1]];
     // a refit pair closer than min_refit_angle_deg is one surface, split by noise
     if(opt_.refine && refine_pair(p, a, b, ball) && opt_.min_refit_angle_deg > 0. &&
@@ -345,11 +341,7 @@ public:
   bool project_to_corner(const Vec3& x, const std::vector<Local_surface>& sf, Vec3& c) const
   {
     if(sf.size() < 3) return false;
-    std::vector<std::size_t> order(sf.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::vector<double> d(sf.size());
-    for(std::size_t k = 0; k < sf.size(); ++k) d[k] = sf[k].distance(x);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+    const std::vector<std::size_t> order = by_distance(sf, x);
     for(std::size_t a = 0; a < order.size(); ++a)
       for(std::size_t b = a + 1; b < order.size(); ++b)
         for(std::size_t k = b + 1; k < order.size(); ++k)
@@ -364,6 +356,17 @@ public:
   }
 
 private:
+  // the indices of sf by increasing distance of x to the surface (ties keep their order)
+  static std::vector<std::size_t> by_distance(const std::vector<Local_surface>& sf, const Vec3& x)
+  {
+    std::vector<std::size_t> order(sf.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<double> d(sf.size());
+    for(std::size_t k = 0; k < sf.size(); ++k) d[k] = sf[k].distance(x);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+    return order;
+  }
+
   // One refit of refine_pair(): the points of nb within `band` of a (of b) on its side of
   // the line where a and b meet, at least refine_gap noise sigmas from it, fitted again.
   bool refit_sides(const Vec3& p, const std::vector<std::size_t>& nb, double band,
