@@ -131,6 +131,20 @@ void make_unit_sphere(Mesh& ref)
   for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
 }
 
+// a cube of n x n quads per side, centred at the origin, with its vertices moved onto the unit
+// sphere: radially (onto null) or by projection onto the reference `onto`
+template <class Mesh>
+void make_cube_on_sphere(int n, Mesh& m, const QMP::Reference_surface<Kernel>* onto)
+{
+  QMP::make_quad_cube(n, m, 2.);
+  auto vpm = get(CGAL::vertex_point, m);
+  for(auto v : vertices(m))
+  {
+    const auto d = get(vpm, v) - Point_3(1, 1, 1);
+    put(vpm, v, onto ? onto->project(CGAL::ORIGIN + d) : CGAL::ORIGIN + d / std::sqrt(d.squared_length()));
+  }
+}
+
 template <class Mesh>
 void test_sphere_never_inverts()
 {
@@ -139,9 +153,8 @@ void test_sphere_never_inverts()
   make_unit_sphere(ref);
   const QMP::Reference_surface<Kernel> reference(ref);
   Mesh m;
-  QMP::make_quad_cube(5, m, 2.);
+  make_cube_on_sphere(5, m, nullptr);
   auto vpm = get(CGAL::vertex_point, m);
-  for(auto v : vertices(m)) { const auto d = get(vpm, v) - Point_3(1, 1, 1); put(vpm, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
   const double before = QMP::compute_statistics(m).scaled_jacobian.min;
   // heavy weights on one face make the centroidal targets lopsided; still never an inversion
   std::unordered_map<typename boost::graph_traits<Mesh>::face_descriptor, double> w;
@@ -290,9 +303,8 @@ void test_mean_quads()
     make_unit_sphere(ref);
     const QMP::Reference_surface<Kernel> reference(ref);
     Mesh m;
-    QMP::make_quad_cube(6, m, 2.);
+    make_cube_on_sphere(6, m, &reference);
     auto vpm = get(CGAL::vertex_point, m);
-    for(auto v : vertices(m)) put(vpm, v, reference.project(CGAL::ORIGIN + (get(vpm, v) - Point_3(1, 1, 1))));
     const auto before = QMP::compute_statistics(m).scaled_jacobian;
     QMP::improve_quad_shapes(m, &reference, QMP::parameters::shape_objective(QMP::Shape_objective::mean_quad));
     const auto after = QMP::compute_statistics(m).scaled_jacobian;

@@ -182,6 +182,7 @@ public:
   {
     sparse_.reset();
     sparse_ids_.clear();
+    sparse_stride_ = 1;
     sparse_radius_ = opt_.radius;
     const std::size_t n = pts_.size(), probes = 64;
     if(n < 16 * opt_.max_neighbors || !(opt_.radius > 0)) return;
@@ -209,7 +210,7 @@ public:
   std::size_t sparse_search_size() const { return sparse_ ? sparse_ids_.size() : 0; }
 
   /// the stride m of the sparse search (it holds every m-th point), 1 when there is none.
-  std::size_t sparse_stride() const { return sparse_ ? sparse_stride_ : 1; }
+  std::size_t sparse_stride() const { return sparse_stride_; }
 
   /// The RMLS surfaces of the neighbourhood of x, largest first. If `ball` is given, it
   /// receives that neighbourhood (for project_to_edge(), which refits in the same ball).
