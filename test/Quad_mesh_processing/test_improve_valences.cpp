@@ -11,6 +11,8 @@
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
+#include <algorithm>
+#include <array>
 #include <map>
 #include <string>
 #include <utility>
@@ -186,6 +188,116 @@ void test_rotation_pairs()
   std::cout << what << ": " << restored << " of " << cases << " restored" << std::endl;
 }
 
+// Chains: a rotated edge of a regular grid, then a walk of 3 to 8 random neutral rotations
+// (fixed seed) that moves its irregular vertices apart. The cases that the pairs alone
+// (max_neutral_chain_length(2), no detours) leave irregular must be restored to the regular
+// grid by the default chains; the pairs alone, by the selection of the cases, do not.
+template <class Mesh>
+void test_rotation_chains()
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("rotation chains on ") + mesh_name<Mesh>();
+  const QMP::Rotation_direction dirs[2] = { QMP::Rotation_direction::counterclockwise, QMP::Rotation_direction::clockwise };
+  std::mt19937 rng(11);
+  std::size_t cases = 0, restored = 0, walks = 0;
+  for(std::size_t k = 0; k < 200 && cases < 12; ++k)
+  {
+    Mesh m;
+    QMP::make_quad_grid(14, 14, m);
+    const auto before = valences(m);
+    QMP_EXPECT(bool(QMP::rotate_quad_edge(interior_halfedge_near(m, 0.5, 0.5), QMP::Rotation_direction::counterclockwise, m)),
+               what << ": setup rotation refused");
+    auto valence = [&m](typename GTr::vertex_descriptor v) { return QMP::internal::vertex_valence(v, m); };
+    auto on_border = [&m](typename GTr::vertex_descriptor v) { return QMP::internal::is_boundary_vertex(v, m); };
+    const std::size_t steps = 3 + rng() % 6;
+    std::size_t done = 0;
+    for(std::size_t t = 0; t < 4 * steps && done < steps; ++t)
+    {
+      std::vector<std::pair<typename GTr::halfedge_descriptor, QMP::Rotation_direction>> neutral;
+      for(auto e : edges(m))
+      {
+        if(is_border(e, m)) continue;
+        for(auto d : dirs)
+        {
+          int f, c;
+          QMP::internal::Operators::rotation_valence_change(halfedge(e, m), d, m, valence, on_border, f, c);
+          if(f == 0 && c == 0) neutral.emplace_back(halfedge(e, m), d);
+        }
+      }
+      if(neutral.empty()) break;
+      const auto& r = neutral[rng() % neutral.size()];
+      if(QMP::rotate_quad_edge(r.first, r.second, m)) ++done;
+    }
+    if(done < 3 || valences(m) == before) continue;
+    ++walks;
+    Mesh pairs_only = m;
+    QMP::improve_valences_by_edge_rotations(
+        pairs_only, QMP::parameters::max_neutral_chain_length(2u, QMP::parameters::max_detour_chain_length(0u)));
+    if(valences(pairs_only) == before) continue; // the pairs suffice: not a chain case
+    ++cases;
+    const auto s0 = QMP::compute_statistics(m);
+    const std::size_t n = QMP::improve_valences_by_edge_rotations(m);
+    const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
+    QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+    QMP_EXPECT_EQ(count_faces(m), std::size_t(14 * 14), what << ": faces");
+    QMP_EXPECT(QMP::compute_statistics(m).scaled_jacobian.min > 0., what << ": inverted quad");
+    QMP_EXPECT(n >= 3, what << ": " << n << " rotations");
+    QMP_EXPECT(QMP::compute_statistics(m).valence.extraordinary <= s0.valence.extraordinary, what << ": more irregular vertices");
+    if(valences(m) == before) ++restored;
+  }
+  QMP_EXPECT(cases >= 4, what << ": only " << cases << " of " << walks << " walks need chains");
+  QMP_EXPECT_EQ(restored, cases, what << ": chain cases restored to the regular grid");
+  std::cout << what << ": " << walks << " walks, " << cases << " need chains, " << restored << " restored" << std::endl;
+}
+
+// revert_rotate_quad_edge() after a rotation restores every face's corners (as cycles) and,
+// with the two old ends put back, every point; the rotated halfedge is reversed.
+// (The faces are compared after the points are put back.)
+template <class Mesh>
+void test_revert_rotation()
+{
+  typedef boost::graph_traits<Mesh> GTr;
+  const std::string what = std::string("revert rotation on ") + mesh_name<Mesh>();
+  // the faces as cycles of their corner points (the grid's points are distinct)
+  auto cycles = [](const Mesh& m) {
+    std::vector<std::vector<std::array<double, 3>>> out;
+    for(auto f : faces(m))
+    {
+      std::vector<std::array<double, 3>> c;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+      {
+        const auto p = get(CGAL::vertex_point, m, v);
+        c.push_back({ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } });
+      }
+      std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+      out.push_back(c);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  std::size_t checked = 0;
+  for(const QMP::Rotation_direction d : { QMP::Rotation_direction::counterclockwise, QMP::Rotation_direction::clockwise })
+  {
+    Mesh m;
+    QMP::make_quad_grid(5, 5, m);
+    const auto c0 = cycles(m);
+    const auto h = interior_halfedge_near(m, 0.5, 0.5 + 1. / 10.);
+    const typename GTr::vertex_descriptor a = source(h, m), b = target(h, m);
+    const auto pa = get(CGAL::vertex_point, m, a), pb = get(CGAL::vertex_point, m, b);
+    QMP_EXPECT(bool(QMP::rotate_quad_edge(h, d, m)), what << ": rotation refused");
+    QMP_EXPECT(cycles(m) != c0, what << ": the rotation changed nothing");
+    QMP::internal::Operators::revert_rotate_quad_edge(h, d, m, get(CGAL::vertex_point, m));
+    put(get(CGAL::vertex_point, m), a, pa);
+    put(get(CGAL::vertex_point, m), b, pb);
+    QMP_EXPECT(cycles(m) == c0, what << ": faces not restored");
+    QMP_EXPECT(source(h, m) == b && target(h, m) == a, what << ": the halfedge is not reversed");
+    QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": invalid mesh");
+    QMP_EXPECT(QMP::compute_statistics(m).scaled_jacobian.min > 0.999, what << ": the grid's quads are not back");
+    ++checked;
+  }
+  QMP_EXPECT_EQ(checked, std::size_t(2), what);
+}
+
 int main()
 {
   test_grid_roundtrip<SM>();
@@ -196,5 +308,9 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_scrambled_grid<Polyhedron>());
   test_rotation_pairs<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_rotation_pairs<Polyhedron>());
+  test_rotation_chains<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_rotation_chains<Polyhedron>());
+  test_revert_rotation<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_revert_rotation<Polyhedron>());
   return report("test_improve_valences");
 }

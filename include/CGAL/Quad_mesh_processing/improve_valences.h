@@ -8,19 +8,245 @@
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
+#include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
 #include <CGAL/Quad_mesh_processing/internal/mesh_indices.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Quad_mesh_processing {
+
+namespace internal_np {
+using namespace CGAL::internal_np;
+enum max_neutral_chain_length_t { max_neutral_chain_length };
+enum max_detour_chain_length_t { max_detour_chain_length };
+} // namespace internal_np
+
+namespace parameters {
+using namespace CGAL::parameters;
+/// the longest chain of rotations of `improve_valences_by_edge_rotations()` whose
+/// intermediate states keep the number of irregular vertices (`unsigned int`).
+CGAL_QMP_NAMED_PARAMETER(max_neutral_chain_length)
+/// the longest chain of rotations of `improve_valences_by_edge_rotations()` whose
+/// intermediate states have one irregular vertex more than before (`unsigned int`).
+CGAL_QMP_NAMED_PARAMETER(max_detour_chain_length)
+} // namespace parameters
+
+namespace internal {
+
+// improve_valences_by_edge_rotations() with a caller's test on every rotation: `accept(plan)`
+// sees the validated plan of check_rotate_quad_edge() (old and new quads) after the quality
+// guard, and a rotation it refuses is not applied (qcoarsen() bounds the chordal error there).
+template <typename PolygonMesh, typename NamedParameters, typename Accept>
+std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef CGAL::Static_boolean_property_map<typename GTr::edge_descriptor, false> No_ecm;
+  typedef typename GetGeomTraits<PolygonMesh, NamedParameters>::type Traits;
+  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
+  auto ecm = choose_parameter<No_ecm>(get_parameter(np, internal_np::edge_is_constrained));
+  const unsigned int sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 8u);
+  const unsigned int neutral_length = choose_parameter(get_parameter(np, internal_np::max_neutral_chain_length), 25u);
+  const unsigned int detour_length = choose_parameter(get_parameter(np, internal_np::max_detour_chain_length), 10u);
+  auto op_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
+      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
+
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+
+  // valences and border flags, cached (rotations change four valences and no border flag)
+  auto valence_map = get(CGAL::dynamic_vertex_property_t<int>(), pmesh);
+  auto border_map = get(CGAL::dynamic_vertex_property_t<bool>(), pmesh);
+  for(const vertex_descriptor v : vertices(pmesh))
+  {
+    put(valence_map, v, int(vertex_valence(v, pmesh)));
+    put(border_map, v, is_boundary_vertex(v, pmesh));
+  }
+  auto valence = [&valence_map](vertex_descriptor v) { return std::size_t(get(valence_map, v)); };
+  auto on_border = [&border_map](vertex_descriptor v) { return get(border_map, v); };
+  // updates the cache for the rotation of edge(h) in direction dir, before it is applied
+  auto shift_valences = [&](halfedge_descriptor h, Rotation_direction dir) {
+    const halfedge_descriptor g = opposite(h, pmesh);
+    const bool ccw = dir == Rotation_direction::counterclockwise;
+    for(const vertex_descriptor x : { target(h, pmesh), source(h, pmesh) }) put(valence_map, x, get(valence_map, x) - 1);
+    for(const vertex_descriptor x : { ccw ? target(next(h, pmesh), pmesh) : target(next(next(h, pmesh), pmesh), pmesh),
+                                      ccw ? target(next(g, pmesh), pmesh) : target(next(next(g, pmesh), pmesh), pmesh) })
+      put(valence_map, x, get(valence_map, x) + 1);
+  };
+  auto revert = [&](halfedge_descriptor h, Rotation_direction applied) {
+    shift_valences(h, applied == Rotation_direction::counterclockwise ? Rotation_direction::clockwise
+                                                                       : Rotation_direction::counterclockwise);
+    Operators::revert_rotate_quad_edge(h, applied, pmesh, vpm);
+  };
+  // an intermediate state of a chain: no improvement yet, at most `slack` more irregular
+  // vertices, and with as many, no larger sum of squared deviations
+  auto is_intermediate = [](int F, int C, int slack) { return F <= 0 && F >= -slack && (F < 0 || C == 0); };
+  const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
+  // the guarded rotation (the operator applies it directly after an accepting test)
+  auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) {
+    return Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [&](const auto& plan) {
+      const bool ok = Operators::edge_rotation_quality(plan, pmesh, vpm, ecm)
+                          .acceptable(Operators::default_rotation_quality_bound) &&
+                      accept(plan);
+      if(ok) shift_valences(h, dir);
+      return ok;
+    });
+  };
+  auto rotatable = [&](typename GTr::edge_descriptor e) {
+    const auto h = halfedge(e, pmesh);
+    return !is_border(h, pmesh) && !is_border(opposite(h, pmesh), pmesh) && !get(ecm, e);
+  };
+  // Chains of rotations: each step is a guarded rotation, undone in reverse order (the
+  // connectivity exactly, then the two ends it moved get their positions back). The quality
+  // guard prunes the search: a chain only goes through states with acceptable quads. The
+  // search from one edge applies at most `search_budget` rotations (qCoarsen on issue 4's
+  // inputs at 1/4: no limit and 3000 gave the same valences within 0.15 points, 300 cost 0.1
+  // point on elephant, and bunny00 to 10,000 quads spends 0.2 s in the detours at 300 and
+  // 0.5 s at 3000). An edge may be rotated again later in a chain (forbidding it cost 0.4
+  // points on elephant).
+  struct Chain_step
+  {
+    halfedge_descriptor h;
+    Rotation_direction dir;
+    std::array<std::pair<vertex_descriptor, Point>, 2> ends;
+  };
+  std::vector<Chain_step> chain;
+  const std::size_t search_budget = 1000;
+  std::size_t budget = 0;
+  auto apply_step = [&](halfedge_descriptor h, Rotation_direction dir) {
+    const Chain_step st{ h, dir, { { std::make_pair(target(h, pmesh), get(vpm, target(h, pmesh))),
+                                     std::make_pair(source(h, pmesh), get(vpm, source(h, pmesh))) } } };
+    if(!rotate(h, dir)) return false;
+    chain.push_back(st);
+    return true;
+  };
+  auto undo_step = [&]() {
+    const Chain_step& st = chain.back();
+    revert(st.h, st.dir);
+    for(const auto& vp : st.ends) put(vpm, vp.first, vp.second);
+    chain.pop_back();
+  };
+  // the rotatable edges, other than edge(h), at a corner of the two quads of h (each once)
+  auto edges_near = [&](halfedge_descriptor h, std::vector<typename GTr::edge_descriptor>& out) {
+    out.clear();
+    for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
+      for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh))
+        for(const halfedge_descriptor g : CGAL::halfedges_around_target(x, pmesh))
+        {
+          const auto e = edge(g, pmesh);
+          if(e != edge(h, pmesh) && rotatable(e) && std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
+        }
+  };
+  // Extends the chain that ends with the rotation of edge(h); (F, C) is the change of the
+  // chain so far (fewer irregular vertices, smaller sum of squared deviations), `left` the
+  // number of rotations it may still take, `slack` the number of irregular vertices that an
+  // intermediate state may add. true when the chain was completed by an improving rotation.
+  std::vector<std::vector<typename GTr::edge_descriptor>> near_lists;
+  auto extend = [&](auto& self, halfedge_descriptor h, unsigned int left, int F, int C, int slack) -> bool {
+    // one list per level, sized before the sweeps (a deeper level must not move this one)
+    auto& near = near_lists[chain.size()];
+    edges_near(h, near);
+    for(const auto e : near)
+    {
+      const halfedge_descriptor g = halfedge(e, pmesh);
+      for(const Rotation_direction dir : directions)
+      {
+        int f, c;
+        Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
+        if(Operators::is_valence_improvement(F + f, C + c) && rotate(g, dir)) return true;
+      }
+    }
+    if(left <= 1) return false;
+    for(const auto e : near)
+    {
+      const halfedge_descriptor g = halfedge(e, pmesh);
+      for(const Rotation_direction dir : directions)
+      {
+        int f, c;
+        Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
+        if(budget == 0 || !is_intermediate(F + f, C + c, slack) || !apply_step(g, dir)) continue;
+        --budget;
+        if(self(self, g, left - 1, F + f, C + c, slack)) return true;
+        undo_step();
+      }
+    }
+    return false;
+  };
+  // a sweep of chains from every edge; returns the number of rotations kept
+  auto chain_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit, unsigned int length, int slack) {
+    std::size_t applied = 0;
+    if(length < 2) return applied;
+    for(const auto e : edges_to_visit)
+    {
+      if(!rotatable(e)) continue;
+      const halfedge_descriptor h = halfedge(e, pmesh);
+      for(const Rotation_direction dir : directions)
+      {
+        int f, c;
+        Operators::rotation_valence_change(h, dir, pmesh, valence, on_border, f, c);
+        if(!is_intermediate(f, c, slack) || !apply_step(h, dir)) continue;
+        budget = search_budget;
+        if(extend(extend, h, length - 1, f, c, slack))
+        {
+          applied += chain.size() + 1;
+          chain.clear();
+          break;
+        }
+        undo_step();
+      }
+    }
+    return applied;
+  };
+
+  near_lists.resize(std::size_t((std::max)(neutral_length, detour_length)) + 1);
+  // rotations keep the edge descriptors, so one list serves every sweep
+  std::vector<typename GTr::edge_descriptor> es(edges(pmesh).begin(), edges(pmesh).end());
+  std::size_t total = 0;
+  for(unsigned int sweep = 0; sweep < sweeps; ++sweep)
+  {
+    std::size_t applied = 0;
+    for(const auto e : es)
+    {
+      if(!rotatable(e)) continue;
+      const auto h = halfedge(e, pmesh);
+      int f1, c1, f2, c2;
+      Operators::rotation_valence_change(h, Rotation_direction::counterclockwise, pmesh, valence, on_border, f1, c1);
+      Operators::rotation_valence_change(h, Rotation_direction::clockwise, pmesh, valence, on_border, f2, c2);
+      const bool ok1 = Operators::is_valence_improvement(f1, c1),
+                 ok2 = Operators::is_valence_improvement(f2, c2);
+      if(!ok1 && !ok2) continue;
+      const bool second_first = !ok1 || (ok2 && 4 * f2 + c2 > 4 * f1 + c1);
+      const Rotation_direction order[2] = { second_first ? Rotation_direction::clockwise : Rotation_direction::counterclockwise,
+                                            second_first ? Rotation_direction::counterclockwise : Rotation_direction::clockwise };
+      for(int k = 0; k < 2; ++k)
+      {
+        const bool ok = order[k] == Rotation_direction::counterclockwise ? ok1 : ok2;
+        if(!ok) continue;
+        if(rotate(h, order[k])) { ++applied; break; }
+      }
+    }
+    if(applied == 0) applied = chain_sweep(es, neutral_length, 0);
+    if(applied == 0) applied = chain_sweep(es, detour_length, 1);
+    total += applied;
+    if(applied == 0) break;
+  }
+  return total;
+}
+
+} // namespace internal
 
 /*!
  * \ingroup PkgQuadMeshProcessingRef
@@ -36,22 +262,29 @@ namespace Quad_mesh_processing {
  * operator: a refused rotation (inversion, degenerate result, existing
  * diagonal) leaves the mesh unchanged, and the next candidate is tried.
  *
- * When a sweep applies nothing, a sweep of rotation pairs follows: a rotation
- * that changes neither figure (it moves a valence-3 or valence-5 vertex by one
- * edge) is applied, and kept only if an edge at a corner of its two new quads
- * then has an improving rotation, which is applied too; otherwise it is
- * rotated back and the vertices of the two quads get their positions back. This
- * cancels pairs of irregular vertices two edges apart, which no single rotation
- * can (fandisk remeshed to 5,000 quads: 251 -> 209 irregular vertices).
+ * When a sweep applies nothing, a sweep of rotation chains follows. A single
+ * irregular vertex cannot be moved by a rotation, but a pair of valence-3 and
+ * valence-5 vertices one edge apart can: a rotation that changes neither figure
+ * (a neutral rotation) moves it by one edge. From every edge, a depth-first
+ * search applies a neutral rotation, then another one at a corner of its two
+ * new quads, and so on, up to `max_neutral_chain_length` rotations in all; the
+ * chain is kept as soon as an edge at a corner of the last rotation's quads has
+ * a rotation that makes the whole chain a strict Pareto improvement, which is
+ * applied too. Otherwise the rotations are undone in reverse order (the
+ * connectivity exactly, and the moved vertices get their positions back). When
+ * no such chain is found from any edge, a sweep of detours follows: the same
+ * search, up to `max_detour_chain_length` rotations, where the intermediate
+ * states may have one irregular vertex more than before the chain. Chains
+ * cancel pairs that the moving pair meets several edges away (not in the seed;
+ * with the pairs of two rotations only, issue 4's inputs simplified to 1/4 by
+ * `qcoarsen()` kept about 90.6 % ideal vertices, and 93.2-93.4 % with the
+ * default chains).
  *
- * The sweeps stop when neither kind applies anything or after
- * `number_of_iterations` sweeps. Every applied rotation or pair decreases the
+ * The sweeps stop when no kind applies anything or after
+ * `number_of_iterations` sweeps. Every kept rotation or chain decreases the
  * sum, over the mesh, of the number of irregular vertices and of the squared
  * deviations (two non-negative integers, neither grows and one shrinks), so
- * the process terminates. The one exception is a neutral rotation whose
- * reversal is refused by the operator: it stays (it changes no valence) and
- * counts as one rotation; the sweep limit bounds those. The process typically
- * cancels pairs of valence-3 and valence-5 vertices one or two edges apart.
+ * the process terminates.
  * The rotation moves the free ends of the rotated edge to the centroid of
  * their neighbours (see `rotate_quad_edge()`); no other vertex moves.
  *
@@ -64,128 +297,30 @@ namespace Quad_mesh_processing {
  * corner of almost 180 degrees). The corners between two feature or border
  * edges of the two quads are compared on their own in the same way (as in
  * `qcoarsen()`: a bad quad must not excuse a flat corner that no smoothing can
- * move). Rotating an edge back in the pair sweep is not guarded (it restores
- * the previous quads).
+ * move); every rotation of a chain is guarded, and undoing one restores the
+ * previous quads.
  * Deterministic: edges are visited in the order of `edges(pmesh)`.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
  * \cgalNamedParamsBegin
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{the maximum number of sweeps} \cgalParamDefault{8} \cgalParamNEnd
+ *   \cgalParamNBegin{max_neutral_chain_length} \cgalParamDescription{the longest chain of neutral rotations and its
+ *     improving last rotation (2: the pairs of a neutral and an improving rotation only; 0 or 1: no chains)}
+ *     \cgalParamDefault{25} \cgalParamNEnd
+ *   \cgalParamNBegin{max_detour_chain_length} \cgalParamDescription{the longest chain whose intermediate states
+ *     have one more irregular vertex (0 or 1: no detours)} \cgalParamDefault{10} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, never rotated} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
  *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
- * \returns the number of applied rotations (two for a pair; a neutral rotation
- *          that was rotated back is not counted).
+ * \returns the number of applied rotations (every rotation of a kept chain; the
+ *          rotations of a chain that was undone are not counted).
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 std::size_t improve_valences_by_edge_rotations(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef boost::graph_traits<PolygonMesh> GTr;
-  typedef CGAL::Static_boolean_property_map<typename GTr::edge_descriptor, false> No_ecm;
-  typedef typename GetGeomTraits<PolygonMesh, CGAL_NP_CLASS>::type Traits;
-  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
-  auto ecm = choose_parameter<No_ecm>(get_parameter(np, internal_np::edge_is_constrained));
-  const unsigned int sweeps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 8u);
-  auto op_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
-      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
-
-  auto valence = [&pmesh](typename GTr::vertex_descriptor v) { return internal::vertex_valence(v, pmesh); };
-  auto on_border = [&pmesh](typename GTr::vertex_descriptor v) { return internal::is_boundary_vertex(v, pmesh); };
-
-  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
-  typedef typename GTr::vertex_descriptor vertex_descriptor;
-  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
-  const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
-  // the guarded rotation (the pair sweep rotates back with rotate_quad_edge() itself)
-  auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) {
-    return internal::Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [&](const auto& plan) {
-      return internal::Operators::edge_rotation_quality(plan, pmesh, vpm, ecm).acceptable(internal::Operators::default_rotation_quality_bound);
-    });
-  };
-  auto rotatable = [&](typename GTr::edge_descriptor e) {
-    const auto h = halfedge(e, pmesh);
-    return !is_border(h, pmesh) && !is_border(opposite(h, pmesh), pmesh) && !get(ecm, e);
-  };
-  // an improving rotation of an edge, other than edge(h), at a corner of the two quads of h, applied
-  std::vector<vertex_descriptor> corners;
-  auto improve_near = [&](halfedge_descriptor h) {
-    corners.clear();
-    for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
-      for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh)) corners.push_back(x);
-    for(const vertex_descriptor x : corners)
-      for(const halfedge_descriptor g : CGAL::halfedges_around_target(x, pmesh))
-      {
-        if(edge(g, pmesh) == edge(h, pmesh) || !rotatable(edge(g, pmesh))) continue;
-        for(const Rotation_direction dir : directions)
-        {
-          int f, c;
-          internal::Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
-          if(internal::Operators::is_valence_improvement(f, c) && rotate(g, dir)) return true;
-        }
-      }
-    return false;
-  };
-  // the sweep of rotation pairs (a neutral rotation, then an improving one next to it)
-  auto pair_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit) {
-    std::size_t applied = 0;
-    std::vector<std::pair<vertex_descriptor, Point>> saved;
-    for(const auto e : edges_to_visit)
-    {
-      if(!rotatable(e)) continue;
-      const halfedge_descriptor h = halfedge(e, pmesh);
-      for(int k = 0; k < 2; ++k)
-      {
-        int f, c;
-        internal::Operators::rotation_valence_change(h, directions[k], pmesh, valence, on_border, f, c);
-        if(f != 0 || c != 0) continue;
-        saved.clear();
-        for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
-          for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh)) saved.emplace_back(x, get(vpm, x));
-        if(!rotate(h, directions[k])) continue;
-        if(improve_near(h)) { applied += 2; break; }
-        // rotating edge(h) back restores the connectivity, the saved points the geometry
-        if(!rotate_quad_edge(h, directions[1 - k], pmesh, op_np)) { ++applied; break; }
-        for(const auto& xp : saved) put(vpm, xp.first, xp.second);
-      }
-    }
-    return applied;
-  };
-
-  // rotations keep the edge descriptors, so one list serves every sweep
-  std::vector<typename GTr::edge_descriptor> es(edges(pmesh).begin(), edges(pmesh).end());
-  std::size_t total = 0;
-  for(unsigned int sweep = 0; sweep < sweeps; ++sweep)
-  {
-    std::size_t applied = 0;
-    for(const auto e : es)
-    {
-      if(!rotatable(e)) continue;
-      const auto h = halfedge(e, pmesh);
-      int f1, c1, f2, c2;
-      internal::Operators::rotation_valence_change(h, Rotation_direction::counterclockwise, pmesh, valence, on_border, f1, c1);
-      internal::Operators::rotation_valence_change(h, Rotation_direction::clockwise, pmesh, valence, on_border, f2, c2);
-      const bool ok1 = internal::Operators::is_valence_improvement(f1, c1),
-                 ok2 = internal::Operators::is_valence_improvement(f2, c2);
-      if(!ok1 && !ok2) continue;
-      const bool second_first = !ok1 || (ok2 && 4 * f2 + c2 > 4 * f1 + c1);
-      const Rotation_direction order[2] = { second_first ? Rotation_direction::clockwise : Rotation_direction::counterclockwise,
-                                            second_first ? Rotation_direction::counterclockwise : Rotation_direction::clockwise };
-      for(int k = 0; k < 2; ++k)
-      {
-        const bool ok = order[k] == Rotation_direction::counterclockwise ? ok1 : ok2;
-        if(!ok) continue;
-        if(rotate(h, order[k])) { ++applied; break; }
-      }
-    }
-    if(applied == 0) applied = pair_sweep(es);
-    total += applied;
-    if(applied == 0) break;
-  }
-  return total;
+  return internal::improve_valences_by_edge_rotations_if(pmesh, np, [](const auto&) { return true; });
 }
 
 } // namespace Quad_mesh_processing

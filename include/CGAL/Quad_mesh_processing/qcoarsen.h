@@ -85,9 +85,11 @@ CGAL_QMP_QC_PARAM(shape_iterations)
 /// to the centroid of their neighbours projected to their tangent plane and corrected along the
 /// normal by their quadric, as in the local smoothing (`rotate_quad_edge()` itself moves them to
 /// the centroid). After the sweeps over the whole mesh, `improve_valences_by_edge_rotations()`
-/// runs too: its pairs of rotations cancel 3-5 pairs two edges apart, which no single rotation
-/// removes (linear splits to 1/4: 0.6 points more ideal vertices on organic meshes, 6.7 on CAD
-/// meshes with their sharp edges).
+/// runs too, with its chains of neutral rotations, which cancel 3-5 pairs that no single
+/// rotation removes (pairs only: 0.6 points more ideal vertices on organic meshes at 1/4, 6.7 on
+/// CAD meshes with their sharp edges), and once more after the final smoothing, with its
+/// detours too, followed by one more smoothing pass (issue 4's organic inputs at 1/4: 90.6 ->
+/// 93.0-93.3 % ideal with both).
 CGAL_QMP_QC_PARAM(edge_rotations)
 
 #undef CGAL_QMP_QC_PARAM
@@ -201,6 +203,9 @@ CGAL_QMP_QC_PARAM(edge_rotations)
  * Once more at the end, as the seed reports is fastest (4.3.4):
  * `smooth_quad_mesh()` with the importance as face weights, projected onto the
  * input (`Reference_surface` of the input with its feature edges); it never inverts a quad.
+ * With `edge_rotations`, `improve_valences_by_edge_rotations()` then runs on the smoothed
+ * mesh, whose quads let more chains of rotations pass its quality guard, and when it rotated
+ * something, one more pass of the same smoothing puts the moved ends back on the input.
  * Then (not in the seed) `improve_quad_shapes()` raises the worst quads (below 0.5), and
  * `shape_iterations` sweeps of it with `Shape_objective::mean_quad` raise the typical one:
  * each free vertex moves, in its tangent plane and projected onto the input, to where the mean

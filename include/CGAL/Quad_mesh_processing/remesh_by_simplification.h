@@ -527,12 +527,17 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
     report.quad_edge_merges = r.qe_merges;
     report.diagonal_collapses = r.qu_merges;
   }
-  // valence-improving rotations on the base mesh before it is subdivided
-  report.edge_rotations = improve_valences_by_edge_rotations(output, parameters::edge_is_constrained_map(output_features));
+  // valence-improving rotations on the base mesh before it is subdivided, with pairs of
+  // rotations only: the longer chains of improve_valences_by_edge_rotations()'s defaults have
+  // no error bound, and on the coarse base of the tests' torus they made quads that cut across
+  // the surface (Hausdorff of the remeshed torus with qCoarsen: 0.096 d_B, bound 0.04)
+  const auto rotation_np = parameters::max_neutral_chain_length(
+      2u, parameters::max_detour_chain_length(0u, parameters::edge_is_constrained_map(output_features)));
+  report.edge_rotations = improve_valences_by_edge_rotations(output, rotation_np);
   // then valence-improving diagonal collapses, and rotations again where they applied
   report.valence_collapses = internal::valence_collapse_sweep(output, output_features);
   if(report.valence_collapses > 0)
-    report.edge_rotations += improve_valences_by_edge_rotations(output, parameters::edge_is_constrained_map(output_features));
+    report.edge_rotations += improve_valences_by_edge_rotations(output, rotation_np);
   report.simplified_faces = static_cast<std::size_t>(std::distance(faces(output).begin(), faces(output).end()));
   auto t3 = now();
   report.time_simplify = secs(t2, t3);

@@ -88,6 +88,24 @@ struct No_rotation_relaxation
   void operator()(Vertex, Point&) const {}
 };
 
+// The combinatorial part of a rotation plan: the hexagon of the two quads of h and the
+// first corner s of the new diagonal; no end moves.
+template <typename PolygonMesh, typename Point>
+void rotation_hexagon(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir,
+                      const PolygonMesh& pm, Edge_rotation_plan<PolygonMesh, Point>& plan)
+{
+  plan.h = h;
+  plan.H[0] = next(h, pm);
+  plan.H[1] = next(plan.H[0], pm);
+  plan.H[2] = next(plan.H[1], pm);
+  plan.H[3] = next(opposite(h, pm), pm);
+  plan.H[4] = next(plan.H[3], pm);
+  plan.H[5] = next(plan.H[4], pm);
+  for(std::size_t i = 0; i < 6; ++i) plan.hex[i] = source(plan.H[i], pm);
+  plan.s = (dir == Rotation_direction::counterclockwise) ? 1 : 2;
+  plan.end_moves = { { false, false } };
+}
+
 template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Relax = No_rotation_relaxation>
 Operation_result check_rotate_quad_edge(
     typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir, const PolygonMesh& pm,
@@ -114,19 +132,11 @@ Operation_result check_rotate_quad_edge(
   if(get(ecm, edge(h, pm)))
     return refuse(Operation_status::feature_violation, "rotate_quad_edge: the edge is a feature edge");
 
-  plan.h = h;
-  plan.H[0] = next(h, pm);
-  plan.H[1] = next(plan.H[0], pm);
-  plan.H[2] = next(plan.H[1], pm);
-  plan.H[3] = next(h2, pm);
-  plan.H[4] = next(plan.H[3], pm);
-  plan.H[5] = next(plan.H[4], pm);
-  for(std::size_t i = 0; i < 6; ++i) plan.hex[i] = source(plan.H[i], pm);
+  rotation_hexagon(h, dir, pm, plan);
   for(std::size_t i = 0; i < 6; ++i)
     for(std::size_t j = i + 1; j < 6; ++j)
       if(plan.hex[i] == plan.hex[j])
         return refuse(Operation_status::degenerate, "rotate_quad_edge: the two quads share a vertex other than the ends of the edge");
-  plan.s = (dir == Rotation_direction::counterclockwise) ? 1 : 2;
   const std::size_t s = std::size_t(plan.s);
   if(halfedge(plan.hex[s], plan.hex[s + 3], pm).second)
     return refuse(Operation_status::topology_change, "rotate_quad_edge: the new diagonal is already an edge");
@@ -262,6 +272,24 @@ void apply_rotate_quad_edge(const Edge_rotation_plan<PolygonMesh, typename boost
   }
   if(plan.end_moves[0]) put(vpm, b, plan.end_position[0]);
   if(plan.end_moves[1]) put(vpm, a, plan.end_position[1]);
+}
+
+// Undoes the last rotation of edge(h), applied in direction `applied` (h is the
+// halfedge that was passed to the rotation): the rotation of the same halfedge in the
+// other direction restores the two quads, without checks and without moving a vertex.
+// The caller puts back the positions of the two old ends (the only vertices a rotation
+// moves); h is reversed afterwards. Valid directly after the rotation, or after
+// operations that were all undone.
+template <typename PolygonMesh, typename VPM>
+void revert_rotate_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction applied,
+                             PolygonMesh& pm, VPM vpm)
+{
+  Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type> plan;
+  rotation_hexagon(h,
+                   applied == Rotation_direction::counterclockwise ? Rotation_direction::clockwise
+                                                                   : Rotation_direction::counterclockwise,
+                   pm, plan);
+  apply_rotate_quad_edge(plan, pm, vpm);
 }
 
 // Change of the valences of the four vertices that a rotation of edge(h) in direction `dir`

@@ -305,11 +305,17 @@ public:
     if(!cancelled && s_.edge_rotations)
     {
       rotate_all();
-      // then the sweeps of improve_valences_by_edge_rotations(), whose pairs of rotations cancel
-      // the 3-5 pairs two edges apart that no single rotation removes (the cached valences are
-      // not used after this point)
-      report_.edge_rotations += improve_valences_by_edge_rotations(
-          pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_));
+      // then the sweeps of improve_valences_by_edge_rotations(), whose chains of rotations
+      // cancel the 3-5 pairs that no single rotation removes (the cached valences are not used
+      // after this point). Its detours wait for the smoothed mesh below: here they cost 0.6 s
+      // on bunny00 to 10,000 quads for no more ideal vertices in the end.
+      // (the reference is built by now: the queue took longer)
+      wait_for_reference();
+      report_.edge_rotations += improve_valences_by_edge_rotations_if(
+          pm_,
+          parameters::max_detour_chain_length(
+              0u, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_)),
+          [this](const auto& plan) { return rotation_error_ok(plan); });
     }
     report_.time_simplification = seconds_since(t1);
 
@@ -329,6 +335,22 @@ public:
           pm_, ref_.get(),
           parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
               .number_of_iterations(s_.smoothing_iterations));
+      // the rotations again, with detours, on the smoothed mesh, whose quads pass the quality
+      // guard of more chains (issue 4's inputs at 1/4, all chains before the smoothing and none
+      // after it: elephant 92.70 % ideal; this order: 93.01 %), then one more smoothing pass,
+      // which puts the moved ends back on the input
+      const std::size_t late_rotations =
+          s_.edge_rotations
+              ? improve_valences_by_edge_rotations_if(
+                    pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_),
+                    [this](const auto& plan) { return rotation_error_ok(plan); })
+              : 0;
+      report_.edge_rotations += late_rotations;
+      if(late_rotations > 0)
+        report_.smoothing_moves += smooth_quad_mesh(
+            pm_, ref_.get(),
+            parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
+                .number_of_iterations(1));
       report_.shape_moves = improve_quad_shapes(
           pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
       if(s_.shape_iterations > 0)
@@ -344,6 +366,31 @@ public:
     report_.time_total = seconds_since(t0_);
     vis_.on_finished(report_);
     return report_;
+  }
+
+  // The chordal-error guard of the rotations of improve_valences_by_edge_rotations(), whose
+  // chains have no error bound of their own: the centroids of the quads that a rotation
+  // changes may not get farther from the input than the farthest of them before, or than
+  // rotation_error_floor d_B (without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199;
+  // with it 0.0072; a floor of 2e-3 lost 1.7 points of ideal vertices on elephant, 6e-3 0.5).
+  static constexpr double rotation_error_floor = 6e-3;
+  template <typename Plan>
+  bool rotation_error_ok(const Plan& plan) const
+  {
+    if(!ref_) return true;
+    auto farthest = [this](const std::vector<std::array<Point, 4>>& quads) {
+      double d = 0.;
+      for(const auto& q : quads)
+      {
+        double c[3] = { 0., 0., 0. };
+        for(const Point& p : q)
+          for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(p[i]);
+        d = (std::max)(d, ref_->squared_distance(typename GT::Point_3(c[0], c[1], c[2])));
+      }
+      return d;
+    };
+    const double floor = rotation_error_floor * diag_;
+    return farthest(plan.new_quads) <= (std::max)(farthest(plan.old_quads), floor * floor);
   }
 
   // ---------------------------------------------------------------- geometry helpers
