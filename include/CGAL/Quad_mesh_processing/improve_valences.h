@@ -276,9 +276,10 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
  * search, up to `max_detour_chain_length` rotations, where the intermediate
  * states may have one irregular vertex more than before the chain. Chains
  * cancel pairs that the moving pair meets several edges away (not in the seed;
- * with the pairs of two rotations only, issue 4's inputs simplified to 1/4 by
- * `qcoarsen()` kept about 90.6 % ideal vertices, and 93.2-93.4 % with the
- * default chains).
+ * with the pairs of two rotations only, issue 4's organic inputs simplified to
+ * 1/4 by `qcoarsen()` kept about 90.6 % ideal vertices, and 92.7-93.2 % with the
+ * default chains). The search from one edge applies at most 1,000 rotations.
+ * The chains bound no chordal error: `qcoarsen()` adds its own guard.
  *
  * The sweeps stop when no kind applies anything or after
  * `number_of_iterations` sweeps. Every kept rotation or chain decreases the

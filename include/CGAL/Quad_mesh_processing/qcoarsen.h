@@ -89,7 +89,8 @@ CGAL_QMP_QC_PARAM(shape_iterations)
 /// rotation removes (pairs only: 0.6 points more ideal vertices on organic meshes at 1/4, 6.7 on
 /// CAD meshes with their sharp edges), and once more after the final smoothing, with its
 /// detours too, followed by one more smoothing pass (issue 4's organic inputs at 1/4: 90.6 ->
-/// 93.0-93.3 % ideal with both).
+/// 92.7-93.2 % ideal with both). A rotation of these passes is refused when the centroid of a
+/// new quad is farther from the input than 0.006 d_B and than the replaced quads' centroids.
 CGAL_QMP_QC_PARAM(edge_rotations)
 
 #undef CGAL_QMP_QC_PARAM

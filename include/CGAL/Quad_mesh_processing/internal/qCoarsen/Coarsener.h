@@ -337,8 +337,8 @@ public:
               .number_of_iterations(s_.smoothing_iterations));
       // the rotations again, with detours, on the smoothed mesh, whose quads pass the quality
       // guard of more chains (issue 4's inputs at 1/4, all chains before the smoothing and none
-      // after it: elephant 92.70 % ideal; this order: 93.01 %), then one more smoothing pass,
-      // which puts the moved ends back on the input
+      // after it, without error guard: elephant 92.70 % ideal; this order: 93.08 %), then one
+      // more smoothing pass, which puts the moved ends back on the input
       const std::size_t late_rotations =
           s_.edge_rotations
               ? improve_valences_by_edge_rotations_if(
@@ -369,28 +369,29 @@ public:
   }
 
   // The chordal-error guard of the rotations of improve_valences_by_edge_rotations(), whose
-  // chains have no error bound of their own: the centroids of the quads that a rotation
-  // changes may not get farther from the input than the farthest of them before, or than
-  // rotation_error_floor d_B (without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199;
+  // chains have no error bound of their own: the centroids of the two new quads of a rotation
+  // may not get farther from the input than rotation_error_floor d_B, or than the farther of
+  // the two quads they replace (without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199;
   // with it 0.0072; a floor of 2e-3 lost 1.7 points of ideal vertices on elephant, 6e-3 0.5).
+  // The quads around the moved ends are not checked: the smoothing pass after the rotations
+  // puts the ends back on the input. The old quads are only measured when a new one is above
+  // the floor (bunny00 to 10,000 quads, final phase: 1.1 s without a guard, 4.0 s with every
+  // changed quad checked, 1.6 s with this).
   static constexpr double rotation_error_floor = 6e-3;
   template <typename Plan>
   bool rotation_error_ok(const Plan& plan) const
   {
     if(!ref_) return true;
-    auto farthest = [this](const std::vector<std::array<Point, 4>>& quads) {
-      double d = 0.;
-      for(const auto& q : quads)
-      {
-        double c[3] = { 0., 0., 0. };
-        for(const Point& p : q)
-          for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(p[i]);
-        d = (std::max)(d, ref_->squared_distance(typename GT::Point_3(c[0], c[1], c[2])));
-      }
-      return d;
+    auto distance2 = [this](const std::array<Point, 4>& q) {
+      double c[3] = { 0., 0., 0. };
+      for(const Point& p : q)
+        for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(p[i]);
+      return ref_->squared_distance(typename GT::Point_3(c[0], c[1], c[2]));
     };
     const double floor = rotation_error_floor * diag_;
-    return farthest(plan.new_quads) <= (std::max)(farthest(plan.old_quads), floor * floor);
+    const double after = (std::max)(distance2(plan.new_quads[0]), distance2(plan.new_quads[1]));
+    if(after <= floor * floor) return true;
+    return after <= (std::max)(distance2(plan.old_quads[0]), distance2(plan.old_quads[1]));
   }
 
   // ---------------------------------------------------------------- geometry helpers
