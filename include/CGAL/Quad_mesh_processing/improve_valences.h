@@ -78,17 +78,14 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   auto valence = [&valence_map](vertex_descriptor v) { return std::size_t(get(valence_map, v)); };
   auto on_border = [&border_map](vertex_descriptor v) { return get(border_map, v); };
   // updates the cache for the rotation of edge(h) in direction dir, before it is applied
+  std::array<vertex_descriptor, 2> lose, gain;
   auto shift_valences = [&](halfedge_descriptor h, Rotation_direction dir) {
-    const halfedge_descriptor g = opposite(h, pmesh);
-    const bool ccw = dir == Rotation_direction::counterclockwise;
-    for(const vertex_descriptor x : { target(h, pmesh), source(h, pmesh) }) put(valence_map, x, get(valence_map, x) - 1);
-    for(const vertex_descriptor x : { ccw ? target(next(h, pmesh), pmesh) : target(next(next(h, pmesh), pmesh), pmesh),
-                                      ccw ? target(next(g, pmesh), pmesh) : target(next(next(g, pmesh), pmesh), pmesh) })
-      put(valence_map, x, get(valence_map, x) + 1);
+    Operators::rotation_changed_vertices(h, dir, pmesh, lose, gain);
+    for(const vertex_descriptor x : lose) put(valence_map, x, get(valence_map, x) - 1);
+    for(const vertex_descriptor x : gain) put(valence_map, x, get(valence_map, x) + 1);
   };
   auto revert = [&](halfedge_descriptor h, Rotation_direction applied) {
-    shift_valences(h, applied == Rotation_direction::counterclockwise ? Rotation_direction::clockwise
-                                                                       : Rotation_direction::counterclockwise);
+    shift_valences(h, Operators::reversed(applied));
     Operators::revert_rotate_quad_edge(h, applied, pmesh, vpm);
   };
   // an intermediate state of a chain: no improvement yet, at most `slack` more irregular
@@ -139,50 +136,56 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
     for(const auto& vp : st.ends) put(vpm, vp.first, vp.second);
     chain.pop_back();
   };
-  // the rotatable edges, other than edge(h), at a corner of the two quads of h (each once)
-  auto edges_near = [&](halfedge_descriptor h, std::vector<typename GTr::edge_descriptor>& out) {
+  // A candidate of a chain step: a rotatable edge, other than edge(h), at a corner of the two
+  // quads of h (each once), with the valence change of its rotation in both directions
+  // (computed once: a refused rotation and an undone chain leave the state as it was).
+  struct Candidate
+  {
+    typename GTr::edge_descriptor e;
+    std::array<int, 2> fewer, closer;
+  };
+  auto candidates_near = [&](halfedge_descriptor h, std::vector<Candidate>& out) {
     out.clear();
     for(const halfedge_descriptor side : { h, opposite(h, pmesh) })
       for(const vertex_descriptor x : CGAL::vertices_around_face(side, pmesh))
         for(const halfedge_descriptor g : CGAL::halfedges_around_target(x, pmesh))
         {
           const auto e = edge(g, pmesh);
-          if(e != edge(h, pmesh) && rotatable(e) && std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
+          if(e == edge(h, pmesh) || !rotatable(e) ||
+             std::find_if(out.begin(), out.end(), [e](const Candidate& k) { return k.e == e; }) != out.end())
+            continue;
+          Candidate k;
+          k.e = e;
+          for(int d = 0; d < 2; ++d)
+            Operators::rotation_valence_change(halfedge(e, pmesh), directions[d], pmesh, valence, on_border, k.fewer[d],
+                                               k.closer[d]);
+          out.push_back(k);
         }
   };
   // Extends the chain that ends with the rotation of edge(h); (F, C) is the change of the
   // chain so far (fewer irregular vertices, smaller sum of squared deviations), `left` the
   // number of rotations it may still take, `slack` the number of irregular vertices that an
   // intermediate state may add. true when the chain was completed by an improving rotation.
-  std::vector<std::vector<typename GTr::edge_descriptor>> near_lists;
+  std::vector<std::vector<Candidate>> near_lists;
   auto extend = [&](auto& self, halfedge_descriptor h, unsigned int left, int F, int C, int slack) -> bool {
     // one list per level, sized before the sweeps (a deeper level must not move this one)
     auto& near = near_lists[chain.size()];
-    edges_near(h, near);
-    for(const auto e : near)
-    {
-      const halfedge_descriptor g = halfedge(e, pmesh);
-      for(const Rotation_direction dir : directions)
-      {
-        int f, c;
-        Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
-        if(Operators::is_valence_improvement(F + f, C + c) && rotate(g, dir)) return true;
-      }
-    }
+    candidates_near(h, near);
+    for(const Candidate& k : near)
+      for(int d = 0; d < 2; ++d)
+        if(Operators::is_valence_improvement(F + k.fewer[d], C + k.closer[d]) && rotate(halfedge(k.e, pmesh), directions[d]))
+          return true;
     if(left <= 1) return false;
-    for(const auto e : near)
-    {
-      const halfedge_descriptor g = halfedge(e, pmesh);
-      for(const Rotation_direction dir : directions)
+    for(const Candidate& k : near)
+      for(int d = 0; d < 2; ++d)
       {
-        int f, c;
-        Operators::rotation_valence_change(g, dir, pmesh, valence, on_border, f, c);
-        if(budget == 0 || !is_intermediate(F + f, C + c, slack) || !apply_step(g, dir)) continue;
+        const int f = F + k.fewer[d], c = C + k.closer[d];
+        const halfedge_descriptor g = halfedge(k.e, pmesh);
+        if(budget == 0 || !is_intermediate(f, c, slack) || !apply_step(g, directions[d])) continue;
         --budget;
-        if(self(self, g, left - 1, F + f, C + c, slack)) return true;
+        if(self(self, g, left - 1, f, c, slack)) return true;
         undo_step();
       }
-    }
     return false;
   };
   // a sweep of chains from every edge; returns the number of rotations kept

@@ -274,6 +274,27 @@ void apply_rotate_quad_edge(const Edge_rotation_plan<PolygonMesh, typename boost
   if(plan.end_moves[1]) put(vpm, a, plan.end_position[1]);
 }
 
+// The four vertices whose valences the rotation of edge(h) in direction `dir` changes: the
+// ends of the edge, which lose one edge, and the ends of the new diagonal, which gain one.
+template <typename PolygonMesh>
+void rotation_changed_vertices(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir,
+                               const PolygonMesh& pm,
+                               std::array<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, 2>& lose,
+                               std::array<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, 2>& gain)
+{
+  const auto g = opposite(h, pm);
+  const bool ccw = dir == Rotation_direction::counterclockwise;
+  lose = { { target(h, pm), source(h, pm) } };
+  gain = { { ccw ? target(next(h, pm), pm) : target(next(next(h, pm), pm), pm),
+             ccw ? target(next(g, pm), pm) : target(next(next(g, pm), pm), pm) } };
+}
+
+// the other direction
+inline Rotation_direction reversed(Rotation_direction dir)
+{
+  return dir == Rotation_direction::counterclockwise ? Rotation_direction::clockwise : Rotation_direction::counterclockwise;
+}
+
 // Undoes the last rotation of edge(h), applied in direction `applied` (h is the
 // halfedge that was passed to the rotation): the rotation of the same halfedge in the
 // other direction restores the two quads, without checks and without moving a vertex.
@@ -285,10 +306,7 @@ void revert_rotate_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge
                              PolygonMesh& pm, VPM vpm)
 {
   Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type> plan;
-  rotation_hexagon(h,
-                   applied == Rotation_direction::counterclockwise ? Rotation_direction::clockwise
-                                                                   : Rotation_direction::counterclockwise,
-                   pm, plan);
+  rotation_hexagon(h, reversed(applied), pm, plan);
   apply_rotate_quad_edge(plan, pm, vpm);
 }
 
@@ -304,11 +322,8 @@ void rotation_valence_change(typename boost::graph_traits<PolygonMesh>::halfedge
                              int& fewer, int& closer)
 {
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
-  const auto g = opposite(h, pm);
-  const bool ccw = dir == Rotation_direction::counterclockwise;
-  const vertex_descriptor lose[2] = { target(h, pm), source(h, pm) };
-  const vertex_descriptor gain[2] = { ccw ? target(next(h, pm), pm) : target(next(next(h, pm), pm), pm),
-                                      ccw ? target(next(g, pm), pm) : target(next(next(g, pm), pm), pm) };
+  std::array<vertex_descriptor, 2> lose, gain;
+  rotation_changed_vertices(h, dir, pm, lose, gain);
   fewer = 0;
   closer = 0;
   for(int side = 0; side < 2; ++side)

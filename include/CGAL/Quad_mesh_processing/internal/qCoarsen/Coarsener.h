@@ -331,10 +331,13 @@ public:
         for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) { s += get(imp_, target(h, pm_)); ++n; }
         put(fw, f, n ? s / n : 1.);
       }
-      report_.smoothing_moves = smooth_quad_mesh(
-          pm_, ref_.get(),
-          parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-              .number_of_iterations(s_.smoothing_iterations));
+      auto smooth = [&](unsigned int iterations) {
+        return smooth_quad_mesh(
+            pm_, ref_.get(),
+            parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
+                .number_of_iterations(iterations));
+      };
+      report_.smoothing_moves = smooth(s_.smoothing_iterations);
       // the rotations again, with detours, on the smoothed mesh, whose quads pass the quality
       // guard of more chains (issue 4's inputs at 1/4, all chains before the smoothing and none
       // after it, without error guard: elephant 92.70 % ideal; this order: 93.08 %), then one
@@ -346,11 +349,7 @@ public:
                     [this](const auto& plan) { return rotation_error_ok(plan); })
               : 0;
       report_.edge_rotations += late_rotations;
-      if(late_rotations > 0)
-        report_.smoothing_moves += smooth_quad_mesh(
-            pm_, ref_.get(),
-            parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-                .number_of_iterations(1));
+      if(late_rotations > 0) report_.smoothing_moves += smooth(1u);
       report_.shape_moves = improve_quad_shapes(
           pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
       if(s_.shape_iterations > 0)
