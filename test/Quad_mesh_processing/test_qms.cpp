@@ -6,6 +6,7 @@
 #include "test_mesh_types.h"
 
 #include <CGAL/Quad_mesh_processing/generators.h>
+#include <CGAL/Quad_mesh_processing/hausdorff_error.h>
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
@@ -13,6 +14,7 @@
 
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <unordered_map>
 #include <vector>
@@ -78,6 +80,7 @@ void test_torus()
   const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(9)));
   QMP_EXPECT_EQ(count_faces(m), std::size_t(9), what);
   QMP_EXPECT_EQ(r.polychord_collapses, std::size_t(15), what << ": 9 + 6 polychords");
+  QMP_EXPECT_EQ(r.edge_rotations, std::size_t(0), what << ": no rotation improves a regular mesh");
   expect_valid(m, 0, 0, what);
   const auto s = QMP::compute_statistics(m);
   QMP_EXPECT_NEAR(s.valence.percent_ideal, 100., 0., what);
@@ -126,6 +129,38 @@ void test_irregular()
   std::cout << what << ": " << before.faces << " -> " << after.faces << " faces, ideal " << before.valence.percent_ideal
             << "% -> " << after.valence.percent_ideal << "%, SJ min " << after.scaled_jacobian.min << ", "
             << r.polychord_collapses << " polychord + " << r.diagonal_collapses << " diagonal collapses" << std::endl;
+}
+
+// The rotations after the collapses (edge_rotations, default true): the same collapses, then
+// rotations that only cancel extraordinary vertices, within the error guard's floor.
+template <class Mesh>
+void test_rotations()
+{
+  const std::string what = std::string("QMS rotations, split triangulated torus 576 -> 144, ") + mesh_name<Mesh>();
+  Mesh input, off, on;
+  QMP::make_quad_torus(12, 8, input);
+  CGAL::Polygon_mesh_processing::triangulate_faces(input);
+  QMP::linear_quad_split(input);
+  CGAL::copy_face_graph(input, off);
+  CGAL::copy_face_graph(input, on);
+  const auto r_off = QMP::simplify_quad_mesh(off, QMP::parameters::edge_rotations(false, QMP::parameters::target_face_count(std::size_t(144))));
+  const auto r_on = QMP::simplify_quad_mesh(on, QMP::parameters::target_face_count(std::size_t(144)));
+  QMP_EXPECT_EQ(r_off.edge_rotations, std::size_t(0), what);
+  QMP_EXPECT(r_on.edge_rotations > 0, what << ": no rotation applied");
+  QMP_EXPECT_EQ(r_on.polychord_collapses, r_off.polychord_collapses, what << ": the collapses come first");
+  QMP_EXPECT_EQ(r_on.diagonal_collapses, r_off.diagonal_collapses, what << ": the collapses come first");
+  QMP_EXPECT_EQ(count_faces(on), count_faces(off), what << ": rotations keep the face count");
+  expect_valid(on, 0, 0, what);
+  const auto s_off = QMP::compute_statistics(off), s_on = QMP::compute_statistics(on);
+  QMP_EXPECT(s_on.valence.extraordinary < s_off.valence.extraordinary,
+             what << ": " << s_off.valence.extraordinary << " -> " << s_on.valence.extraordinary << " extraordinary vertices");
+  // each rotation keeps its new quads' centroids within 0.01 d_B of the input or no farther
+  // than before; the smoothing moves the vertices back onto it
+  const double h_off = QMP::hausdorff_error(input, off).relative, h_on = QMP::hausdorff_error(input, on).relative;
+  QMP_EXPECT(h_on <= h_off + 0.01, what << ": Hausdorff " << h_off << " -> " << h_on << " d_B");
+  std::cout << what << ": " << r_on.edge_rotations << " rotations, extraordinary vertices " << s_off.valence.extraordinary
+            << " -> " << s_on.valence.extraordinary << ", Hausdorff " << h_off << " -> " << h_on << " d_B, SJ min "
+            << s_off.scaled_jacobian.min << " -> " << s_on.scaled_jacobian.min << std::endl;
 }
 
 template <class Mesh>
@@ -277,6 +312,7 @@ int main()
   test_torus<SM>(); QMP_ALSO_ON_POLYHEDRON(test_torus<Polyhedron>());
   test_grid_and_genus2<SM>(); QMP_ALSO_ON_POLYHEDRON(test_grid_and_genus2<Polyhedron>());
   test_irregular<SM>(); QMP_ALSO_ON_POLYHEDRON(test_irregular<Polyhedron>());
+  test_rotations<SM>(); QMP_ALSO_ON_POLYHEDRON(test_rotations<Polyhedron>());
   test_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_features<Polyhedron>());
   test_feature_guard<SM>(); QMP_ALSO_ON_POLYHEDRON(test_feature_guard<Polyhedron>());
   test_determinism_and_cancel<SM>(); QMP_ALSO_ON_POLYHEDRON(test_determinism_and_cancel<Polyhedron>());

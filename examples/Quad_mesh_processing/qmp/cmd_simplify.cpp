@@ -96,14 +96,15 @@ int run(int argc, char** argv)
         QMP::parameters::target_face_count(std::size_t(faces), QMP::parameters::max_relative_error(max_error))
             .edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)).visitor(Qms_progress(&bar)));
     counts = "\"polychord_collapses\": " + std::to_string(r.polychord_collapses) + ", \"diagonal_collapses\": " +
-             std::to_string(r.diagonal_collapses);
+             std::to_string(r.diagonal_collapses) + ", \"edge_rotations\": " + std::to_string(r.edge_rotations);
   }
   else
   {
     const QMP::Simplification_report r = QMP::qcoarsen(mesh,
         QMP::parameters::target_face_count(std::size_t(faces), QMP::parameters::max_relative_error(max_error))
             .edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)).visitor(Qcoarsen_progress(&bar)));
-    counts = "\"quad_edge_merges\": " + std::to_string(r.qe_merges) + ", \"diagonal_collapses\": " + std::to_string(r.qu_merges);
+    counts = "\"quad_edge_merges\": " + std::to_string(r.qe_merges) + ", \"diagonal_collapses\": " + std::to_string(r.qu_merges) +
+             ", \"edge_rotations\": " + std::to_string(r.edge_rotations);
   }
   bar.done();
   const double t_simplify = timer.seconds();

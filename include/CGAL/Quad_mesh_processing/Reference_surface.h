@@ -24,6 +24,47 @@
 
 namespace CGAL {
 namespace Quad_mesh_processing {
+namespace internal {
+
+// AABB-tree traversal traits of Reference_surface::is_within(): is some primitive within
+// squared distance r2 of the query point? Stops at the first one; visits only the nodes
+// whose box is within that distance.
+template <typename AABBTraits>
+class Within_distance_traits
+{
+  typedef typename AABBTraits::Point_3 Point;
+  typedef typename AABBTraits::Primitive Primitive;
+  typedef CGAL::AABB_node<AABBTraits> Node;
+
+public:
+  Within_distance_traits(double r2, const AABBTraits& traits) : r2_(r2), traits_(traits) {}
+  bool go_further() const { return !found_; }
+  void intersection(const Point& q, const Primitive& pr)
+  {
+    if(CGAL::to_double(CGAL::squared_distance(q, CGAL::internal::Primitive_helper<AABBTraits>::get_datum(pr, traits_))) <= r2_)
+      found_ = true;
+  }
+  bool do_intersect(const Point& q, const Node& node) const
+  {
+    const CGAL::Bbox_3& b = node.bbox();
+    double d2 = 0.;
+    for(int i = 0; i < 3; ++i)
+    {
+      const double x = CGAL::to_double(q[i]);
+      const double d = x < b.min(i) ? b.min(i) - x : (x > b.max(i) ? x - b.max(i) : 0.);
+      d2 += d * d;
+    }
+    return d2 <= r2_;
+  }
+  bool is_found() const { return found_; }
+
+private:
+  double r2_;
+  const AABBTraits& traits_;
+  bool found_ = false;
+};
+
+} // namespace internal
 
 /*!
  * \ingroup PkgQuadMeshProcessingRef
@@ -103,6 +144,19 @@ public:
 
   /// squared distance from `p` to the reference surface.
   double squared_distance(const Point_3& p) const { return CGAL::to_double(tri_tree_->squared_distance(p)); }
+
+  /*!
+   * `true` iff the distance from `p` to the reference surface is at most `r`, in double
+   * precision (a bound for error measurements, not a predicate). Cheaper than
+   * `squared_distance()` when the answer is `true`: the traversal stops at the first triangle
+   * within `r` and visits only boxes within `r`.
+   */
+  bool is_within(const Point_3& p, double r) const
+  {
+    internal::Within_distance_traits<typename Tri_tree::AABB_traits> traits(r * r, tri_tree_->traits());
+    tri_tree_->traversal(p, traits);
+    return traits.is_found();
+  }
 
   /// the triangulated copy.
   const Triangle_mesh& mesh() const { return *mesh_; }

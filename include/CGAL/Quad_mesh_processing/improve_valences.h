@@ -6,6 +6,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_IMPROVE_VALENCES_H
 
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
+#include <CGAL/Quad_mesh_processing/Reference_surface.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/simplification_parameters.h>
@@ -43,6 +44,53 @@ CGAL_QMP_NAMED_PARAMETER(max_detour_chain_length)
 } // namespace parameters
 
 namespace internal {
+
+// The chordal-error guard of the rotations that qcoarsen() and simplify_quad_mesh() apply
+// with improve_valences_by_edge_rotations_if(), whose chains have no error bound of their
+// own: the centroids of the two new quads of a rotation may not get farther from the input
+// than floor_fraction d_B, or than the farther of the two quads they replace (qCoarsen,
+// without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199; with it 0.0072; a floor of
+// 2e-3 lost 1.7 points of ideal vertices on elephant, 6e-3 0.5, 8e-3 0.1 but Hausdorff
+// 0.0070 -> 0.0077). The quads around the moved ends are not checked: the smoothing pass
+// after the rotations puts the ends back on the input. The old quads are only measured when
+// a new one is above the floor, and the floor is tested with Reference_surface::is_within()
+// (bunny00 to 10,000 quads, qCoarsen's final phase: 1.1 s without a guard, 4.0 s with every
+// changed quad checked by distance, 1.6 s with the old quads measured only above the floor;
+// the whole run 9.2 -> 8.5 s with is_within()).
+template <typename Kernel>
+class Rotation_error_guard
+{
+public:
+  static constexpr double floor_fraction = 6e-3;
+  // no guard without a reference
+  Rotation_error_guard(const Reference_surface<Kernel>* reference, double bbox_diagonal, double fraction = floor_fraction)
+    : ref_(reference), floor_(fraction * bbox_diagonal)
+  {}
+  template <typename Plan>
+  bool operator()(const Plan& plan) const
+  {
+    if(!ref_) return true;
+    const Point_3 c0 = centroid(plan.new_quads[0]), c1 = centroid(plan.new_quads[1]);
+    if(ref_->is_within(c0, floor_) && ref_->is_within(c1, floor_)) return true;
+    const double after = (std::max)(ref_->squared_distance(c0), ref_->squared_distance(c1));
+    if(after <= floor_ * floor_) return true;
+    return after <= (std::max)(ref_->squared_distance(centroid(plan.old_quads[0])),
+                               ref_->squared_distance(centroid(plan.old_quads[1])));
+  }
+
+private:
+  typedef typename Kernel::Point_3 Point_3;
+  template <typename Point>
+  static Point_3 centroid(const std::array<Point, 4>& q)
+  {
+    double c[3] = { 0., 0., 0. };
+    for(const Point& p : q)
+      for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(p[i]);
+    return Point_3(c[0], c[1], c[2]);
+  }
+  const Reference_surface<Kernel>* ref_;
+  double floor_;
+};
 
 // improve_valences_by_edge_rotations() with a caller's test on every rotation: `accept(plan)`
 // sees the validated plan of check_rotate_quad_edge() (old and new quads) after the quality

@@ -36,7 +36,6 @@ enum irregular_vertex_factor_t { irregular_vertex_factor };
 enum geometric_error_scale_t { geometric_error_scale };
 enum local_smoothing_iterations_t { local_smoothing_iterations };
 enum shape_iterations_t { shape_iterations };
-enum edge_rotations_t { edge_rotations };
 } // namespace internal_np
 
 namespace parameters {
@@ -78,20 +77,7 @@ CGAL_QMP_QC_PARAM(local_smoothing_iterations)
 /// sweeps of `improve_quad_shapes()` with `Shape_objective::mean_quad` after the final smoothing of
 /// `qcoarsen()` (`unsigned int`). Default: 3; 0 leaves them out.
 CGAL_QMP_QC_PARAM(shape_iterations)
-/// \ingroup PkgQuadMeshProcessingRef
-/// whether `qcoarsen()` applies valence-improving `rotate_quad_edge()` rotations around each
-/// operation and over the whole mesh before the final smoothing (`bool`). Default: `true`;
-/// `false` gives the deletion-only algorithm of the seed. The free ends of a rotated edge move
-/// to the centroid of their neighbours projected to their tangent plane and corrected along the
-/// normal by their quadric, as in the local smoothing (`rotate_quad_edge()` itself moves them to
-/// the centroid). After the sweeps over the whole mesh, `improve_valences_by_edge_rotations()`
-/// runs too, with its chains of neutral rotations, which cancel 3-5 pairs that no single
-/// rotation removes (pairs only: 0.6 points more ideal vertices on organic meshes at 1/4, 6.7 on
-/// CAD meshes with their sharp edges), and once more after the final smoothing, with its
-/// detours too, followed by one more smoothing pass (issue 4's organic inputs at 1/4: 90.6 ->
-/// 92.7-93.2 % ideal with both). A rotation of these passes is refused when the centroid of a
-/// new quad is farther from the input than 0.006 d_B and than the replaced quads' centroids.
-CGAL_QMP_QC_PARAM(edge_rotations)
+// edge_rotations() is shared with simplify_quad_mesh(): see simplification_parameters.h.
 
 #undef CGAL_QMP_QC_PARAM
 } // namespace parameters

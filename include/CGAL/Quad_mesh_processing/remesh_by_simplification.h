@@ -509,11 +509,13 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   // 0.0037 d_B instead of 95.2 % and 0.0056 d_B with qCoarsen).
   if(method == Simplification_method::QMS)
   {
+    // without QMS's own rotations: the rotation pass below runs on its result
     const Quad_simplification_report r = simplify_quad_mesh(
-        output, parameters::feature_quality_guard(report.preprocessed_faces > 0,
-                                                  parameters::target_face_count(quarter, parameters::spatial_sorting(false))
-                                                      .edge_is_constrained_map(output_features)
-                                                      .number_of_iterations(5u)));
+        output, parameters::feature_quality_guard(
+                    report.preprocessed_faces > 0,
+                    parameters::edge_rotations(false, parameters::target_face_count(quarter, parameters::spatial_sorting(false))
+                                                          .edge_is_constrained_map(output_features)
+                                                          .number_of_iterations(5u))));
     report.polychord_collapses = r.polychord_collapses;
     report.diagonal_collapses = r.diagonal_collapses;
   }

@@ -24,6 +24,7 @@ using namespace CGAL::internal_np;
 enum target_face_count_t { target_face_count };
 enum max_relative_error_t { max_relative_error };
 enum spatial_sorting_t { spatial_sorting };
+enum edge_rotations_t { edge_rotations };
 } // namespace internal_np
 
 namespace parameters {
@@ -54,6 +55,27 @@ CGAL_QMP_NAMED_PARAMETER(max_relative_error)
 /// Default: `true`. See `qcoarsen()`, "Spatial sorting": the descriptors of the mesh are all
 /// new afterwards; `false` simplifies in place.
 CGAL_QMP_NAMED_PARAMETER(spatial_sorting)
+/// \ingroup PkgQuadMeshProcessingRef
+/// whether the simplification algorithms apply valence-improving `rotate_quad_edge()` rotations
+/// (`bool`). Default: `true`; `false` gives the deletion-only algorithms of the seed.
+///
+/// `qcoarsen()` rotates edges around each operation and over the whole mesh before the final
+/// smoothing. The free ends of a rotated edge move to the centroid of their neighbours projected
+/// to their tangent plane and corrected along the normal by their quadric, as in the local
+/// smoothing (`rotate_quad_edge()` itself moves them to the centroid). After the sweeps over the
+/// whole mesh, `improve_valences_by_edge_rotations()` runs too, with its chains of neutral
+/// rotations, which cancel 3-5 pairs that no single rotation removes (pairs only: 0.6 points more
+/// ideal vertices on organic meshes at 1/4, 6.7 on CAD meshes with their sharp edges), and once
+/// more after the final smoothing, with its detours too, followed by one more smoothing pass
+/// (issue 4's organic inputs at 1/4: 90.6 -> 92.7-93.2 % ideal with both).
+///
+/// `simplify_quad_mesh()` runs `improve_valences_by_edge_rotations()` after its collapses, before
+/// its final smoothing, and once more after it, followed by one more smoothing pass.
+///
+/// In both, a rotation of `improve_valences_by_edge_rotations()` is refused when the centroid of
+/// a new quad is farther from the input than a floor (0.006 d_B in `qcoarsen()`, 0.01 d_B in
+/// `simplify_quad_mesh()`) and than the replaced quads' centroids.
+CGAL_QMP_NAMED_PARAMETER(edge_rotations)
 
 } // namespace parameters
 

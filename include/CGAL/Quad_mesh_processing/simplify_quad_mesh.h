@@ -9,6 +9,7 @@
 #include <CGAL/Quad_mesh_processing/Operation_result.h>
 #include <CGAL/Quad_mesh_processing/Quad_quadrics.h>
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/improve_valences.h>
 #include <CGAL/Quad_mesh_processing/collapse_diagonal.h>
 #include <CGAL/Quad_mesh_processing/collapse_polychord.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
@@ -92,6 +93,7 @@ struct Quad_simplification_report
   bool quality_guard_released = false;   ///< the guard alone stopped the simplification above the target, and was switched off
   std::size_t smoothing_moves = 0;       ///< accepted vertex moves of the a-posteriori smoothing
   std::size_t shape_moves = 0;           ///< vertex moves of `improve_quad_shapes()` after the smoothing
+  std::size_t edge_rotations = 0;        ///< rotations applied by `improve_valences_by_edge_rotations()` (named parameter `edge_rotations`)
   bool cancelled = false;                ///< the visitor stopped the simplification
   double seconds = 0.;                   ///< wall-clock time of the whole call
 };
@@ -292,6 +294,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   const double av = choose_parameter(get_parameter(np, internal_np::alpha_v), 0.9);
   const bool use_guard = choose_parameter(get_parameter(np, internal_np::feature_quality_guard), false);
   const unsigned int smoothing = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 5u);
+  const bool rotations = choose_parameter(get_parameter(np, internal_np::edge_rotations), true);
   Quad_simplification_visitor_base default_visitor;
   auto visitor = choose_parameter(get_parameter(np, internal_np::visitor), default_visitor);
 
@@ -704,10 +707,43 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
     }
   }
 
+  // Valence-improving rotations (not in the seed), with the chordal-error guard of qCoarsen,
+  // before the smoothing and again on the smoothed mesh, whose quads pass the quality guard of
+  // more chains; one more smoothing pass then puts the moved ends back on the input.
+  // The floor of the guard is 0.01 d_B, the Hausdorff bound of issue 4 (qCoarsen's 0.006 d_B
+  // kept most rotations out of these coarser meshes: spot at 1/4, 84 extraordinary vertices
+  // after the collapses, 74 after the rotations with 0.006, 67 with 0.01, 51 without a guard
+  // but Hausdorff 0.039 -> 0.067 d_B; a floor at the worst quad centroid's distance before
+  // the rotations (0.032 d_B on spot) gave the same as no guard: the error grows where the
+  // input leaves the new quads, which the centroids do not see).
+  // With feature_quality_guard, a rotation may not change a quad at a feature or border vertex:
+  // no constrained vertex on the quads around the six corners of the rotated pair (the moved
+  // ends are two of them).
+  const Rotation_error_guard<Traits> error_guard(&reference, diag, 1e-2);
+  auto rotation_guard = [&](const auto& plan) {
+    if(use_guard)
+      for(const vertex_descriptor x : plan.hex)
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(x, pmesh))
+        {
+          if(is_border(h, pmesh)) return false;
+          for(const vertex_descriptor y : CGAL::vertices_around_face(h, pmesh))
+            if(Operators::is_constrained_vertex(y, pmesh, ecm)) return false;
+        }
+    return error_guard(plan);
+  };
+  const auto rotation_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
+      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
+  if(!report.cancelled && rotations)
+    report.edge_rotations += improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard);
   if(!report.cancelled && smoothing > 0)
   {
     report.smoothing_moves = smooth_quad_mesh(pmesh, &reference,
         parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(smoothing));
+    const std::size_t late_rotations = rotations ? improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard) : 0;
+    report.edge_rotations += late_rotations;
+    if(late_rotations > 0)
+      report.smoothing_moves += smooth_quad_mesh(pmesh, &reference,
+          parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(1u));
     report.shape_moves = improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
   }
   report.final_faces = face_count(pmesh);
@@ -796,6 +832,15 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  * (`number_of_iterations` passes, default 5; 0 disables it) on the input
  * surface and its feature curves (seed section 4.2.4.3).
  *
+ * <b>Rotations</b> (not in the seed; named parameter `edge_rotations`, default `true`).
+ * Collapses keep the extraordinary vertices of a semi-regular mesh, and their share grows as
+ * the mesh gets coarser. After the collapses, and again after the smoothing,
+ * `improve_valences_by_edge_rotations()` cancels pairs of extraordinary vertices of opposite
+ * signs with its chains of rotations; a rotation is refused when the centroid of one of its
+ * new quads is farther from the input than 0.01 `d_B` and than the quads it replaces. One
+ * more smoothing pass follows the second run. With `feature_quality_guard`, a rotation that
+ * changes a quad at a feature or border vertex is refused.
+ *
  * <b>Quad state.</b> The quad vertex merges (both diagonals of every quad)
  * form one mutable priority queue; after each merge the candidates of the
  * faces around the changed vertices are scored again. After a merge that does
@@ -816,6 +861,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
  *   \cgalParamNBegin{feature_quality_guard} \cgalParamDescription{`Quad_mesh_processing::parameters::feature_quality_guard()`} \cgalParamDefault{`false`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{edge_rotations} \cgalParamDescription{`Quad_mesh_processing::parameters::edge_rotations()`: valence-improving rotations after the collapses (see "Rotations" above)} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
  *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{`Quad_mesh_processing::parameters::spatial_sorting()`: simplify a copy laid out along a Hilbert curve of the points, copied back at the end (all descriptors of `pmesh` are new afterwards, the values of its other property maps are lost); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd

@@ -315,7 +315,7 @@ public:
           pm_,
           parameters::max_detour_chain_length(
               0u, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_)),
-          [this](const auto& plan) { return rotation_error_ok(plan); });
+          rotation_guard());
     }
     report_.time_simplification = seconds_since(t1);
 
@@ -346,7 +346,7 @@ public:
           s_.edge_rotations
               ? improve_valences_by_edge_rotations_if(
                     pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_),
-                    [this](const auto& plan) { return rotation_error_ok(plan); })
+                    rotation_guard())
               : 0;
       report_.edge_rotations += late_rotations;
       if(late_rotations > 0) report_.smoothing_moves += smooth(1u);
@@ -367,31 +367,8 @@ public:
     return report_;
   }
 
-  // The chordal-error guard of the rotations of improve_valences_by_edge_rotations(), whose
-  // chains have no error bound of their own: the centroids of the two new quads of a rotation
-  // may not get farther from the input than rotation_error_floor d_B, or than the farther of
-  // the two quads they replace (without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199;
-  // with it 0.0072; a floor of 2e-3 lost 1.7 points of ideal vertices on elephant, 6e-3 0.5).
-  // The quads around the moved ends are not checked: the smoothing pass after the rotations
-  // puts the ends back on the input. The old quads are only measured when a new one is above
-  // the floor (bunny00 to 10,000 quads, final phase: 1.1 s without a guard, 4.0 s with every
-  // changed quad checked, 1.6 s with this).
-  static constexpr double rotation_error_floor = 6e-3;
-  template <typename Plan>
-  bool rotation_error_ok(const Plan& plan) const
-  {
-    if(!ref_) return true;
-    auto distance2 = [this](const std::array<Point, 4>& q) {
-      double c[3] = { 0., 0., 0. };
-      for(const Point& p : q)
-        for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(p[i]);
-      return ref_->squared_distance(typename GT::Point_3(c[0], c[1], c[2]));
-    };
-    const double floor = rotation_error_floor * diag_;
-    const double after = (std::max)(distance2(plan.new_quads[0]), distance2(plan.new_quads[1]));
-    if(after <= floor * floor) return true;
-    return after <= (std::max)(distance2(plan.old_quads[0]), distance2(plan.old_quads[1]));
-  }
+  // the chordal-error guard of the rotations of improve_valences_by_edge_rotations_if()
+  Rotation_error_guard<GT> rotation_guard() const { return Rotation_error_guard<GT>(ref_.get(), diag_); }
 
   // ---------------------------------------------------------------- geometry helpers
   bool is_quad(face_descriptor f) const { return Operators::is_quad_face(f, pm_); }
