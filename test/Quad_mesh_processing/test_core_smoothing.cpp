@@ -131,6 +131,35 @@ void make_unit_sphere(Mesh& ref)
   for(auto v : vertices(ref)) { const auto d = get(rp, v) - CGAL::ORIGIN; put(rp, v, CGAL::ORIGIN + d / std::sqrt(d.squared_length())); }
 }
 
+// Reference_surface::is_within() agrees with squared_distance() (random points and radii,
+// fixed seed; only answers within rounding of the radius may differ), is true at distance 0
+// on a vertex of the input and false far away.
+template <class Mesh>
+void test_is_within()
+{
+  const std::string what = std::string("Reference_surface::is_within, ") + mesh_name<Mesh>();
+  Mesh sphere;
+  make_unit_sphere(sphere);
+  const QMP::Reference_surface<Kernel> reference(sphere);
+  CGAL::Random rng(7);
+  std::size_t disagree = 0, inside = 0, n = 20000;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Point_3 p(rng.get_double(-1.5, 1.5), rng.get_double(-1.5, 1.5), rng.get_double(-1.5, 1.5));
+    const double r = rng.get_double(0., 0.5);
+    const double d = std::sqrt(reference.squared_distance(p));
+    const bool w = reference.is_within(p, r);
+    if(std::abs(d - r) > 1e-12 && w != (d <= r)) ++disagree;
+    if(w) ++inside;
+  }
+  QMP_EXPECT_EQ(disagree, std::size_t(0), what << ": against squared_distance()");
+  QMP_EXPECT(inside > n / 10 && inside < n - n / 10, what << ": " << inside << " of " << n << " within: both answers must occur");
+  const Point_3 v = get(CGAL::vertex_point, sphere, *vertices(sphere).begin());
+  QMP_EXPECT(reference.is_within(v, 0.), what << ": a vertex of the input is within 0");
+  QMP_EXPECT(!reference.is_within(Point_3(3., 0., 0.), 1.9), what << ": (3, 0, 0) is 2 from the unit sphere");
+  QMP_EXPECT(reference.is_within(Point_3(3., 0., 0.), 2.01), what << ": (3, 0, 0) is 2 from the unit sphere");
+}
+
 // a cube of n x n quads per side, centred at the origin, with its vertices moved onto the unit
 // sphere: radially (onto null) or by projection onto the reference `onto`
 template <class Mesh>
@@ -324,6 +353,7 @@ int main()
   test_worst_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_worst_quads<Polyhedron>());
   test_mean_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_mean_quads<Polyhedron>());
   test_plane<SM>(); QMP_ALSO_ON_POLYHEDRON(test_plane<Polyhedron>());
+  test_is_within<SM>(); QMP_ALSO_ON_POLYHEDRON(test_is_within<Polyhedron>());
   test_cube_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_cube_features<Polyhedron>());
   test_sphere_never_inverts<SM>(); QMP_ALSO_ON_POLYHEDRON(test_sphere_never_inverts<Polyhedron>());
   return qmp_test::report("test_core_smoothing");
