@@ -540,8 +540,9 @@ void test_parameters()
 
 // The mean-quality shape passes after the final smoothing (shape_iterations): the split
 // icosahedron (a sphere) simplified to 1/4 with the default 3 sweeps and with none ends with the
-// same connectivity (the passes only move vertices), a higher median scaled Jacobian, a worst
-// quad no lower than min(0.5, the worst without them), and every vertex as close to the input.
+// same connectivity (the passes only move vertices; without rotations, whose rounds after the
+// smoothing alternate with the shape passes), a higher median scaled Jacobian, a worst quad no
+// lower than min(0.5, the worst without them), and every vertex as close to the input.
 template <class Mesh>
 void test_shape_iterations()
 {
@@ -550,8 +551,9 @@ void test_shape_iterations()
   for(Mesh& x : m) QMP::make_split_icosahedron(3, x);
   const Mesh input = m[0];
   const std::size_t target = count_faces(m[0]) / 4;
-  run_checked(m[0], what + " 3", target, QMP::parameters::target_face_count(target));
-  run_checked(m[1], what + " 0", target, QMP::parameters::target_face_count(target, QMP::parameters::shape_iterations(0u)));
+  run_checked(m[0], what + " 3", target, QMP::parameters::target_face_count(target, QMP::parameters::edge_rotations(false)));
+  run_checked(m[1], what + " 0", target,
+              QMP::parameters::target_face_count(target, QMP::parameters::shape_iterations(0u, QMP::parameters::edge_rotations(false))));
   const Soup s0 = to_soup(m[0]), s1 = to_soup(m[1]);
   QMP_EXPECT(s0.faces == s1.faces, what << ": the same faces with and without the shape passes");
   QMP_EXPECT(s0.points != s1.points, what << ": the shape passes moved vertices");

@@ -48,20 +48,22 @@ namespace internal {
 // The chordal-error guard of the rotations that qcoarsen() and simplify_quad_mesh() apply
 // with improve_valences_by_edge_rotations_if(), whose chains have no error bound of their
 // own: the centroids of the two new quads of a rotation may not get farther from the input
-// than floor_fraction d_B, or than the farther of the two quads they replace (qCoarsen,
-// without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199; with it 0.0072; a floor of
-// 2e-3 lost 1.7 points of ideal vertices on elephant, 6e-3 0.5, 8e-3 0.1 but Hausdorff
-// 0.0070 -> 0.0077). The quads around the moved ends are not checked: the smoothing pass
-// after the rotations puts the ends back on the input. The old quads are only measured when
-// a new one is above the floor, and the floor is tested with Reference_surface::is_within()
-// (bunny00 to 10,000 quads, qCoarsen's final phase: 1.1 s without a guard, 4.0 s with every
-// changed quad checked by distance, 1.6 s with the old quads measured only above the floor;
-// the whole run 9.2 -> 8.5 s with is_within()).
+// than a floor (default floor_fraction d_B), or than the farther of the two quads they
+// replace. qCoarsen, without it, chains on knot2 at 1/4: Hausdorff 0.0074 -> 0.0199; with
+// it 0.0072. On elephant at 1/4, a floor of 2e-3 lost 1.7 points of ideal vertices against
+// no guard, 6e-3 0.5, 8e-3 0.1 (Hausdorff 0.0070 -> 0.0077); with qCoarsen's rounds of
+// rotations and shape passes, 8e-3 gives 93.04 % at 0.0074 d_B and 6e-3 92.84 %.
+// The quads around the moved ends are not checked: the smoothing pass after the rotations
+// puts the ends back on the input. The old quads are only measured when a new one is above
+// the floor, and the floor is tested with Reference_surface::is_within() (bunny00 to 10,000
+// quads, qCoarsen's final phase: 1.1 s without a guard, 4.0 s with every changed quad
+// checked by distance, 1.6 s with the old quads measured only above the floor; the whole run
+// 9.2 -> 8.5 s with is_within()).
 template <typename Kernel>
 class Rotation_error_guard
 {
 public:
-  static constexpr double floor_fraction = 6e-3;
+  static constexpr double floor_fraction = 8e-3;
   // no guard without a reference
   Rotation_error_guard(const Reference_surface<Kernel>* reference, double bbox_diagonal, double fraction = floor_fraction)
     : ref_(reference), floor_(fraction * bbox_diagonal)

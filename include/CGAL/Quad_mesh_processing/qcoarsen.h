@@ -190,14 +190,16 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * Once more at the end, as the seed reports is fastest (4.3.4):
  * `smooth_quad_mesh()` with the importance as face weights, projected onto the
  * input (`Reference_surface` of the input with its feature edges); it never inverts a quad.
- * With `edge_rotations`, `improve_valences_by_edge_rotations()` then runs on the smoothed
- * mesh, whose quads let more chains of rotations pass its quality guard, and when it rotated
- * something, one more pass of the same smoothing puts the moved ends back on the input.
- * Then (not in the seed) `improve_quad_shapes()` raises the worst quads (below 0.5), and
- * `shape_iterations` sweeps of it with `Shape_objective::mean_quad` raise the typical one:
- * each free vertex moves, in its tangent plane and projected onto the input, to where the mean
- * scaled Jacobian of its quads is largest, the worst of them kept at least `min(0.5, before)`
- * (elephant at 1/4: median 0.931 -> 0.958, Hausdorff 0.0075 -> 0.0070 d_B).
+ * The shape passes (not in the seed): `improve_quad_shapes()` raises the worst quads (below
+ * 0.5), and `shape_iterations` sweeps of it with `Shape_objective::mean_quad` raise the
+ * typical one: each free vertex moves, in its tangent plane and projected onto the input, to
+ * where the mean scaled Jacobian of its quads is largest, the worst of them kept at least
+ * `min(0.5, before)` (elephant at 1/4: median 0.931 -> 0.958, Hausdorff 0.0075 -> 0.0070 d_B).
+ * With `edge_rotations`, up to four rounds follow the smoothing: `improve_valences_by_edge_rotations()`
+ * on the smoothed mesh, whose quads let more chains of rotations pass its quality guard; when
+ * it rotated something, one more pass of the same smoothing, which puts the moved ends back on
+ * the input, then the shape passes, whose better quads let the next round through; a round
+ * that rotates nothing ends them. The shape passes run once in any case.
  *
  * <b>Spatial sorting</b> (not in the seed). With `spatial_sorting` (the default) and the
  * internal vertex points, the simplification runs on a copy of `pmesh` (of the same type)

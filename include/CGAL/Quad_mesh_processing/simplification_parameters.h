@@ -65,15 +65,16 @@ CGAL_QMP_NAMED_PARAMETER(spatial_sorting)
 /// smoothing (`rotate_quad_edge()` itself moves them to the centroid). After the sweeps over the
 /// whole mesh, `improve_valences_by_edge_rotations()` runs too, with its chains of neutral
 /// rotations, which cancel 3-5 pairs that no single rotation removes (pairs only: 0.6 points more
-/// ideal vertices on organic meshes at 1/4, 6.7 on CAD meshes with their sharp edges), and once
-/// more after the final smoothing, with its detours too, followed by one more smoothing pass
-/// (issue 4's organic inputs at 1/4: 90.6 -> 92.7-93.2 % ideal with both).
+/// ideal vertices on organic meshes at 1/4, 6.7 on CAD meshes with their sharp edges). After the
+/// final smoothing, up to four rounds of it, with its detours too, each followed by one more
+/// smoothing pass and the shape passes (`improve_quad_shapes()`), whose better quads let more
+/// chains through (issue 4's organic inputs at 1/4: 90.6 -> 93.0-93.3 % ideal).
 ///
 /// `simplify_quad_mesh()` runs `improve_valences_by_edge_rotations()` after its collapses, before
 /// its final smoothing, and once more after it, followed by one more smoothing pass.
 ///
 /// In both, a rotation of `improve_valences_by_edge_rotations()` is refused when the centroid of
-/// a new quad is farther from the input than a floor (0.006 d_B in `qcoarsen()`, 0.01 d_B in
+/// a new quad is farther from the input than a floor (0.008 d_B in `qcoarsen()`, 0.01 d_B in
 /// `simplify_quad_mesh()`) and than the replaced quads' centroids.
 CGAL_QMP_NAMED_PARAMETER(edge_rotations)
 

@@ -710,7 +710,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   // Valence-improving rotations (not in the seed), with the chordal-error guard of qCoarsen,
   // before the smoothing and again on the smoothed mesh, whose quads pass the quality guard of
   // more chains; one more smoothing pass then puts the moved ends back on the input.
-  // The floor of the guard is 0.01 d_B, the Hausdorff bound of issue 4 (qCoarsen's 0.006 d_B
+  // The floor of the guard is 0.01 d_B, the Hausdorff bound of issue 4 (a floor of 0.006 d_B
   // kept most rotations out of these coarser meshes: spot at 1/4, 84 extraordinary vertices
   // after the collapses, 74 after the rotations with 0.006, 67 with 0.01, 51 without a guard
   // but Hausdorff 0.039 -> 0.067 d_B; a floor at the worst quad centroid's distance before

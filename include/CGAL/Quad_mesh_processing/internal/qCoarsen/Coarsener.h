@@ -338,26 +338,36 @@ public:
                 .number_of_iterations(iterations));
       };
       report_.smoothing_moves = smooth(s_.smoothing_iterations);
-      // the rotations again, with detours, on the smoothed mesh, whose quads pass the quality
-      // guard of more chains (issue 4's inputs at 1/4, all chains before the smoothing and none
-      // after it, without error guard: elephant 92.70 % ideal; this order: 93.08 %), then one
-      // more smoothing pass, which puts the moved ends back on the input
-      const std::size_t late_rotations =
-          s_.edge_rotations
-              ? improve_valences_by_edge_rotations_if(
-                    pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_),
-                    rotation_guard())
-              : 0;
-      report_.edge_rotations += late_rotations;
-      if(late_rotations > 0) report_.smoothing_moves += smooth(1u);
-      report_.shape_moves = improve_quad_shapes(
-          pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
-      if(s_.shape_iterations > 0)
+      // Then rounds of the rotations, with detours, on the smoothed mesh, whose quads pass the
+      // quality guard of more chains (issue 4's inputs at 1/4, all chains before the smoothing
+      // and none after it, without error guard: elephant 92.70 % ideal; after it: 93.08 %),
+      // each followed by one more smoothing pass, which puts the moved ends back on the input,
+      // and the shape passes, whose better quads let the next round's chains through. At most
+      // four rounds (issue 4's inputs at 1/4 with the guard's floor at 0.008 d_B: one round and
+      // the shape passes once at the end, elephant 92.94 %; four rounds, 93.04 %, SJ median
+      // 0.957 -> 0.967; bunny00 to 10,000 quads: the final phase 1.1 -> 1.8 s).
+      auto shapes = [&]() {
         report_.shape_moves += improve_quad_shapes(
-            pm_, ref_.get(),
-            parameters::shape_objective(Shape_objective::mean_quad,
-                                        parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-                                            .number_of_iterations(s_.shape_iterations)));
+            pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
+        if(s_.shape_iterations > 0)
+          report_.shape_moves += improve_quad_shapes(
+              pm_, ref_.get(),
+              parameters::shape_objective(Shape_objective::mean_quad,
+                                          parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
+                                              .number_of_iterations(s_.shape_iterations)));
+      };
+      bool shaped = false;
+      for(int round = 0; round < 4 && s_.edge_rotations; ++round)
+      {
+        const std::size_t late_rotations = improve_valences_by_edge_rotations_if(
+            pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_), rotation_guard());
+        report_.edge_rotations += late_rotations;
+        if(late_rotations == 0) break;
+        report_.smoothing_moves += smooth(1u);
+        shapes();
+        shaped = true;
+      }
+      if(!shaped) shapes();
       report_.time_smoothing = seconds_since(t2);
     }
     report_.faces_after = nfaces_;
