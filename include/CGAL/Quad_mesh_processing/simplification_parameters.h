@@ -75,7 +75,8 @@ CGAL_QMP_NAMED_PARAMETER(spatial_sorting)
 ///
 /// In both, a rotation of `improve_valences_by_edge_rotations()` is refused when the centroid of
 /// a new quad is farther from the input than a floor (0.008 d_B in `qcoarsen()`, 0.01 d_B in
-/// `simplify_quad_mesh()`) and than the replaced quads' centroids.
+/// `simplify_quad_mesh()`, or `max_relative_error` when it is lower) and than the replaced quads'
+/// centroids.
 CGAL_QMP_NAMED_PARAMETER(edge_rotations)
 
 } // namespace parameters

@@ -719,7 +719,8 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   // With feature_quality_guard, a rotation may not change a quad at a feature or border vertex:
   // no constrained vertex on the quads around the six corners of the rotated pair (the moved
   // ends are two of them).
-  const Rotation_error_guard<Traits> error_guard(&reference, diag, 1e-2);
+  // (no higher than max_relative_error)
+  const Rotation_error_guard<Traits> error_guard(&reference, diag, (std::min)(1e-2, max_err));
   auto rotation_guard = [&](const auto& plan) {
     if(use_guard)
       for(const vertex_descriptor x : plan.hex)

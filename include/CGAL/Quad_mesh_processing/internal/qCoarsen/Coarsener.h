@@ -377,8 +377,13 @@ public:
     return report_;
   }
 
-  // the chordal-error guard of the rotations of improve_valences_by_edge_rotations_if()
-  Rotation_error_guard<GT> rotation_guard() const { return Rotation_error_guard<GT>(ref_.get(), diag_); }
+  // the chordal-error guard of the rotations of improve_valences_by_edge_rotations_if(), its
+  // floor no higher than max_relative_error
+  Rotation_error_guard<GT> rotation_guard() const
+  {
+    return Rotation_error_guard<GT>(ref_.get(), diag_,
+                                    (std::min)(Rotation_error_guard<GT>::floor_fraction, s_.max_error));
+  }
 
   // ---------------------------------------------------------------- geometry helpers
   bool is_quad(face_descriptor f) const { return Operators::is_quad_face(f, pm_); }
