@@ -192,6 +192,7 @@ int main()
       QMP_EXPECT_EQ(j.str("output.euler_characteristic"), std::string("2"), method);
       QMP_EXPECT(j.num("output.scaled_jacobian.inverted_fraction") == 0., method);
       QMP_EXPECT(j.has("hausdorff.relative") && j.has("time_seconds.simplify"), method);
+      QMP_EXPECT(j.has("operations.edge_rotations") && j.num("operations.edge_rotations") >= 0., method << ": rotations reported");
       check_stats_json(res, std::string("simplify --method ") + method);
       std::remove(res.c_str());
     }
