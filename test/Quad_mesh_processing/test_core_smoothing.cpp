@@ -17,6 +17,7 @@
 
 #include <CGAL/Random.h>
 
+#include <cmath>
 #include <unordered_map>
 
 namespace QMP = CGAL::Quad_mesh_processing;
@@ -158,6 +159,7 @@ void test_is_within()
   QMP_EXPECT(reference.is_within(v, 0.), what << ": a vertex of the input is within 0");
   QMP_EXPECT(!reference.is_within(Point_3(3., 0., 0.), 1.9), what << ": (3, 0, 0) is 2 from the unit sphere");
   QMP_EXPECT(reference.is_within(Point_3(3., 0., 0.), 2.01), what << ": (3, 0, 0) is 2 from the unit sphere");
+  QMP_EXPECT(!reference.is_within(v, -1.) && !reference.is_within(v, std::nan("")), what << ": a negative or NaN radius");
 }
 
 // a cube of n x n quads per side, centred at the origin, with its vertices moved onto the unit

@@ -149,10 +149,11 @@ public:
    * `true` iff the distance from `p` to the reference surface is at most `r`, in double
    * precision (a bound for error measurements, not a predicate). Cheaper than
    * `squared_distance()` when the answer is `true`: the traversal stops at the first triangle
-   * within `r` and visits only boxes within `r`.
+   * within `r` and visits only boxes within `r`. `false` for a negative or NaN `r`.
    */
   bool is_within(const Point_3& p, double r) const
   {
+    if(!(r >= 0.)) return false;
     internal::Within_distance_traits<typename Tri_tree::AABB_traits> traits(r * r, tri_tree_->traits());
     tri_tree_->traversal(p, traits);
     return traits.is_found();
