@@ -12,6 +12,8 @@
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Intersections_3/Bbox_3_Sphere_3.h>
+#include <CGAL/squared_distance_3.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -26,40 +28,30 @@ namespace CGAL {
 namespace Quad_mesh_processing {
 namespace internal {
 
-// AABB-tree traversal traits of Reference_surface::is_within(): is some primitive within
-// squared distance r2 of the query point? Stops at the first one; visits only the nodes
-// whose box is within that distance.
+// AABB-tree traversal traits of Reference_surface::is_within(): is some primitive within the
+// closed ball? Stops at the first one; visits only the nodes whose box meets the ball.
 template <typename AABBTraits>
 class Within_distance_traits
 {
   typedef typename AABBTraits::Point_3 Point;
+  typedef typename AABBTraits::Sphere_3 Sphere;
   typedef typename AABBTraits::Primitive Primitive;
   typedef CGAL::AABB_node<AABBTraits> Node;
 
 public:
-  Within_distance_traits(double r2, const AABBTraits& traits) : r2_(r2), traits_(traits) {}
+  Within_distance_traits(const Sphere& ball, const AABBTraits& traits) : ball_(ball), traits_(traits) {}
   bool go_further() const { return !found_; }
-  void intersection(const Point& q, const Primitive& pr)
+  void intersection(const Point&, const Primitive& pr)
   {
-    if(CGAL::to_double(CGAL::squared_distance(q, CGAL::internal::Primitive_helper<AABBTraits>::get_datum(pr, traits_))) <= r2_)
+    if(CGAL::squared_distance(ball_.center(), CGAL::internal::Primitive_helper<AABBTraits>::get_datum(pr, traits_)) <=
+       ball_.squared_radius())
       found_ = true;
   }
-  bool do_intersect(const Point& q, const Node& node) const
-  {
-    const CGAL::Bbox_3& b = node.bbox();
-    double d2 = 0.;
-    for(int i = 0; i < 3; ++i)
-    {
-      const double x = CGAL::to_double(q[i]);
-      const double d = x < b.min(i) ? b.min(i) - x : (x > b.max(i) ? x - b.max(i) : 0.);
-      d2 += d * d;
-    }
-    return d2 <= r2_;
-  }
+  bool do_intersect(const Point&, const Node& node) const { return CGAL::do_intersect(ball_, node.bbox()); }
   bool is_found() const { return found_; }
 
 private:
-  double r2_;
+  Sphere ball_;
   const AABBTraits& traits_;
   bool found_ = false;
 };
@@ -154,7 +146,8 @@ public:
   bool is_within(const Point_3& p, double r) const
   {
     if(!(r >= 0.)) return false;
-    internal::Within_distance_traits<typename Tri_tree::AABB_traits> traits(r * r, tri_tree_->traits());
+    typedef typename Tri_tree::AABB_traits Traits;
+    internal::Within_distance_traits<Traits> traits(typename Traits::Sphere_3(p, typename Kernel::FT(r * r)), tri_tree_->traits());
     tri_tree_->traversal(p, traits);
     return traits.is_found();
   }

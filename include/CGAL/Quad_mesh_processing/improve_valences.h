@@ -75,7 +75,6 @@ public:
     const Point_3 c0 = centroid(plan.new_quads[0]), c1 = centroid(plan.new_quads[1]);
     if(ref_->is_within(c0, floor_) && ref_->is_within(c1, floor_)) return true;
     const double after = (std::max)(ref_->squared_distance(c0), ref_->squared_distance(c1));
-    if(after <= floor_ * floor_) return true;
     return after <= (std::max)(ref_->squared_distance(centroid(plan.old_quads[0])),
                                ref_->squared_distance(centroid(plan.old_quads[1])));
   }

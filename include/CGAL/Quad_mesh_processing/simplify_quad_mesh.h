@@ -738,13 +738,14 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
     report.edge_rotations += improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard);
   if(!report.cancelled && smoothing > 0)
   {
-    report.smoothing_moves = smooth_quad_mesh(pmesh, &reference,
-        parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(smoothing));
+    auto smooth = [&](unsigned int iterations) {
+      return smooth_quad_mesh(pmesh, &reference,
+                              parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(iterations));
+    };
+    report.smoothing_moves = smooth(smoothing);
     const std::size_t late_rotations = rotations ? improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard) : 0;
     report.edge_rotations += late_rotations;
-    if(late_rotations > 0)
-      report.smoothing_moves += smooth_quad_mesh(pmesh, &reference,
-          parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(1u));
+    if(late_rotations > 0) report.smoothing_moves += smooth(1u);
     report.shape_moves = improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
   }
   report.final_faces = face_count(pmesh);
