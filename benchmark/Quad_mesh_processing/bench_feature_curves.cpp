@@ -13,7 +13,7 @@
 //                      [--levels 0,0.01,...] [--seed S] [--angle DEG]
 //                      [--radius-factors 0,6,...] (0 = default radius) [--no-vcm] [--vcm-threshold T]
 //                      [--vcm-offset 5,10] [--vcm-convolution 3,6]   (VCM radii, x spacing)
-//                      [--write-points PREFIX] [--diagnose]
+//                      [--write-points PREFIX] [--diagnose] [--breakdown] [--denoise N]
 //
 // --diagnose runs the stages one at a time and
 // prints, for every radius factor, per stage the counts and the precision of the intermediate results
@@ -62,7 +62,7 @@ struct Row
   double time = 0, peak_mb = 0, param = 0, param2 = 0, outputs = 0, corners = 0;
   QMP::Feature_accuracy acc;
   double stage[5] = {0, 0, 0, 0, 0};
-  double candidates = 0, tau = 0, noise = 0;
+  double candidates = 0, tau = 0, noise = 0, denoise = 0;
 };
 
 static double peak_mb()
@@ -365,6 +365,7 @@ int main(int argc, char** argv)
   unsigned seed = 1;
   double angle = 30., vcm_threshold = 0.16;
   bool vcm = true, diagnose = false, breakdown = false;
+  unsigned denoise = 0;   // --denoise N: denoising_iterations(N) (feature-preserving denoising of noisy input)
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
   for(int i = 1; i < argc; ++i)
@@ -382,6 +383,7 @@ int main(int argc, char** argv)
     else if(a == "--angle") angle = std::atof(next().c_str());
     else if(a == "--radius-factors") radius_factors = parse_list(next());
     else if(a == "--no-vcm") vcm = false;
+    else if(a == "--denoise") denoise = unsigned(std::atol(next().c_str()));
     else if(a == "--diagnose") diagnose = true;
     else if(a == "--breakdown") breakdown = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
@@ -466,9 +468,10 @@ int main(int argc, char** argv)
       bool ok = in_child([&]() {
         Row row;
         auto t0 = std::chrono::steady_clock::now();
+        const auto np = QMP::parameters::denoising_iterations(denoise);
         QMP::Feature_curves_3<K> res = factor > 0 ?
-          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing)) :
-          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
+          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing, np)) :
+          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
         std::vector<std::size_t> owner;
@@ -483,6 +486,7 @@ int main(int argc, char** argv)
         row.outputs = double(res.curves.size());
         row.corners = double(res.corners.size());
         for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];
+        row.denoise = res.denoising_seconds;
         row.candidates = double(res.candidates);
         row.tau = res.tau;
         row.param = res.rmls_radius / spacing;
@@ -491,8 +495,8 @@ int main(int argc, char** argv)
       }, r);
       if(!ok) { std::printf("ours   %6.3f failed\n", level); continue; }
       char note[256];
-      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
-                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
+      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, denoising %.1f s, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
+                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.denoise, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
       print_row(radius_factors.size() > 1 ? "  ours" : "ours", level, pts.size(), r, note);
       if(!have_ours || r.acc.f1[1] > best_ours.acc.f1[1]) { best_ours = r; have_ours = true; }
     }

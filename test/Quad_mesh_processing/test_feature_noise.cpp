@@ -12,6 +12,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Quad_mesh_processing/extract_feature_curves.h>
 #include <CGAL/Quad_mesh_processing/feature_curve_accuracy.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Denoise.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Rmls.h>
 #include "feature_test_util.h"
 
 #include <algorithm>
@@ -250,6 +252,97 @@ static void test_cube_coarse_clean()
   expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
 }
 
+// The feature-preserving denoising (denoising_iterations, off by default). The filter alone:
+// one pass lowers the offsets from the true planes (0.6 of them, measured), at the crease of two planes the points
+// stay on their own side (offsets from the nearer true plane shrink there too), invalid options
+// leave the points as they are. In the extraction: the default does not denoise, a clean cloud
+// is not denoised, a bad radius is refused, and the dense noisy two planes give one curve
+// close to the crease, the same with both concurrency tags.
+static void test_denoising()
+{
+  namespace FC = QMP::internal::Feature_curves;
+  const double dB = std::sqrt(3.), l = 0.02 * dB, sigma = l / std::sqrt(5.);
+  {
+    const std::string tag = "bilateral denoising, two planes at 90 degrees, 40000 points, noise 0.02 d_B: ";
+    std::vector<Point> pts = two_planes_points(40000, 90., l, 41);
+    FC::Rmls_options o;
+    o.radius = 3. * sigma;
+    FC::Rmls_engine<K> engine(pts, o);
+    std::vector<FC::Vec3> P = engine.points();
+    // offset from the nearer true half-plane: y = 0 (z >= 0 side) and z = 0 (y >= 0 side)
+    auto offsets = [](const std::vector<FC::Vec3>& X, double& far_rms, double& near_rms) {
+      double sf = 0., sn = 0.;
+      std::size_t nf = 0, nn = 0;
+      for(const FC::Vec3& x : X)
+      {
+        const double d = (std::min)(std::abs(x.y()), std::abs(x.z()));
+        const double crease = std::sqrt(x.y() * x.y() + x.z() * x.z());
+        if(x.x() < 0.1 || x.x() > 0.9) continue;
+        if(crease < 0.05) { sn += d * d; ++nn; }
+        else if(crease > 0.15) { sf += d * d; ++nf; }
+      }
+      far_rms = std::sqrt(sf / double(nf));
+      near_rms = std::sqrt(sn / double(nn));
+    };
+    double far0, near0, far1, near1;
+    offsets(P, far0, near0);
+    FC::Denoise_options d;
+    d.radius = 3. * sigma;
+    d.iterations = 1;
+    auto nb = [&](std::size_t i, std::vector<std::size_t>& out) { engine.neighbors(engine.points()[i], d.radius, 256, out); };
+    std::vector<FC::Vec3> Q = P;
+    expect(FC::bilateral_denoise<CGAL::Sequential_tag>(Q, nb, d), tag + "runs");
+    offsets(Q, far1, near1);
+    std::cout << tag << "RMS offset away from the crease " << far0 << " -> " << far1 << ", within 0.05 of it " << near0
+              << " -> " << near1 << std::endl;
+    expect(far1 < 0.7 * far0, tag + "RMS offset away from the crease below 0.7 of the input's, got " + str(far1 / far0));
+    expect(near1 < 0.8 * near0, tag + "RMS offset near the crease lowered by a fifth, got " + str(near1 / near0));
+    std::vector<FC::Vec3> Qp = P;
+    FC::bilateral_denoise<CGAL::Parallel_if_available_tag>(Qp, nb, d);
+    expect(Qp == Q, tag + "parallel and sequential filters give identical points");
+    std::vector<FC::Vec3> R = P;
+    FC::Denoise_options bad = d;
+    bad.radius = 0.;
+    expect(!FC::bilateral_denoise<CGAL::Sequential_tag>(R, nb, bad) && R == P, tag + "radius 0 refused, points unchanged");
+    bad = d;
+    bad.sharpness_angle = 90.;
+    expect(!FC::bilateral_denoise<CGAL::Sequential_tag>(R, nb, bad) && R == P, tag + "angle 90 refused, points unchanged");
+  }
+  {
+    const std::string tag = "extraction with denoising: ";
+    std::vector<Point> pts = two_planes_points(20000, 90., 0.01 * dB, 5);
+    QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts);
+    expect(r.denoising_radius == 0. && r.residual_noise_scale == 0., tag + "not denoised by default");
+    std::vector<Point> clean = two_planes_points(20000, 90., 0., 5);
+    QMP::Feature_curves_3<K> c = QMP::extract_feature_curves<CGAL::Sequential_tag>(clean, QMP::parameters::denoising_iterations(1u));
+    expect(c.denoising_radius == 0., tag + "a noise-free cloud is not denoised");
+    bool thrown = false;
+    try { QMP::extract_feature_curves<CGAL::Sequential_tag>(pts, QMP::parameters::denoising_radius(-1., QMP::parameters::denoising_iterations(1u))); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    expect(thrown, tag + "a negative denoising_radius is a Bad_input_error");
+  }
+#ifndef QMP_TEST_SANITIZED
+  {
+    const std::string tag = "two planes, 80000 points, uniform noise 0.02 d_B, denoised: ";
+    std::vector<Point> pts = two_planes_points(80000, 90., l, 31);
+    const auto np = QMP::parameters::denoising_iterations(1u);
+    QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
+    QMP::Feature_curves_3<K> seq = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts, np);
+    expect(par.denoising_radius > 0. && par.residual_noise_scale < 0.7 * par.noise_scale,
+           tag + "denoised, residual noise below 0.7 of the input's, got " + str(par.residual_noise_scale / par.noise_scale));
+    expect(par.curves.size() == 1, tag + "1 curve, got " + std::to_string(par.curves.size()));
+    expect(same_result(par, seq), tag + "parallel and sequential runs give identical curves");
+    std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
+    std::vector<Point> none;
+    QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(par, 0.002), none, truth, none, dB);
+    std::cout << tag << "mean " << acc.mean << " max " << acc.max << " coverage@0.01 " << acc.coverage[1] << std::endl;
+    expect(acc.mean < 0.004, tag + "mean curve-to-crease distance < 0.004 d_B, got " + str(acc.mean));
+    expect(acc.max < 0.02, tag + "max curve-to-crease distance < 0.02 d_B, got " + str(acc.max));
+    expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
+  }
+#endif
+}
+
 int main()
 {
   test_two_planes_noisy();
@@ -264,5 +357,6 @@ int main()
   test_refit_by_side();
   test_sparse_search();
   test_cube_coarse_clean();
+  test_denoising();
   return report();
 }

@@ -171,6 +171,8 @@ int run(int argc, char** argv)
     std::cout << "{\n  \"input\": " << qmp::json_string(in) << ",\n  \"points\": " << points.size()
               << ",\n  \"average_spacing\": " << json_number(r.average_spacing)
               << ",\n  \"noise_scale\": " << json_number(r.noise_scale)
+              << ",\n  \"denoising_radius\": " << json_number(r.denoising_radius)
+              << ",\n  \"residual_noise_scale\": " << json_number(r.residual_noise_scale)
               << ",\n  \"rmls_radius\": " << json_number(r.rmls_radius)
               << ",\n  \"max_segment_length\": " << json_number(r.max_segment_length)
               << ",\n  \"tau\": " << json_number(r.tau) << ",\n  \"candidates\": " << r.candidates
@@ -181,7 +183,7 @@ int run(int argc, char** argv)
               << ",\n  \"corners\": " << r.corners.size() << ",\n  \"regions\": " << nregions
               << ",\n  \"stage_seconds\": {";
     for(int s = 0; s < 5; ++s) std::cout << (s ? ", " : "") << "\"" << stage[s] << "\": " << json_number(r.stage_seconds[std::size_t(s)]);
-    std::cout << ", \"segmentation\": " << json_number(t_seg) << "},\n  \"time_seconds\": " << json_number(t_extract + t_seg)
+    std::cout << ", \"denoising\": " << json_number(r.denoising_seconds) << ", \"segmentation\": " << json_number(t_seg) << "},\n  \"time_seconds\": " << json_number(t_extract + t_seg)
               << ",\n  \"outputs\": {\"polylines\": " << qmp::json_string(prefix + ".polylines.txt")
               << ", \"curves\": " << qmp::json_string(prefix + ".curves.json")
               << ", \"segments\": " << qmp::json_string(prefix + ".segments.ply") << "}\n}\n";

@@ -11,6 +11,7 @@
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Bspline_fitting.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Parallel.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Polylines.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Denoise.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Rmls.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -63,6 +64,12 @@ struct Feature_curves_3
   double max_segment_length = 0;///< s_max
   double tau = 0;               ///< the residual threshold used
   double noise_scale = 0;       ///< the noise level estimated from the data (robust sigma of the surface residuals)
+  /// the radius of the bilateral denoising run before stage 1, 0 when the input was not denoised
+  double denoising_radius = 0;
+  /// the noise estimated again on the denoised points (0 when the input was not denoised)
+  double residual_noise_scale = 0;
+  /// wall-clock seconds of the denoising
+  double denoising_seconds = 0;
   std::size_t candidates = 0;   ///< |F|, the potential feature points
   std::size_t edge_points = 0;  ///< |E| after projection and culling
   std::size_t upsampled = 0;    ///< points added by upsampling
@@ -138,6 +145,9 @@ public:
    *   \cgalParamNBegin{feature_angle} smallest normal angle (degrees) between two RMLS surfaces of a feature;
    *                    on noisy input, also no edge point where the two surfaces refit by side are less than
    *                    2/3 of it apart \cgalParamDefault{30} \cgalParamNEnd
+   *   \cgalParamNBegin{denoising_iterations} passes of the feature-preserving bilateral denoising run on noisy
+   *                    input (estimated noise above 0.1 spacings) before stage 1 \cgalParamDefault{0 (off)} \cgalParamNEnd
+   *   \cgalParamNBegin{denoising_radius} its neighbourhood radius \cgalParamDefault{`3 sigma`} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
    *                    returning `false` stops the extraction \cgalParamDefault{none} \cgalParamNEnd
@@ -189,6 +199,35 @@ public:
     // clean coarse cube, 0.12 s, keeps 6 s)
     coarse_ = geometry && full > 0.5 * spacing_;
     result_.noise_scale = noise_;
+    // With denoising_iterations > 0, noisy input (the threshold of noisy mode below) is first
+    // denoised by a feature-preserving bilateral filter; the extraction then runs on the denoised
+    // points, with the noise estimated again on them. Not the default: it raises F1@0.01 on
+    // fandisk at 0.02 d_B from 0.62 to 0.93, but fails on sparser clouds of two planes (16000
+    // points at 0.02 d_B, 135 degrees: several curves); see the manual, "Noisy Input"
+    const unsigned int passes = choose_parameter(get_parameter(np, internal_np::denoising_iterations), 0u);
+    if(passes > 0 && noise_ > 0.1 * spacing_ && !coarse_)
+    {
+      Timer timer(result_.denoising_seconds);
+      internal::Feature_curves::Denoise_options d;
+      d.radius = choose_parameter(get_parameter(np, internal_np::denoising_radius), 3. * noise_);
+      d.iterations = passes;
+      if(!(d.radius > 0) || !std::isfinite(d.radius))
+        throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: denoising_radius must be positive and finite");
+      const std::size_t cap = o.max_neighbors;
+      std::vector<Vec3> P = rmls_->points();
+      const Engine& engine = *rmls_;
+      internal::Feature_curves::bilateral_denoise<ConcurrencyTag>(
+          P, [&](std::size_t i, std::vector<std::size_t>& out) { engine.neighbors(engine.points()[i], d.radius, cap, out); }, d);
+      for(std::size_t i = 0; i < P.size(); ++i) points_[i] = Point_3(P[i].x(), P[i].y(), P[i].z());
+      result_.denoising_radius = d.radius;
+      spacing_ = estimate_average_spacing(points_);
+      result_.average_spacing = spacing_;
+      o.radius = 6. * spacing_;
+      rmls_.reset(new Engine(points_, o));
+      estimate_noise(*rmls_, 6. * spacing_, full, half);
+      noise_ = half >= 0 && half < 0.25 * full ? half : full;
+      result_.residual_noise_scale = noise_;
+    }
     R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius),
                           coarse_ ? 3. * spacing_ : default_rmls_radius(spacing_, noise_));
     double h = choose_parameter(get_parameter(np, internal_np::rmls_gaussian_scale), 0.5 * R_);

@@ -39,6 +39,8 @@ CGAL_QMP_FC_TAG(spline_falloff)
 CGAL_QMP_FC_TAG(segmentation_radius)
 CGAL_QMP_FC_TAG(minimal_polyline_vertices)
 CGAL_QMP_FC_TAG(feature_angle)
+CGAL_QMP_FC_TAG(denoising_iterations)
+CGAL_QMP_FC_TAG(denoising_radius)
 #undef CGAL_QMP_FC_TAG
 } // namespace internal_np
 
@@ -103,6 +105,15 @@ CGAL_QMP_FC_PARAM(minimal_polyline_vertices, std::size_t)
 /// makes a sharp feature (the same threshold as the ground truth of
 /// DESIGN.md section 4, `PMP::detect_sharp_edges`). Default: 30.
 CGAL_QMP_FC_PARAM(feature_angle, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// passes of the feature-preserving bilateral denoising that runs before stage 1 on noisy input
+/// (estimated noise above 0.1 spacings; see the manual, "Noisy Input"); 0 turns it off.
+/// One pass is the measured best on fandisk. Default: 0.
+CGAL_QMP_FC_PARAM(denoising_iterations, unsigned int)
+/// \ingroup PkgQuadMeshProcessingRef
+/// neighbourhood radius of the denoising (distance weights `exp(-4 d^2 / r^2)`).
+/// Default: `3 sigma`, `sigma` the estimated noise (`Feature_curves_3::noise_scale`).
+CGAL_QMP_FC_PARAM(denoising_radius, double)
 
 #undef CGAL_QMP_FC_PARAM
 } // namespace parameters
