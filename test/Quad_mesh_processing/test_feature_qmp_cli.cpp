@@ -96,7 +96,16 @@ int main()
   expect(ply.find("element vertex 12000") != std::string::npos && ply.find("property int region") != std::string::npos,
          "segments.ply holds 12000 points with a region id");
 
+  // --denoise: a noise-free cloud is not denoised (the filter runs on noisy input only)
+  rc = run(qmp + " features " + xyz + " " + prefix + " --denoise 1 --json", out);
+  expect(rc == 0, "qmp features --denoise 1 on a clean cube exits 0, got " + std::to_string(rc));
+  expect(out.find("\"curves\": 12") != std::string::npos, "--denoise 1, clean cube: 12 curves");
+  expect(out.find("\"denoising_radius\": 0,") != std::string::npos, "--denoise 1, clean cube: not denoised (radius 0)");
+  expect(out.find("\"denoising\": ") != std::string::npos, "JSON report: denoising time");
+
   // exit codes
+  rc = run(qmp + " features " + xyz + " " + prefix + " --denoise -1", out);
+  expect(rc == 2, "--denoise -1 -> exit 2, got " + std::to_string(rc));
   rc = run(qmp + " features " + g_dir + "/does_not_exist.xyz " + prefix, out);
   expect(rc == 1, "missing input -> exit 1, got " + std::to_string(rc));
   {

@@ -3,7 +3,8 @@
 // Copyright (c) 2026 The Quad_mesh_processing authors.
 //
 // qmp features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S]
-//              [--spline-tol T] [--seg-radius R] [--sequential] [--json]
+//              [--spline-tol T] [--seg-radius R] [--denoise N] [--sequential] [--json]
+// --denoise N: N passes of the feature-preserving denoising of noisy input (default 0, off)
 // Feature curves of a point cloud (seed chapter 3). Writes
 //   OUT_PREFIX.polylines.txt  sampled curves, CGAL polylines format (n x1 y1 z1 ... per line)
 //   OUT_PREFIX.curves.json    degree, knots, control points of every B-spline, corners
@@ -32,7 +33,7 @@ namespace qmp_cmd_features {
 
 const char* const synopsis =
   "features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S] [--spline-tol T] "
-  "[--seg-radius R] [--sequential] [--json]";
+  "[--seg-radius R] [--denoise N] [--sequential] [--json]";
 
 void read_points(const std::string& path, std::vector<qmp::Point_3>& points)
 {
@@ -57,7 +58,8 @@ std::ofstream open_out(const std::string& path)
 
 template <class Tag>
 QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3>& points, double R, double smax,
-                                                  double tau, unsigned seed, double tol, qmp::Progress& bar)
+                                                  double tau, unsigned seed, double tol, unsigned denoise,
+                                                  qmp::Progress& bar)
 {
   auto cb = [&bar](double f) { bar.update(f); return true; };
   // The options the user did not give are left to the library, whose
@@ -70,12 +72,13 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
     return smax > 0 ? with_tol(QMP::parameters::max_segment_length(smax, np)) : with_tol(np);
   };
   auto with_radius = [&](const auto& np) { return R > 0 ? with_smax(QMP::parameters::rmls_radius(R, np)) : with_smax(np); };
-  return with_radius(QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb));
+  return with_radius(
+      QMP::parameters::denoising_iterations(denoise, QMP::parameters::residual_threshold(tau)).random_seed(seed).callback(cb));
 }
 
 int run(int argc, char** argv)
 {
-  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius"},
+  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius", "--denoise"},
                  {"--json", "--sequential"});
   args.require_positional(2, 2, synopsis);
   const std::string in = args.positional()[0], prefix = args.positional()[1];
@@ -91,6 +94,8 @@ int run(int argc, char** argv)
     if(args.has(o) && !(args.get_double(o, 0) > 0)) throw qmp::Usage_error(std::string(o) + " must be positive");
   const long seed = args.get_long("--seed", 0);
   if(seed < 0) throw qmp::Usage_error("--seed must be non-negative");
+  const long denoise = args.get_long("--denoise", 0);
+  if(denoise < 0 || denoise > 16) throw qmp::Usage_error("--denoise must be between 0 and 16");
 
   std::vector<qmp::Point_3> points;
   read_points(in, points);
@@ -98,8 +103,8 @@ int run(int argc, char** argv)
   qmp::Progress bar("features");
   QMP::Feature_curves_3<qmp::Kernel> r =
     args.flag("--sequential")
-      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, bar)
-      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, bar);
+      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, unsigned(denoise), bar)
+      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, unsigned(denoise), bar);
   bar.done();
   const double t_extract = timer.seconds();
 
