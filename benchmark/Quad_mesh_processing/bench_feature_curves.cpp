@@ -62,7 +62,7 @@ struct Row
   double time = 0, peak_mb = 0, param = 0, param2 = 0, outputs = 0, corners = 0;
   QMP::Feature_accuracy acc;
   double stage[5] = {0, 0, 0, 0, 0};
-  double candidates = 0, tau = 0, noise = 0, denoise = 0;
+  double candidates = 0, tau = 0, noise = 0, denoise = 0, border = 0;
 };
 
 static double peak_mb()
@@ -487,6 +487,7 @@ int main(int argc, char** argv)
         row.corners = double(res.corners.size());
         for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];
         row.denoise = res.denoising_seconds;
+        row.border = double(res.border_points);
         row.candidates = double(res.candidates);
         row.tau = res.tau;
         row.param = res.rmls_radius / spacing;
@@ -495,8 +496,8 @@ int main(int argc, char** argv)
       }, r);
       if(!ok) { std::printf("ours   %6.3f failed\n", level); continue; }
       char note[256];
-      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, denoising %.1f s, stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
-                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.denoise, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
+      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, denoising %.1f s (%.0f border points), stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
+                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.denoise, r.border, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
       print_row(radius_factors.size() > 1 ? "  ours" : "ours", level, pts.size(), r, note);
       if(!have_ours || r.acc.f1[1] > best_ours.acc.f1[1]) { best_ours = r; have_ours = true; }
     }

@@ -321,7 +321,67 @@ static void test_denoising()
     catch(const QMP::Bad_input_error&) { thrown = true; }
     expect(thrown, tag + "a negative denoising_radius is a Bad_input_error");
   }
+  {
+    // free borders: the points of the squares' borders are found, none elsewhere (k = 48,
+    // 120 degrees; with k = 24 about 40 of 16000 points inside the squares passed the test).
+    // The noisy cloud is denoised first, as in the extraction.
+    const std::string tag = "border points, two squares at 135 degrees, 16000 points: ";
+    for(double level : { 0., 0.02 })
+    {
+      std::vector<Point> pts = two_planes_points(16000, 135., level * dB, 24);
+      std::vector<FC::Vec3> P;
+      for(const Point& p : pts) P.emplace_back(p.x(), p.y(), p.z());
+      if(level > 0.)
+      {
+        FC::Rmls_options o;
+        o.radius = 3. * 0.53 * level * dB;
+        FC::Rmls_engine<K> engine(pts, o);
+        FC::Denoise_options d;
+        d.radius = o.radius;
+        d.iterations = 1;
+        FC::bilateral_denoise<CGAL::Parallel_if_available_tag>(
+            P, [&](std::size_t i, std::vector<std::size_t>& out) { engine.neighbors(engine.points()[i], d.radius, 256, out); }, d);
+        for(std::size_t i = 0; i < P.size(); ++i) pts[i] = Point(P[i].x(), P[i].y(), P[i].z());
+      }
+      FC::Point_search<K> search(pts);
+      const std::vector<unsigned char> b = FC::border_points<CGAL::Parallel_if_available_tag>(
+          P, [&](std::size_t i, std::vector<std::size_t>& out) { search.k_nearest(pts[i], 48, out); });
+      std::size_t at_border = 0, inside = 0;
+      for(std::size_t i = 0; i < P.size(); ++i)
+      {
+        if(!b[i]) continue;
+        const double v = std::sqrt(P[i].y() * P[i].y() + P[i].z() * P[i].z());
+        (P[i].x() < 0.05 || P[i].x() > 0.95 || v > 0.95 ? at_border : inside) += 1;
+      }
+      const std::string t = tag + "noise " + str(level) + " d_B: ";
+      expect(at_border > 100, t + "more than 100 points on the borders, got " + std::to_string(at_border));
+      expect(inside == 0, t + "none inside the squares, got " + std::to_string(inside));
+    }
+  }
 #ifndef QMP_TEST_SANITIZED
+  {
+    // no curve along the free borders of sparse denoised clouds (without the border test, 4 of
+    // these 6 clouds gave curves up to 0.57 d_B from the crease)
+    const std::string tag = "two squares at 135 degrees, 16000 points, noise 0.02 d_B, denoised: ";
+    for(unsigned seed : { 21u, 24u, 25u })
+    {
+      std::vector<Point> pts = two_planes_points(16000, 135., l, seed);
+      QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+          pts, QMP::parameters::denoising_iterations(1u));
+      std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
+      std::vector<Point> none;
+      QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
+      const std::string t = tag + "seed " + std::to_string(seed) + ": ";
+      expect(r.border_points > 0, t + "border points found");
+      expect(!r.curves.empty() && acc.max < 0.03, t + "curves, all within 0.03 d_B of the crease, got " +
+                                                   std::to_string(r.curves.size()) + ", max " + str(acc.max));
+    }
+    QMP::Feature_curves_3<K> cube = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+        cube_points(24000, 0.01 * dB, 7), QMP::parameters::denoising_iterations(1u));
+    expect(cube.denoising_radius > 0. && cube.border_points == 0,
+           "noisy cube, denoised: no border point on a closed surface, got " + std::to_string(cube.border_points));
+    expect(cube.curves.size() == 12, "noisy cube, denoised: 12 curves, got " + std::to_string(cube.curves.size()));
+  }
   {
     const std::string tag = "two planes, 80000 points, uniform noise 0.02 d_B, denoised: ";
     std::vector<Point> pts = two_planes_points(80000, 90., l, 31);

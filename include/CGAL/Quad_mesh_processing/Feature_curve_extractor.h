@@ -70,6 +70,10 @@ struct Feature_curves_3
   double residual_noise_scale = 0;
   /// wall-clock seconds of the denoising
   double denoising_seconds = 0;
+  /// the points found at a free border of the denoised cloud
+  std::size_t border_points = 0;
+  /// completed polylines dropped because most of their vertices lie within R of a border point
+  std::size_t border_polylines = 0;
   std::size_t candidates = 0;   ///< |F|, the potential feature points
   std::size_t edge_points = 0;  ///< |E| after projection and culling
   std::size_t upsampled = 0;    ///< points added by upsampling
@@ -227,6 +231,16 @@ public:
       estimate_noise(*rmls_, 6. * spacing_, full, half);
       noise_ = half >= 0 && half < 0.25 * full ? half : full;
       result_.residual_noise_scale = noise_;
+      // the free borders of the cloud (see project_candidates())
+      const internal::Feature_curves::Point_search<GeomTraits>& search = rmls_->search();
+      const std::vector<unsigned char> border = internal::Feature_curves::border_points<ConcurrencyTag>(
+          rmls_->points(), [&](std::size_t i, std::vector<std::size_t>& out) { search.k_nearest(points_[i], 48, out); });
+      std::vector<Point_3> bp;
+      for(std::size_t i = 0; i < border.size(); ++i)
+        if(border[i]) bp.push_back(points_[i]);
+      result_.border_points = bp.size();
+      if(!bp.empty()) border_search_.reset(new internal::Feature_curves::Point_search<GeomTraits>(bp));
+      border_pts_.swap(bp);
     }
     R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius),
                           coarse_ ? 3. * spacing_ : default_rmls_radius(spacing_, noise_));
@@ -410,6 +424,22 @@ public:
     // d_B off the truth)
     internal::Feature_curves::drop_short_polylines(polys_, corners_, noisy_ ? 3. * smax_ : 0.,
                                                    noisy_ ? 6. * smax_ : smax_, smax_, growth_angle_, st);
+    if(border_search_)
+    {
+      std::vector<internal::Feature_curves::Feature_polyline> kept;
+      for(const auto& f : polys_)
+      {
+        std::size_t near = 0;
+        for(const Vec3& x : f.pts) near += near_border(x) ? 1 : 0;
+        if(2 * near > f.pts.size()) ++result_.border_polylines;
+        else kept.push_back(f);
+      }
+      if(kept.size() < polys_.size())
+      {
+        polys_.swap(kept);
+        internal::Feature_curves::finish_corners(polys_, corners_, smax_, growth_angle_, st);
+      }
+    }
     result_.gaps_bridged = st.gaps;
     result_.corners_created = st.corners;
     result_.edges_split = st.splits;
@@ -547,6 +577,19 @@ private:
       internal::Feature_curves::upsample_edge_cloud<ConcurrencyTag, GeomTraits>(E_, smax_, alpha_, beta_);
   }
 
+  // On denoised input, a polyline with most of its vertices within R of a free border of the cloud
+  // is dropped after completion: the filter leaves
+  // the residual noise correlated over its ball, more so at a border, where its one-sided balls
+  // see fewer points, and the noisy path takes such waves for two surfaces (two squares at 135
+  // degrees, 16000 points, noise 0.02 d_B: curves along the borders on 4 of 6 clouds; see the
+  // manual, "Feature-Preserving Denoising").
+  bool near_border(const Vec3& x) const
+  {
+    if(!border_search_) return false;
+    const Point_3 q(x.x(), x.y(), x.z());
+    return CGAL::squared_distance(q, border_pts_[border_search_->nearest(q)]) < R_ * R_;
+  }
+
   bool progress(double f) { return !callback_ || callback_(f); }
   const Result& cancel() { result_.cancelled = true; return result_; }
 
@@ -616,6 +659,8 @@ private:
   std::uint64_t seed_ = 0;
   std::function<bool(double)> callback_;
   std::unique_ptr<Engine> rmls_;
+  std::unique_ptr<internal::Feature_curves::Point_search<GeomTraits>> border_search_;
+  std::vector<Point_3> border_pts_;
   std::vector<double> residuals_;
   std::vector<std::size_t> candidates_;
   std::vector<Vec3> E_;

@@ -20,6 +20,7 @@
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Local_fit.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Parallel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -95,6 +96,46 @@ bool bilateral_denoise(std::vector<Vec3>& pts, const NeighborFunction& neighbors
     normal.swap(next_n);
   }
   return true;
+}
+
+/// Marks the points at a free border of the cloud (a scan's border, not a feature): the
+/// neighbourhood `neighbors(i, out)` of point i is flat (smallest PCA eigenvalue below
+/// `max_flatness` times the middle one) and, projected to its PCA plane, leaves an angular gap
+/// of more than `gap_deg` around the point. In the interior of a surface, and on a sharp edge or
+/// a corner of a closed surface, the neighbours surround the point in that plane; the flatness
+/// test keeps out the tips of thin parts, whose neighbours on both faces project to one side
+/// (fandisk at 0.01 and 0.02 d_B, 100000 points, 48 neighbours: 11 to 21 points without it,
+/// none with it). Returns one flag per point.
+template <class ConcurrencyTag, class NeighborFunction>
+std::vector<unsigned char> border_points(const std::vector<Vec3>& pts, const NeighborFunction& neighbors,
+                                         double gap_deg = 120., double max_flatness = 0.3)
+{
+  const std::size_t n = pts.size();
+  std::vector<unsigned char> border(n, 0);
+  const double gap = gap_deg * 3.14159265358979323846 / 180.;
+  parallel_for_index<ConcurrencyTag>(n, [&](std::size_t i) {
+    std::vector<std::size_t> nb;
+    neighbors(i, nb);
+    if(nb.size() < 6) return;
+    const Pca_3 pca = compute_pca(pts, nb);
+    if(!pca.valid || !(pca.lambda[2] < max_flatness * pca.lambda[1])) return;
+    std::vector<double> angle;
+    angle.reserve(nb.size());
+    for(std::size_t j : nb)
+    {
+      if(j == i) continue;
+      const Vec3 d = pts[j] - pts[i];
+      const double u = d.dot(pca.axis[0]), v = d.dot(pca.axis[1]);
+      if(u == 0. && v == 0.) continue;
+      angle.push_back(std::atan2(v, u));
+    }
+    if(angle.size() < 5) return;
+    std::sort(angle.begin(), angle.end());
+    double widest = angle.front() + 2. * 3.14159265358979323846 - angle.back();
+    for(std::size_t k = 1; k < angle.size(); ++k) widest = (std::max)(widest, angle[k] - angle[k - 1]);
+    if(widest > gap) border[i] = 1;
+  });
+  return border;
 }
 
 } // namespace Feature_curves
