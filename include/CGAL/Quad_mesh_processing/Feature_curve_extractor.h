@@ -9,9 +9,9 @@
 #include <CGAL/Quad_mesh_processing/Bspline_curve_3.h>
 #include <CGAL/Quad_mesh_processing/feature_curve_parameters.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Bspline_fitting.h>
+#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Denoise.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Parallel.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Polylines.h>
-#include <CGAL/Quad_mesh_processing/internal/Feature_curves/Denoise.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Rmls.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -206,8 +206,9 @@ public:
     // With denoising_iterations > 0, noisy input (the threshold of noisy mode below) is first
     // denoised by a feature-preserving bilateral filter; the extraction then runs on the denoised
     // points, with the noise estimated again on them. Not the default: it raises F1@0.01 on
-    // fandisk at 0.02 d_B from 0.62 to 0.93, but fails on sparser clouds of two planes (16000
-    // points at 0.02 d_B, 135 degrees: several curves); see the manual, "Noisy Input"
+    // fandisk at 0.02 d_B from 0.62 to 0.93, but is less accurate than the default on sparser
+    // clouds (two squares, 16000 points at 0.02 d_B: mean distance 0.0076 against 0.0045 d_B at
+    // 135 degrees); see the manual, "Feature-Preserving Denoising"
     const unsigned int passes = choose_parameter(get_parameter(np, internal_np::denoising_iterations), 0u);
     if(passes > 0 && noise_ > 0.1 * spacing_ && !coarse_)
     {
@@ -231,7 +232,7 @@ public:
       estimate_noise(*rmls_, 6. * spacing_, full, half);
       noise_ = half >= 0 && half < 0.25 * full ? half : full;
       result_.residual_noise_scale = noise_;
-      // the free borders of the cloud (see project_candidates())
+      // the free borders of the cloud (see complete_polylines())
       const internal::Feature_curves::Point_search<GeomTraits>& search = rmls_->search();
       const std::vector<unsigned char> border = internal::Feature_curves::border_points<ConcurrencyTag>(
           rmls_->points(), [&](std::size_t i, std::vector<std::size_t>& out) { search.k_nearest(points_[i], 48, out); });
@@ -577,12 +578,11 @@ private:
       internal::Feature_curves::upsample_edge_cloud<ConcurrencyTag, GeomTraits>(E_, smax_, alpha_, beta_);
   }
 
-  // On denoised input, a polyline with most of its vertices within R of a free border of the cloud
-  // is dropped after completion: the filter leaves
-  // the residual noise correlated over its ball, more so at a border, where its one-sided balls
-  // see fewer points, and the noisy path takes such waves for two surfaces (two squares at 135
-  // degrees, 16000 points, noise 0.02 d_B: curves along the borders on 4 of 6 clouds; see the
-  // manual, "Feature-Preserving Denoising").
+  // On denoised input, a polyline with most of its vertices within R of a free border of the
+  // cloud is dropped after completion: the filter leaves the residual noise correlated over its
+  // ball, more so at a border, where its one-sided balls see fewer points, and the noisy path
+  // takes such waves for two surfaces (two squares at 135 degrees, 16000 points, noise 0.02 d_B:
+  // curves along the borders on 4 of 6 clouds; see the manual, "Feature-Preserving Denoising").
   bool near_border(const Vec3& x) const
   {
     if(!border_search_) return false;
