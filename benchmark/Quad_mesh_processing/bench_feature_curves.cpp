@@ -365,7 +365,7 @@ int main(int argc, char** argv)
   unsigned seed = 1;
   double angle = 30., vcm_threshold = 0.16;
   bool vcm = true, diagnose = false, breakdown = false;
-  unsigned denoise = 0;   // --denoise N: denoising_iterations(N) (feature-preserving denoising of noisy input)
+  int denoise = -1;   // --denoise N: denoising_iterations(N); without it the library's automatic choice
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
   for(int i = 1; i < argc; ++i)
@@ -383,7 +383,7 @@ int main(int argc, char** argv)
     else if(a == "--angle") angle = std::atof(next().c_str());
     else if(a == "--radius-factors") radius_factors = parse_list(next());
     else if(a == "--no-vcm") vcm = false;
-    else if(a == "--denoise") denoise = unsigned(std::atol(next().c_str()));
+    else if(a == "--denoise") denoise = int(std::atol(next().c_str()));
     else if(a == "--diagnose") diagnose = true;
     else if(a == "--breakdown") breakdown = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
@@ -468,10 +468,13 @@ int main(int argc, char** argv)
       bool ok = in_child([&]() {
         Row row;
         auto t0 = std::chrono::steady_clock::now();
-        const auto np = QMP::parameters::denoising_iterations(denoise);
-        QMP::Feature_curves_3<K> res = factor > 0 ?
-          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing, np)) :
-          QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
+        auto extract = [&](const auto& np) {
+          return factor > 0 ?
+            QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing, np)) :
+            QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
+        };
+        QMP::Feature_curves_3<K> res = denoise < 0 ? extract(CGAL::parameters::default_values()) :
+                                                     extract(QMP::parameters::denoising_iterations(unsigned(denoise)));
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
         std::vector<std::size_t> owner;

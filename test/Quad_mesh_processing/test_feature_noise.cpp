@@ -212,8 +212,11 @@ static void test_two_planes_dense()
   const double dB = std::sqrt(3.), l = 0.02 * dB;
   const std::string tag = "two planes, 80000 points, uniform noise 0.02 d_B: ";
   std::vector<Point> pts = two_planes_points(80000, 90., l, 31);
-  QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
-  QMP::Feature_curves_3<K> seq = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts);
+  // the noisy path without the denoising, which this cloud would get by default (test_denoising())
+  const auto np = QMP::parameters::denoising_iterations(0u);
+  QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
+  QMP::Feature_curves_3<K> seq = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts, np);
+  expect(par.denoising_radius == 0., tag + "not denoised with denoising_iterations(0)");
   {
     namespace FC = QMP::internal::Feature_curves;
     FC::Rmls_options o;
@@ -252,12 +255,14 @@ static void test_cube_coarse_clean()
   expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
 }
 
-// The feature-preserving denoising (denoising_iterations, off by default). The filter alone:
-// one pass lowers the offsets from the true planes (0.6 of them, measured), at the crease of two planes the points
-// stay on their own side (offsets from the nearer true plane shrink there too), invalid options
-// leave the points as they are. In the extraction: the default does not denoise, a clean cloud
-// is not denoised, a bad radius is refused, and the dense noisy two planes give one curve
-// close to the crease, the same with both concurrency tags.
+// The feature-preserving denoising (denoising_iterations; automatic by default: one pass when the
+// filter's balls hold at least 100 points). The filter alone: one pass lowers the offsets from the
+// true planes (0.6 of them, measured), at the crease of two planes the points stay on their own
+// side (offsets from the nearer true plane shrink there too), invalid options leave the points
+// as they are. Free borders are found on squares, none on a closed cube. In the extraction: a
+// sparse noisy cloud and a clean one are not denoised, a bad radius is refused, sparse squares
+// denoised on request give no curve along their borders, and the dense noisy two planes are
+// denoised by default and give one curve close to the crease, the same with both concurrency tags.
 static void test_denoising()
 {
   namespace FC = QMP::internal::Feature_curves;
@@ -312,7 +317,8 @@ static void test_denoising()
     const std::string tag = "extraction with denoising: ";
     std::vector<Point> pts = two_planes_points(20000, 90., 0.01 * dB, 5);
     QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts);
-    expect(r.denoising_radius == 0. && r.residual_noise_scale == 0., tag + "not denoised by default");
+    expect(r.denoising_radius == 0. && r.residual_noise_scale == 0.,
+           tag + "a sparse noisy cloud (filter balls of fewer than 100 points) is not denoised by default");
     std::vector<Point> clean = two_planes_points(20000, 90., 0., 5);
     QMP::Feature_curves_3<K> c = QMP::extract_feature_curves<CGAL::Sequential_tag>(clean, QMP::parameters::denoising_iterations(1u));
     expect(c.denoising_radius == 0., tag + "a noise-free cloud is not denoised");
@@ -383,11 +389,15 @@ static void test_denoising()
     expect(cube.curves.size() == 12, "noisy cube, denoised: 12 curves, got " + std::to_string(cube.curves.size()));
   }
   {
+    // dense enough for the automatic choice (filter balls of about 250 points, at least 100): denoised by default,
+    // the same as with one pass asked for
     const std::string tag = "two planes, 80000 points, uniform noise 0.02 d_B, denoised: ";
     std::vector<Point> pts = two_planes_points(80000, 90., l, 31);
-    const auto np = QMP::parameters::denoising_iterations(1u);
-    QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
-    QMP::Feature_curves_3<K> seq = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts, np);
+    QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
+    QMP::Feature_curves_3<K> seq = QMP::extract_feature_curves<CGAL::Sequential_tag>(pts);
+    QMP::Feature_curves_3<K> one =
+      QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::denoising_iterations(1u));
+    expect(same_result(par, one), tag + "the default is one pass here");
     expect(par.denoising_radius > 0. && par.residual_noise_scale < 0.7 * par.noise_scale,
            tag + "denoised, residual noise below 0.7 of the input's, got " + str(par.residual_noise_scale / par.noise_scale));
     expect(par.curves.size() == 1, tag + "1 curve, got " + std::to_string(par.curves.size()));

@@ -4,7 +4,7 @@
 //
 // qmp features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S]
 //              [--spline-tol T] [--seg-radius R] [--denoise N] [--sequential] [--json]
-// --denoise N: N passes of the feature-preserving denoising of noisy input (default 0, off)
+// --denoise N: N passes of the feature-preserving denoising of noisy input (default: automatic)
 // Feature curves of a point cloud (seed chapter 3). Writes
 //   OUT_PREFIX.polylines.txt  sampled curves, CGAL polylines format (n x1 y1 z1 ... per line)
 //   OUT_PREFIX.curves.json    degree, knots, control points of every B-spline, corners
@@ -58,7 +58,7 @@ std::ofstream open_out(const std::string& path)
 
 template <class Tag>
 QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3>& points, double R, double smax,
-                                                  double tau, unsigned seed, double tol, unsigned denoise,
+                                                  double tau, unsigned seed, double tol, int denoise,
                                                   qmp::Progress& bar)
 {
   auto cb = [&bar](double f) { bar.update(f); return true; };
@@ -72,8 +72,10 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
     return smax > 0 ? with_tol(QMP::parameters::max_segment_length(smax, np)) : with_tol(np);
   };
   auto with_radius = [&](const auto& np) { return R > 0 ? with_smax(QMP::parameters::rmls_radius(R, np)) : with_smax(np); };
-  return with_radius(
-      QMP::parameters::denoising_iterations(denoise, QMP::parameters::residual_threshold(tau)).random_seed(seed).callback(cb));
+  auto with_denoise = [&](const auto& np) {
+    return denoise >= 0 ? with_radius(QMP::parameters::denoising_iterations(unsigned(denoise), np)) : with_radius(np);
+  };
+  return with_denoise(QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb));
 }
 
 int run(int argc, char** argv)
@@ -94,8 +96,8 @@ int run(int argc, char** argv)
     if(args.has(o) && !(args.get_double(o, 0) > 0)) throw qmp::Usage_error(std::string(o) + " must be positive");
   const long seed = args.get_long("--seed", 0);
   if(seed < 0) throw qmp::Usage_error("--seed must be non-negative");
-  const long denoise = args.get_long("--denoise", 0);
-  if(denoise < 0 || denoise > 16) throw qmp::Usage_error("--denoise must be between 0 and 16");
+  const long denoise = args.get_long("--denoise", -1);   // -1: the library's automatic choice
+  if(args.has("--denoise") && (denoise < 0 || denoise > 16)) throw qmp::Usage_error("--denoise must be between 0 and 16");
 
   std::vector<qmp::Point_3> points;
   read_points(in, points);
@@ -103,8 +105,8 @@ int run(int argc, char** argv)
   qmp::Progress bar("features");
   QMP::Feature_curves_3<qmp::Kernel> r =
     args.flag("--sequential")
-      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, unsigned(denoise), bar)
-      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, unsigned(denoise), bar);
+      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), bar)
+      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), bar);
   bar.done();
   const double t_extract = timer.seconds();
 

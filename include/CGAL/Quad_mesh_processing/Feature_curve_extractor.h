@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -150,7 +151,8 @@ public:
    *                    on noisy input, also no edge point where the two surfaces refit by side are less than
    *                    2/3 of it apart \cgalParamDefault{30} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_iterations} passes of the feature-preserving bilateral denoising run on noisy
-   *                    input (estimated noise above 0.1 spacings) before stage 1 \cgalParamDefault{0 (off)} \cgalParamNEnd
+   *                    input (estimated noise above 0.1 spacings) before stage 1; 0 turns it off
+   *                    \cgalParamDefault{automatic: 1 when the filter's balls hold at least 100 points (median), else 0} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_radius} its neighbourhood radius \cgalParamDefault{`3 sigma`} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
@@ -203,21 +205,31 @@ public:
     // clean coarse cube, 0.12 s, keeps 6 s)
     coarse_ = geometry && full > 0.5 * spacing_;
     result_.noise_scale = noise_;
-    // With denoising_iterations > 0, noisy input (the threshold of noisy mode below) is first
-    // denoised by a feature-preserving bilateral filter; the extraction then runs on the denoised
-    // points, with the noise estimated again on them. Not the default: it raises F1@0.01 on
-    // fandisk at 0.02 d_B from 0.62 to 0.93, but is less accurate than the default on sparser
-    // clouds (two squares, 16000 points at 0.02 d_B: mean distance 0.0076 against 0.0045 d_B at
-    // 135 degrees); see the manual, "Feature-Preserving Denoising"
-    const unsigned int passes = choose_parameter(get_parameter(np, internal_np::denoising_iterations), 0u);
+    // Noisy input (the threshold of noisy mode below) dense enough for it is first denoised by a
+    // feature-preserving bilateral filter (denoising_iterations; by default one pass when the
+    // filter's balls hold enough points, see below); the extraction then runs on the denoised
+    // points, with the spacing and the noise estimated again on them
+    const unsigned int automatic = (std::numeric_limits<unsigned int>::max)();
+    unsigned int passes = choose_parameter(get_parameter(np, internal_np::denoising_iterations), automatic);
+    const double r_denoise = choose_parameter(get_parameter(np, internal_np::denoising_radius), 3. * noise_);
     if(passes > 0 && noise_ > 0.1 * spacing_ && !coarse_)
+    {
+      if(!(r_denoise > 0) || !std::isfinite(r_denoise))
+        throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: denoising_radius must be positive and finite");
+      // automatic: one pass when the filter's balls hold at least 100 input points (median over
+      // 1000 points). Measured at 100000 points (F1@0.01 without -> with one pass): fandisk 0.02
+      // d_B 251 points, 0.62 -> 0.93; anchor 0.02 d_B 226, 0.53 -> 0.91; joint 0.02 d_B 126, 0.59
+      // -> 0.90; fandisk 0.01 d_B 68, 0.969 -> 0.977; anchor 0.01 d_B 59, 0.950 -> 0.977; two
+      // squares at 135 degrees, 16000 points, 0.02 d_B: 56, less accurate denoised (mean distance
+      // 0.0076 against 0.0045 d_B). See the manual, "Feature-Preserving Denoising"
+      if(passes == automatic) passes = median_ball_size(r_denoise) >= 100 ? 1u : 0u;
+    }
+    if(passes > 0 && passes != automatic && noise_ > 0.1 * spacing_ && !coarse_)
     {
       Timer timer(result_.denoising_seconds);
       internal::Feature_curves::Denoise_options d;
-      d.radius = choose_parameter(get_parameter(np, internal_np::denoising_radius), 3. * noise_);
+      d.radius = r_denoise;
       d.iterations = passes;
-      if(!(d.radius > 0) || !std::isfinite(d.radius))
-        throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: denoising_radius must be positive and finite");
       const std::size_t cap = o.max_neighbors;
       std::vector<Vec3> P = rmls_->points();
       const Engine& engine = *rmls_;
@@ -588,6 +600,23 @@ private:
     if(!border_search_) return false;
     const Point_3 q(x.x(), x.y(), x.z());
     return CGAL::squared_distance(q, border_pts_[border_search_->nearest(q)]) < R_ * R_;
+  }
+
+  // the median number of input points within r of a point, over at most 1000 evenly strided points
+  std::size_t median_ball_size(double r) const
+  {
+    const std::size_t n = points_.size();
+    const std::size_t stride = (std::max)(std::size_t(1), n / 1000);
+    const std::size_t m = (n + stride - 1) / stride;
+    std::vector<std::size_t> count(m, 0);
+    const internal::Feature_curves::Point_search<GeomTraits>& search = rmls_->search();
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
+      std::vector<std::size_t> nb;
+      search.in_ball(points_[k * stride], r, nb);
+      count[k] = nb.size();
+    });
+    std::nth_element(count.begin(), count.begin() + std::ptrdiff_t(m / 2), count.end());
+    return count[m / 2];
   }
 
   bool progress(double f) { return !callback_ || callback_(f); }

@@ -107,8 +107,9 @@ CGAL_QMP_FC_PARAM(minimal_polyline_vertices, std::size_t)
 CGAL_QMP_FC_PARAM(feature_angle, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// passes of the feature-preserving bilateral denoising that runs before stage 1 on noisy input
-/// (estimated noise above 0.1 spacings; see the manual, "Noisy Input"); 0 turns it off.
-/// One pass is the measured best on fandisk. Default: 0.
+/// (estimated noise above 0.1 spacings; see the manual, "Feature-Preserving Denoising"); 0 turns
+/// it off. Default: automatic, one pass when the balls of the filter hold at least 100 input
+/// points (median), none otherwise (on sparser clouds the denoised extraction was less accurate).
 CGAL_QMP_FC_PARAM(denoising_iterations, unsigned int)
 /// \ingroup PkgQuadMeshProcessingRef
 /// neighbourhood radius of the denoising (distance weights `exp(-4 d^2 / r^2)`).
