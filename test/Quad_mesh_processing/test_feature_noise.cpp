@@ -28,6 +28,24 @@ namespace QMP = CGAL::Quad_mesh_processing;
 using namespace qmp_feature_test;
 
 // two unit squares meeting at 90 degrees along the x axis; d_B = sqrt(3)
+
+// the accuracy of the curves of r against the crease of two_planes_points() (the x axis, no corner)
+static QMP::Feature_accuracy crease_accuracy(const QMP::Feature_curves_3<K>& r, double dB)
+{
+  const std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
+  const std::vector<Point> none;
+  return QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
+}
+
+// mean, max and coverage@0.01 of acc below the bounds (printed)
+static void expect_crease(const QMP::Feature_accuracy& acc, const std::string& tag, double mean, double max,
+                          double coverage)
+{
+  std::cout << tag << "mean " << acc.mean << " max " << acc.max << " coverage@0.01 " << acc.coverage[1] << std::endl;
+  expect(acc.mean < mean, tag + "mean curve-to-crease distance < " + str(mean) + " d_B, got " + str(acc.mean));
+  expect(acc.max < max, tag + "max curve-to-crease distance < " + str(max) + " d_B, got " + str(acc.max));
+  expect(acc.coverage[1] > coverage, tag + "coverage at 0.01 d_B > " + str(coverage) + ", got " + str(acc.coverage[1]));
+}
 static void test_two_planes_noisy()
 {
   const double dB = std::sqrt(3.), l = 0.01 * dB;
@@ -38,12 +56,7 @@ static void test_two_planes_noisy()
   expect(r.noise_scale > 0.3 * l && r.noise_scale < 0.8 * l,
          tag + "estimated noise in (0.3, 0.8) l, got " + str(r.noise_scale / l) + " l");
   expect(r.curves.size() == 1, tag + "1 curve, got " + std::to_string(r.curves.size()));
-  std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
-  std::vector<Point> none;
-  QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
-  expect(acc.max < 0.02, tag + "max curve-to-crease distance < 0.02 d_B, got " + str(acc.max));
-  expect(acc.mean < 0.004, tag + "mean curve-to-crease distance < 0.004 d_B, got " + str(acc.mean));
-  expect(acc.coverage[1] > 0.85, tag + "coverage at 0.01 d_B > 0.85, got " + str(acc.coverage[1]));
+  expect_crease(crease_accuracy(r, dB), tag, 0.004, 0.02, 0.85);
   // the noisy path is deterministic too (the cube below runs in parallel only)
   QMP::Feature_curves_3<K> par = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
   expect(same_result(r, par), tag + "parallel and sequential runs give identical curves");
@@ -91,9 +104,7 @@ static void test_two_planes_refit()
       std::vector<Point> pts = two_planes_points(16000, angle, l, seed);
       QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
       expect(r.curves.size() == 1, tag + "1 curve, got " + std::to_string(r.curves.size()));
-      std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
-      std::vector<Point> none;
-      QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
+      const QMP::Feature_accuracy acc = crease_accuracy(r, dB);
       std::cout << tag << "seed " << seed << ": mean " << acc.mean << " max " << acc.max << " coverage@0.01 "
                 << acc.coverage[1] << std::endl;
       sum += acc.mean;
@@ -225,13 +236,7 @@ static void test_two_planes_dense()
   }
   expect(par.curves.size() == 1, tag + "1 curve, got " + std::to_string(par.curves.size()));
   expect(same_result(par, seq), tag + "parallel and sequential runs give identical curves");
-  std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
-  std::vector<Point> none;
-  QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(par, 0.002), none, truth, none, dB);
-  std::cout << tag << "mean " << acc.mean << " max " << acc.max << " coverage@0.01 " << acc.coverage[1] << std::endl;
-  expect(acc.mean < 0.004, tag + "mean curve-to-crease distance < 0.004 d_B, got " + str(acc.mean));
-  expect(acc.max < 0.02, tag + "max curve-to-crease distance < 0.02 d_B, got " + str(acc.max));
-  expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
+  expect_crease(crease_accuracy(par, dB), tag, 0.004, 0.02, 0.95);
 }
 
 // the residuals of 6-spacing neighbourhoods of a coarse sample are mostly
@@ -374,9 +379,7 @@ static void test_denoising()
       std::vector<Point> pts = two_planes_points(16000, 135., l, seed);
       QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
           pts, QMP::parameters::denoising_iterations(1u));
-      std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
-      std::vector<Point> none;
-      QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(r, 0.002), none, truth, none, dB);
+      const QMP::Feature_accuracy acc = crease_accuracy(r, dB);
       const std::string t = tag + "seed " + std::to_string(seed) + ": ";
       expect(r.border_points > 0, t + "border points found");
       expect(!r.curves.empty() && acc.max < 0.03, t + "curves, all within 0.03 d_B of the crease, got " +
@@ -402,13 +405,7 @@ static void test_denoising()
            tag + "denoised, residual noise below 0.7 of the input's, got " + str(par.residual_noise_scale / par.noise_scale));
     expect(par.curves.size() == 1, tag + "1 curve, got " + std::to_string(par.curves.size()));
     expect(same_result(par, seq), tag + "parallel and sequential runs give identical curves");
-    std::vector<Polyline> truth = {{Point(0, 0, 0), Point(1, 0, 0)}};
-    std::vector<Point> none;
-    QMP::Feature_accuracy acc = QMP::feature_accuracy<K>(all_samples(par, 0.002), none, truth, none, dB);
-    std::cout << tag << "mean " << acc.mean << " max " << acc.max << " coverage@0.01 " << acc.coverage[1] << std::endl;
-    expect(acc.mean < 0.004, tag + "mean curve-to-crease distance < 0.004 d_B, got " + str(acc.mean));
-    expect(acc.max < 0.02, tag + "max curve-to-crease distance < 0.02 d_B, got " + str(acc.max));
-    expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
+    expect_crease(crease_accuracy(par, dB), tag, 0.004, 0.02, 0.95);
   }
 #endif
 }

@@ -191,14 +191,9 @@ public:
     // noise: robust sigma of the offsets from the MLS quadrics of 6-spacing
     // neighbourhoods; the default radius grows with it
     internal::Feature_curves::Rmls_options o;
-    o.radius = 6. * spacing_;
     o.gaussian_scale = 0.5;
-    rmls_.reset(new Engine(points_, o));
-    double full = 0, half = 0;
-    estimate_noise(*rmls_, 6. * spacing_, full, half);
-    // residuals that shrink quickly with the radius are geometry, not noise
-    const bool geometry = half >= 0 && half < 0.25 * full;
-    noise_ = geometry ? half : full;
+    double full = 0;
+    const bool geometry = measure_noise(o, full);
     // a sample too coarse for its geometry at 6 spacings gets a 3 s radius:
     // a median offset of half a spacing and more at 6 s that vanishes at 3 s
     // is two sheets of a thin part in most neighbourhoods (blade: 1.17 s; a
@@ -224,7 +219,9 @@ public:
       // 0.0076 against 0.0045 d_B). See the manual, "Feature-Preserving Denoising"
       if(passes == automatic) passes = median_ball_size(r_denoise) >= 100 ? 1u : 0u;
     }
-    if(passes > 0 && passes != automatic && noise_ > 0.1 * spacing_ && !coarse_)
+    else
+      passes = 0;
+    if(passes > 0)
     {
       Timer timer(result_.denoising_seconds);
       internal::Feature_curves::Denoise_options d;
@@ -239,10 +236,7 @@ public:
       result_.denoising_radius = d.radius;
       spacing_ = estimate_average_spacing(points_);
       result_.average_spacing = spacing_;
-      o.radius = 6. * spacing_;
-      rmls_.reset(new Engine(points_, o));
-      estimate_noise(*rmls_, 6. * spacing_, full, half);
-      noise_ = half >= 0 && half < 0.25 * full ? half : full;
+      measure_noise(o, full);
       result_.residual_noise_scale = noise_;
       // the free borders of the cloud (see complete_polylines())
       const internal::Feature_curves::Point_search<GeomTraits>& search = rmls_->search();
@@ -253,7 +247,6 @@ public:
         if(border[i]) bp.push_back(points_[i]);
       result_.border_points = bp.size();
       if(!bp.empty()) border_search_.reset(new internal::Feature_curves::Point_search<GeomTraits>(bp));
-      border_pts_.swap(bp);
     }
     R_ = choose_parameter(get_parameter(np, internal_np::rmls_radius),
                           coarse_ ? 3. * spacing_ : default_rmls_radius(spacing_, noise_));
@@ -599,7 +592,21 @@ private:
   {
     if(!border_search_) return false;
     const Point_3 q(x.x(), x.y(), x.z());
-    return CGAL::squared_distance(q, border_pts_[border_search_->nearest(q)]) < R_ * R_;
+    return CGAL::squared_distance(q, border_search_->point(border_search_->nearest(q))) < R_ * R_;
+  }
+
+  // Builds the RMLS engine of points_ for balls of 6 spacings and sets noise_ from the residuals
+  // (estimate_noise()): residuals that shrink quickly with the radius are geometry, not noise, and
+  // then the estimate at half the radius is used. Returns whether they did; `full` is the 6 s one.
+  bool measure_noise(internal::Feature_curves::Rmls_options& o, double& full)
+  {
+    o.radius = 6. * spacing_;
+    rmls_.reset(new Engine(points_, o));
+    double half = 0;
+    estimate_noise(*rmls_, o.radius, full, half);
+    const bool geometry = half >= 0 && half < 0.25 * full;
+    noise_ = geometry ? half : full;
+    return geometry;
   }
 
   // the median number of input points within r of a point, over at most 1000 evenly strided points
@@ -689,7 +696,6 @@ private:
   std::function<bool(double)> callback_;
   std::unique_ptr<Engine> rmls_;
   std::unique_ptr<internal::Feature_curves::Point_search<GeomTraits>> border_search_;
-  std::vector<Point_3> border_pts_;
   std::vector<double> residuals_;
   std::vector<std::size_t> candidates_;
   std::vector<Vec3> E_;

@@ -67,6 +67,9 @@ public:
 
   std::size_t size() const { return entries_.size(); }
 
+  /// the point of index i (as given to reset())
+  const Point_3& point(std::size_t i) const { return boost::get<0>(entries_[i]); }
+
   /// indices of the (at most) k nearest points of q, nearest first;
   /// `sq_dist` receives the squared distances.
   void k_nearest(const Point_3& q, std::size_t k, std::vector<std::size_t>& out,
