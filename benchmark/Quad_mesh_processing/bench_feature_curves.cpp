@@ -14,6 +14,7 @@
 //                      [--radius-factors 0,6,...] (0 = default radius) [--no-vcm] [--vcm-threshold T]
 //                      [--vcm-offset 5,10] [--vcm-convolution 3,6]   (VCM radii, x spacing)
 //                      [--write-points PREFIX] [--diagnose] [--breakdown] [--denoise N]
+//                      [--stride K]   (candidate_stride(K); without it the library's automatic choice)
 //
 // --diagnose runs the stages one at a time and
 // prints, for every radius factor, per stage the counts and the precision of the intermediate results
@@ -44,6 +45,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <algorithm>
 #include <random>
@@ -62,7 +64,7 @@ struct Row
   double time = 0, peak_mb = 0, param = 0, param2 = 0, outputs = 0, corners = 0;
   QMP::Feature_accuracy acc;
   double stage[5] = {0, 0, 0, 0, 0};
-  double candidates = 0, tau = 0, noise = 0, denoise = 0, border = 0;
+  double candidates = 0, stride = 1, tau = 0, noise = 0, denoise = 0, border = 0;
 };
 
 static double peak_mb()
@@ -365,6 +367,7 @@ int main(int argc, char** argv)
   unsigned seed = 1;
   double angle = 30., vcm_threshold = 0.16;
   bool vcm = true, diagnose = false, breakdown = false;
+  int stride = 0;    // --stride K: candidate_stride(K); without it the library's automatic choice
   int denoise = -1;   // --denoise N: denoising_iterations(N); without it the library's automatic choice
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
@@ -384,6 +387,7 @@ int main(int argc, char** argv)
     else if(a == "--radius-factors") radius_factors = parse_list(next());
     else if(a == "--no-vcm") vcm = false;
     else if(a == "--denoise") denoise = int(std::atol(next().c_str()));
+    else if(a == "--stride") stride = int(std::atol(next().c_str()));
     else if(a == "--diagnose") diagnose = true;
     else if(a == "--breakdown") breakdown = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
@@ -473,8 +477,10 @@ int main(int argc, char** argv)
             QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::rmls_radius(factor * spacing, np)) :
             QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, np);
         };
-        QMP::Feature_curves_3<K> res = denoise < 0 ? extract(CGAL::parameters::default_values()) :
-                                                     extract(QMP::parameters::denoising_iterations(unsigned(denoise)));
+        // 0 for denoising_iterations and candidate_stride: the library's automatic choice
+        const unsigned int automatic_passes = (std::numeric_limits<unsigned int>::max)();
+        QMP::Feature_curves_3<K> res = extract(QMP::parameters::denoising_iterations(
+            denoise < 0 ? automatic_passes : unsigned(denoise), QMP::parameters::candidate_stride(unsigned(stride))));
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
         std::vector<std::size_t> owner;
@@ -492,15 +498,16 @@ int main(int argc, char** argv)
         row.denoise = res.denoising_seconds;
         row.border = double(res.border_points);
         row.candidates = double(res.candidates);
+        row.stride = double(res.candidate_stride);
         row.tau = res.tau;
         row.param = res.rmls_radius / spacing;
         row.noise = res.noise_scale / dB;
         return row;
       }, r);
       if(!ok) { std::printf("ours   %6.3f failed\n", level); continue; }
-      char note[256];
-      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, denoising %.1f s (%.0f border points), stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
-                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.denoise, r.border, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
+      char note[320];
+      std::snprintf(note, sizeof(note), "R=%.1f*spacing%s curves (noise %.4f d_B, tau %.3g, |F| %.0f, stride %.0f, denoising %.1f s (%.0f border points), stages %.1f/%.1f/%.1f/%.1f/%.1f s)",
+                    r.param, factor > 0 ? "" : " (auto)", r.noise, r.tau, r.candidates, r.stride, r.denoise, r.border, r.stage[0], r.stage[1], r.stage[2], r.stage[3], r.stage[4]);
       print_row(radius_factors.size() > 1 ? "  ours" : "ours", level, pts.size(), r, note);
       if(!have_ours || r.acc.f1[1] > best_ours.acc.f1[1]) { best_ours = r; have_ours = true; }
     }

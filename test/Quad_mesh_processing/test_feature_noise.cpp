@@ -239,6 +239,53 @@ static void test_two_planes_dense()
   expect_crease(crease_accuracy(par, dB), tag, 0.004, 0.02, 0.95);
 }
 
+// The stride of stages 1 and 2 (candidate_stride): the noisy two planes of
+// test_two_planes_dense() (R-balls of several hundred points) get an automatic stride of at
+// least 2: residuals and candidates only on every k-th point, the others residual 0; with
+// candidate_stride(1) every point is visited, and both are as accurate. Noise-free input keeps
+// stride 1 whatever is asked.
+static void test_candidate_stride()
+{
+  const double dB = std::sqrt(3.), l = 0.02 * dB;
+  const std::string tag = "candidate stride, two planes, 80000 points, uniform noise 0.02 d_B: ";
+  std::vector<Point> pts = two_planes_points(80000, 90., l, 31);
+  const auto np = QMP::parameters::denoising_iterations(0u);
+  QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> x(pts, np);
+  const std::vector<std::size_t> F = x.select_candidates();
+  const std::size_t k = x.result().candidate_stride;
+  std::cout << tag << "automatic stride " << k << ", " << F.size() << " candidates" << std::endl;
+  expect(k >= 2, tag + "automatic stride at least 2, got " + std::to_string(k));
+  bool on_stride = true;
+  for(std::size_t i : F) on_stride = on_stride && i % k == 0;
+  expect(on_stride, tag + "every candidate is a multiple of the stride");
+  std::size_t off = 0, on = 0;
+  for(std::size_t i = 0; i < x.residuals().size(); ++i)
+  {
+    if(i % k != 0 && x.residuals()[i] != 0.) ++off;
+    if(i % k == 0 && x.residuals()[i] > 0.) ++on;
+  }
+  expect(off == 0, tag + "no residual off the stride, got " + std::to_string(off));
+  expect(on > pts.size() / (2 * k), tag + "residuals on the stride, got " + std::to_string(on));
+
+  const auto all = QMP::parameters::candidate_stride(1u, np);
+  QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> y(pts, all);
+  const std::size_t n_all = y.select_candidates().size();
+  expect(y.result().candidate_stride == 1, tag + "candidate_stride(1): every point");
+  expect(double(n_all) > 1.5 * double(F.size()),
+         tag + "candidate_stride(1): more candidates, got " + std::to_string(n_all) + " against " + std::to_string(F.size()));
+  const QMP::Feature_curves_3<K> r_all = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, all);
+  expect(r_all.curves.size() == 1, tag + "candidate_stride(1): 1 curve, got " + std::to_string(r_all.curves.size()));
+  expect_crease(crease_accuracy(r_all, dB), tag + "candidate_stride(1): ", 0.004, 0.02, 0.95);
+  const QMP::Feature_curves_3<K> r_3 =
+    QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::candidate_stride(3u, np));
+  expect(r_3.candidate_stride == 3, tag + "candidate_stride(3) is used");
+
+  const QMP::Feature_curves_3<K> clean = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+    two_planes_points(20000, 90., 0., 32), QMP::parameters::candidate_stride(3u));
+  expect(clean.candidate_stride == 1, "candidate stride, clean two planes: stride 1, got " + std::to_string(clean.candidate_stride));
+  expect(clean.curves.size() == 1, "candidate stride, clean two planes: 1 curve, got " + std::to_string(clean.curves.size()));
+}
+
 // the residuals of 6-spacing neighbourhoods of a coarse sample are mostly
 // from the edges: the noise estimate must see that they shrink with the radius
 static void test_cube_coarse_clean()
@@ -420,6 +467,7 @@ int main()
   test_cube_noisy();
   test_two_planes_refit();
   test_two_planes_dense();
+  test_candidate_stride();
 #endif
   test_refit_by_side();
   test_sparse_search();

@@ -76,6 +76,8 @@ struct Feature_curves_3
   /// completed polylines dropped because most of their vertices lie within R of a border point
   std::size_t border_polylines = 0;
   std::size_t candidates = 0;   ///< |F|, the potential feature points
+  /// stages 1 and 2 visited every `candidate_stride`-th point (see the named parameter)
+  std::size_t candidate_stride = 1;
   std::size_t edge_points = 0;  ///< |E| after projection and culling
   std::size_t upsampled = 0;    ///< points added by upsampling
   std::size_t grown_polylines = 0;
@@ -154,6 +156,9 @@ public:
    *                    input (estimated noise above 0.1 spacings) before stage 1; 0 turns it off
    *                    \cgalParamDefault{automatic: 1 when the filter's balls hold at least 100 points (median), else 0} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_radius} its neighbourhood radius \cgalParamDefault{`3 sigma`} \cgalParamNEnd
+   *   \cgalParamNBegin{candidate_stride} on noisy input, stages 1 and 2 visit every k-th point only (1: all)
+   *                    \cgalParamDefault{automatic: the larger of the sparse search's stride and the median
+   *                    number of points in an R-ball divided by 300; 1 on noise-free input} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
    *                    returning `false` stops the extraction \cgalParamDefault{none} \cgalParamNEnd
@@ -308,6 +313,24 @@ public:
     if(noisy_) o.min_refit_angle_deg = 2. * o.min_angle_deg / 3.;
     o.seed = seed_;
     rmls_->set_options(o);
+    // the stride of stages 1 and 2 (candidate_stride): every k-th point. The sparse search
+    // already makes the projections of the points between two of its points nearly the same;
+    // beyond that, a ball of radius R holding p points gets a stride of p / 300. Fandisk, F1@0.01
+    // by stride (median R-ball): 100000 points at 0.01 d_B (620 points), 1: 0.969, 2: 0.966, 3:
+    // 0.967, stage 2 5.7 -> 2.2 s; 500000 points at 0.01 d_B (669), 1: 0.980, 2: 0.981, 3: 0.981,
+    // 4: 0.980, the whole run 49 -> 35 s; 500000 points at 0.02 d_B (3215, sparse stride 2), 2:
+    // 0.923, 6: 0.915, 10: 0.903, 59 -> 41 s. See the manual, "Noisy Input".
+    const unsigned int automatic_stride = 0;
+    const unsigned int stride_np = choose_parameter(get_parameter(np, internal_np::candidate_stride), automatic_stride);
+    if(!noisy_)
+      stride_ = 1;
+    else if(stride_np != automatic_stride)
+      stride_ = stride_np;
+    else
+      stride_ = (std::max)(rmls_->sparse_stride(),
+                           std::size_t(std::lround(std::sqrt(double(median_ball_size(R_)) / 150.))));
+    if(stride_ < 1) stride_ = 1;
+    result_.candidate_stride = stride_;
   }
 
   /// the default RMLS radius for a point set of average spacing `spacing`
@@ -323,21 +346,24 @@ public:
   /// the average spacing of the input (mean distance to the 6 nearest neighbours).
   double average_spacing() const { return spacing_; }
 
-  /// Stage 1 (seed 3.2.1): computes the residual r(p) of every point and
-  /// returns the indices of the potential feature points F = {p | r(p) > tau}.
+  /// Stage 1 (seed 3.2.1): computes the residual r(p) of every point (on noisy input of
+  /// every `candidate_stride`-th point) and returns the indices of the potential feature
+  /// points F = {p | r(p) > tau}, tau the mean of the computed residuals by default.
   const std::vector<std::size_t>& select_candidates()
   {
     Timer t(result_.stage_seconds[0]);
+    // on noisy input every stride_-th point only (candidate_stride); the others keep residual 0
     residuals_.assign(points_.size(), 0.);
-    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(points_.size(), [&](std::size_t i) {
-      residuals_[i] = rmls_->residual(i);
+    const std::size_t visited = (points_.size() + stride_ - 1) / stride_;
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(visited, [&](std::size_t k) {
+      residuals_[k * stride_] = rmls_->residual(k * stride_);
     });
     double tau = tau_;
     if(!(tau > 0))
     {
       double s = 0;
-      for(double r : residuals_) s += r;
-      tau = s / double(residuals_.size());
+      for(std::size_t k = 0; k < visited; ++k) s += residuals_[k * stride_];
+      tau = s / double(visited);
     }
     result_.tau = tau;
     candidates_.clear();
@@ -349,7 +375,7 @@ public:
     return candidates_;
   }
 
-  /// the residuals r(p), after `select_candidates()`.
+  /// the residuals r(p), after `select_candidates()` (0 for the points that the stride skipped).
   const std::vector<double>& residuals() const { return residuals_; }
 
   /// Stage 2 (seed 3.2.2): projects every candidate onto the intersection of
@@ -362,15 +388,9 @@ public:
     const std::vector<Vec3>& P = rmls_->points();
     std::vector<Vec3> e(candidates_.size());
     std::vector<unsigned char> ok(candidates_.size(), 0);
-    // On noisy input dense enough for the sparse search (every m-th point), only the candidates
-    // of that subset are projected: the fits of neighbouring candidates share most of their
-    // R-balls of at least 4 m max_neighbors points, so their projections are nearly the same
-    // points (fandisk, 500000 points, noise 0.01 d_B, m = 2: stage 2 46.2 -> 21.0 s, F1@0.01 0.967 ->
-    // 0.962; see the manual, "Noisy Input")
-    const std::size_t stride = noisy_ ? rmls_->sparse_stride() : 1;
+    // the candidates are the points of stage 1's stride (see the constructor)
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
       const std::size_t i = candidates_[k];
-      if(i % stride != 0) return;
       std::vector<std::size_t> ball;
       std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i, 1., &ball);
       Vec3 x;
@@ -698,6 +718,7 @@ private:
   std::unique_ptr<internal::Feature_curves::Point_search<GeomTraits>> border_search_;
   std::vector<double> residuals_;
   std::vector<std::size_t> candidates_;
+  std::size_t stride_ = 1; // stages 1 and 2 visit every stride_-th point
   std::vector<Vec3> E_;
   std::vector<internal::Feature_curves::Feature_polyline> polys_;
   std::vector<Vec3> corners_;

@@ -41,6 +41,7 @@ CGAL_QMP_FC_TAG(minimal_polyline_vertices)
 CGAL_QMP_FC_TAG(feature_angle)
 CGAL_QMP_FC_TAG(denoising_iterations)
 CGAL_QMP_FC_TAG(denoising_radius)
+CGAL_QMP_FC_TAG(candidate_stride)
 #undef CGAL_QMP_FC_TAG
 } // namespace internal_np
 
@@ -115,6 +116,13 @@ CGAL_QMP_FC_PARAM(denoising_iterations, unsigned int)
 /// neighbourhood radius of the denoising (distance weights `exp(-4 d^2 / r^2)`).
 /// Default: `3 sigma`, `sigma` the estimated noise (`Feature_curves_3::noise_scale`).
 CGAL_QMP_FC_PARAM(denoising_radius, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// on noisy input, stages 1 and 2 (residuals and projection) visit every `k`-th point only
+/// (by index; 1: every point). Neighbouring points of a dense cloud share most of their RMLS
+/// balls, so their projections are nearly the same points. Default: automatic, the larger of
+/// the stride of the sparse search (see the manual, "Noisy Input") and the median number of
+/// points in a ball of radius `R` divided by 300; 1 on noise-free input.
+CGAL_QMP_FC_PARAM(candidate_stride, unsigned int)
 
 #undef CGAL_QMP_FC_PARAM
 } // namespace parameters
