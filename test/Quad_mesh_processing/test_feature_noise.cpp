@@ -240,10 +240,10 @@ static void test_two_planes_dense()
 }
 
 // The stride of stages 1 and 2 (candidate_stride): the noisy two planes of
-// test_two_planes_dense() (R-balls of several hundred points) get an automatic stride of at
-// least 2: residuals and candidates only on every k-th point, the others residual 0; with
-// candidate_stride(1) every point is visited, and both are as accurate. Noise-free input keeps
-// stride 1 whatever is asked.
+// test_two_planes_dense() (dense enough for the sparse search, below the 250000 points of the
+// other rule) get the sparse search's stride, at least 2: residuals and candidates only on every
+// k-th point, the others residual 0; with candidate_stride(1) every point is visited, and both
+// are as accurate. Noise-free input keeps stride 1 whatever is asked.
 static void test_candidate_stride()
 {
   const double dB = std::sqrt(3.), l = 0.02 * dB;

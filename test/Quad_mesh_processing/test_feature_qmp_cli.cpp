@@ -102,10 +102,17 @@ int main()
   expect(out.find("\"curves\": 12") != std::string::npos, "--denoise 1, clean cube: 12 curves");
   expect(out.find("\"denoising_radius\": 0,") != std::string::npos, "--denoise 1, clean cube: not denoised (radius 0)");
   expect(out.find("\"denoising\": ") != std::string::npos, "JSON report: denoising time");
+  // --stride: a noise-free cloud keeps stride 1 (the stride applies to noisy input only)
+  rc = run(qmp + " features " + xyz + " " + prefix + " --stride 3 --json", out);
+  expect(rc == 0, "qmp features --stride 3 on a clean cube exits 0, got " + std::to_string(rc));
+  expect(out.find("\"curves\": 12") != std::string::npos, "--stride 3, clean cube: 12 curves");
+  expect(out.find("\"candidate_stride\": 1,") != std::string::npos, "--stride 3, clean cube: JSON candidate_stride 1");
 
   // exit codes
   rc = run(qmp + " features " + xyz + " " + prefix + " --denoise -1", out);
   expect(rc == 2, "--denoise -1 -> exit 2, got " + std::to_string(rc));
+  rc = run(qmp + " features " + xyz + " " + prefix + " --stride 0", out);
+  expect(rc == 2, "--stride 0 -> exit 2, got " + std::to_string(rc));
   rc = run(qmp + " features " + g_dir + "/does_not_exist.xyz " + prefix, out);
   expect(rc == 1, "missing input -> exit 1, got " + std::to_string(rc));
   {

@@ -3,8 +3,9 @@
 // Copyright (c) 2026 The Quad_mesh_processing authors.
 //
 // qmp features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S]
-//              [--spline-tol T] [--seg-radius R] [--denoise N] [--sequential] [--json]
+//              [--spline-tol T] [--seg-radius R] [--denoise N] [--stride K] [--sequential] [--json]
 // --denoise N: N passes of the feature-preserving denoising of noisy input (default: automatic)
+// --stride K: on noisy input, stages 1 and 2 visit every K-th point (candidate_stride; default: automatic)
 // Feature curves of a point cloud (seed chapter 3). Writes
 //   OUT_PREFIX.polylines.txt  sampled curves, CGAL polylines format (n x1 y1 z1 ... per line)
 //   OUT_PREFIX.curves.json    degree, knots, control points of every B-spline, corners
@@ -33,7 +34,7 @@ namespace qmp_cmd_features {
 
 const char* const synopsis =
   "features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S] [--spline-tol T] "
-  "[--seg-radius R] [--denoise N] [--sequential] [--json]";
+  "[--seg-radius R] [--denoise N] [--stride K] [--sequential] [--json]";
 
 void read_points(const std::string& path, std::vector<qmp::Point_3>& points)
 {
@@ -59,7 +60,7 @@ std::ofstream open_out(const std::string& path)
 template <class Tag>
 QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3>& points, double R, double smax,
                                                   double tau, unsigned seed, double tol, int denoise,
-                                                  qmp::Progress& bar)
+                                                  unsigned stride, qmp::Progress& bar)
 {
   auto cb = [&bar](double f) { bar.update(f); return true; };
   // The options the user did not give are left to the library, whose
@@ -75,12 +76,14 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
   auto with_denoise = [&](const auto& np) {
     return denoise >= 0 ? with_radius(QMP::parameters::denoising_iterations(unsigned(denoise), np)) : with_radius(np);
   };
-  return with_denoise(QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb));
+  // stride 0: the library's automatic choice
+  return with_denoise(QMP::parameters::candidate_stride(
+      stride, QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb)));
 }
 
 int run(int argc, char** argv)
 {
-  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius", "--denoise"},
+  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius", "--denoise", "--stride"},
                  {"--json", "--sequential"});
   args.require_positional(2, 2, synopsis);
   const std::string in = args.positional()[0], prefix = args.positional()[1];
@@ -98,6 +101,8 @@ int run(int argc, char** argv)
   if(seed < 0) throw qmp::Usage_error("--seed must be non-negative");
   const long denoise = args.get_long("--denoise", -1);   // -1: the library's automatic choice
   if(args.has("--denoise") && (denoise < 0 || denoise > 16)) throw qmp::Usage_error("--denoise must be between 0 and 16");
+  const long stride = args.get_long("--stride", 0);   // 0: the library's automatic choice
+  if(args.has("--stride") && (stride < 1 || stride > 1000)) throw qmp::Usage_error("--stride must be between 1 and 1000");
 
   std::vector<qmp::Point_3> points;
   read_points(in, points);
@@ -105,8 +110,8 @@ int run(int argc, char** argv)
   qmp::Progress bar("features");
   QMP::Feature_curves_3<qmp::Kernel> r =
     args.flag("--sequential")
-      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), bar)
-      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), bar);
+      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), unsigned(stride), bar)
+      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), unsigned(stride), bar);
   bar.done();
   const double t_extract = timer.seconds();
 
@@ -183,6 +188,7 @@ int run(int argc, char** argv)
               << ",\n  \"rmls_radius\": " << json_number(r.rmls_radius)
               << ",\n  \"max_segment_length\": " << json_number(r.max_segment_length)
               << ",\n  \"tau\": " << json_number(r.tau) << ",\n  \"candidates\": " << r.candidates
+              << ",\n  \"candidate_stride\": " << r.candidate_stride
               << ",\n  \"edge_points\": " << r.edge_points << ",\n  \"upsampled\": " << r.upsampled
               << ",\n  \"grown_polylines\": " << r.grown_polylines << ",\n  \"gaps_bridged\": " << r.gaps_bridged
               << ",\n  \"corners_created\": " << r.corners_created << ",\n  \"edges_split\": " << r.edges_split

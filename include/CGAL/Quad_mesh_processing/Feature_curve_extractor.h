@@ -157,8 +157,9 @@ public:
    *                    \cgalParamDefault{automatic: 1 when the filter's balls hold at least 100 points (median), else 0} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_radius} its neighbourhood radius \cgalParamDefault{`3 sigma`} \cgalParamNEnd
    *   \cgalParamNBegin{candidate_stride} on noisy input, stages 1 and 2 visit every k-th point only (1: all)
-   *                    \cgalParamDefault{automatic: the larger of the sparse search's stride and the median
-   *                    number of points in an R-ball divided by 300; 1 on noise-free input} \cgalParamNEnd
+   *                    \cgalParamDefault{automatic: the sparse search's stride, and on clouds of at least
+   *                    250000 points the larger of it and `round(sqrt(p / 150))`, p the median number of
+   *                    points in an R-ball; 1 on noise-free input} \cgalParamNEnd
    *   \cgalParamNBegin{random_seed} seed of the random initial fits \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{callback} `bool(double)`, called with the progress in [0, 1];
    *                    returning `false` stops the extraction \cgalParamDefault{none} \cgalParamNEnd
@@ -314,21 +315,24 @@ public:
     o.seed = seed_;
     rmls_->set_options(o);
     // the stride of stages 1 and 2 (candidate_stride): every k-th point. The sparse search
-    // already makes the projections of the points between two of its points nearly the same;
-    // beyond that, a ball of radius R holding p points gets a stride of p / 300. Fandisk, F1@0.01
-    // by stride (median R-ball): 100000 points at 0.01 d_B (620 points), 1: 0.969, 2: 0.966, 3:
-    // 0.967, stage 2 5.7 -> 2.2 s; 500000 points at 0.01 d_B (669), 1: 0.980, 2: 0.981, 3: 0.981,
-    // 4: 0.980, the whole run 49 -> 35 s; 500000 points at 0.02 d_B (3215, sparse stride 2), 2:
-    // 0.923, 6: 0.915, 10: 0.903, 59 -> 41 s. See the manual, "Noisy Input".
+    // already makes the projections of the points between two of its points nearly the same
+    // (its stride m); on clouds of at least 250000 points, a ball of radius R holding p points
+    // (median) gets a stride of round(sqrt(p / 150)) when that is larger. Fandisk, F1@0.01, 500000
+    // points: 0.01 d_B (p = 622), stride 1 / 2: 0.980 / 0.981, 51 -> 34 s; 0.02 d_B (p = 2936),
+    // 2 / 4 / 6: 0.923 / 0.921 / 0.915, max 0.062 / 0.015 / 0.045 d_B, 49 -> 38 -> 33 s. At 100000
+    // points stride 2 cost up to 0.13 (anchor at 0.01 d_B: 0.950 -> 0.822), whose features hold
+    // five times fewer candidates. See the manual, "The Stride of Stages 1 and 2".
     const unsigned int automatic_stride = 0;
     const unsigned int stride_np = choose_parameter(get_parameter(np, internal_np::candidate_stride), automatic_stride);
     if(!noisy_)
       stride_ = 1;
     else if(stride_np != automatic_stride)
       stride_ = stride_np;
-    else
+    else if(points_.size() >= 250000)
       stride_ = (std::max)(rmls_->sparse_stride(),
                            std::size_t(std::lround(std::sqrt(double(median_ball_size(R_)) / 150.))));
+    else
+      stride_ = rmls_->sparse_stride();
     if(stride_ < 1) stride_ = 1;
     result_.candidate_stride = stride_;
   }
