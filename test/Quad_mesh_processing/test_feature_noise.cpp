@@ -267,6 +267,9 @@ static void test_candidate_stride()
   expect(off == 0, tag + "no residual off the stride, got " + std::to_string(off));
   expect(on > pts.size() / (2 * k), tag + "residuals on the stride, got " + std::to_string(on));
 
+  QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> z(pts, QMP::parameters::candidate_stride(0u, np));
+  expect(z.result().candidate_stride == k, tag + "candidate_stride(0) is the automatic choice");
+
   const auto all = QMP::parameters::candidate_stride(1u, np);
   QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> y(pts, all);
   const std::size_t n_all = y.select_candidates().size();

@@ -156,7 +156,7 @@ public:
    *                    input (estimated noise above 0.1 spacings) before stage 1; 0 turns it off
    *                    \cgalParamDefault{automatic: 1 when the filter's balls hold at least 100 points (median), else 0} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_radius} its neighbourhood radius \cgalParamDefault{`3 sigma`} \cgalParamNEnd
-   *   \cgalParamNBegin{candidate_stride} on noisy input, stages 1 and 2 visit every k-th point only (1: all)
+   *   \cgalParamNBegin{candidate_stride} on noisy input, stages 1 and 2 visit every k-th point only (1: all; 0: automatic)
    *                    \cgalParamDefault{automatic: the sparse search's stride, and on clouds of at least
    *                    250000 points the larger of it and `round(sqrt(p / 150))`, p the median number of
    *                    points in an R-ball; 1 on noise-free input} \cgalParamNEnd

@@ -118,7 +118,7 @@ CGAL_QMP_FC_PARAM(denoising_iterations, unsigned int)
 CGAL_QMP_FC_PARAM(denoising_radius, double)
 /// \ingroup PkgQuadMeshProcessingRef
 /// on noisy input, stages 1 and 2 (residuals and projection) visit every `k`-th point only
-/// (by index; 1: every point). Neighbouring points of a dense cloud share most of their RMLS
+/// (by index; 1: every point; 0: the automatic choice). Neighbouring points of a dense cloud share most of their RMLS
 /// balls, so their projections are nearly the same points. Default: automatic, the stride of
 /// the sparse search (see the manual, "The Stride of Stages 1 and 2"), and on clouds of at least
 /// 250000 points the larger of it and `round(sqrt(p / 150))`, `p` the median number of points in
