@@ -397,6 +397,7 @@ int main(int argc, char** argv)
     else { std::cerr << "unknown option " << a << "\n"; return 2; }
   }
   if(noise_kind != "uniform" && noise_kind != "gaussian") { std::cerr << "--noise uniform|gaussian\n"; return 2; }
+  if(stride < 0) { std::cerr << "--stride K: K >= 1 (0: automatic)\n"; return 2; }
 
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(model, mesh) || mesh.is_empty()) { std::cerr << "cannot read " << model << "\n"; return 1; }

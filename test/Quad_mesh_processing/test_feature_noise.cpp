@@ -270,18 +270,18 @@ static void test_candidate_stride()
   QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> z(pts, QMP::parameters::candidate_stride(0u, np));
   expect(z.result().candidate_stride == k, tag + "candidate_stride(0) is the automatic choice");
 
-  const auto all = QMP::parameters::candidate_stride(1u, np);
-  QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> y(pts, all);
-  const std::size_t n_all = y.select_candidates().size();
-  expect(y.result().candidate_stride == 1, tag + "candidate_stride(1): every point");
+  // one run with every point (its stage 1 gives the candidate count too)
+  QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag> y(pts, QMP::parameters::candidate_stride(1u, np));
+  const QMP::Feature_curves_3<K> r_all = y.run();
+  const std::size_t n_all = r_all.candidates;
+  expect(r_all.candidate_stride == 1, tag + "candidate_stride(1): every point");
   expect(double(n_all) > 1.5 * double(F.size()),
          tag + "candidate_stride(1): more candidates, got " + std::to_string(n_all) + " against " + std::to_string(F.size()));
-  const QMP::Feature_curves_3<K> r_all = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, all);
   expect(r_all.curves.size() == 1, tag + "candidate_stride(1): 1 curve, got " + std::to_string(r_all.curves.size()));
   expect_crease(crease_accuracy(r_all, dB), tag + "candidate_stride(1): ", 0.004, 0.02, 0.95);
-  const QMP::Feature_curves_3<K> r_3 =
-    QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::candidate_stride(3u, np));
-  expect(r_3.candidate_stride == 3, tag + "candidate_stride(3) is used");
+  // the stride is set by the constructor: no run needed to see it
+  QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> x3(pts, QMP::parameters::candidate_stride(3u, np));
+  expect(x3.result().candidate_stride == 3, tag + "candidate_stride(3) is used");
 
   const QMP::Feature_curves_3<K> clean = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
     two_planes_points(20000, 90., 0., 32), QMP::parameters::candidate_stride(3u));

@@ -332,8 +332,7 @@ public:
       stride_ = (std::max)(rmls_->sparse_stride(),
                            std::size_t(std::lround(std::sqrt(double(median_ball_size(R_)) / 150.))));
     else
-      stride_ = rmls_->sparse_stride();
-    if(stride_ < 1) stride_ = 1;
+      stride_ = rmls_->sparse_stride();   // 1 when there is no sparse search
     result_.candidate_stride = stride_;
   }
 
@@ -373,8 +372,11 @@ public:
     candidates_.clear();
     // a residual at rounding level is no feature (flat or empty input)
     const double floor = 1e-9 * R_;
-    for(std::size_t i = 0; i < points_.size(); ++i)
+    for(std::size_t k = 0; k < visited; ++k)
+    {
+      const std::size_t i = k * stride_;
       if(residuals_[i] > tau && residuals_[i] > floor) candidates_.push_back(i);
+    }
     result_.candidates = candidates_.size();
     return candidates_;
   }
