@@ -232,7 +232,8 @@ void test_rotation_chains()
     ++walks;
     Mesh pairs_only = m;
     QMP::improve_valences_by_edge_rotations(
-        pairs_only, QMP::parameters::max_neutral_chain_length(2u, QMP::parameters::max_detour_chain_length(0u)));
+        pairs_only, QMP::parameters::max_neutral_chain_length(
+                        2u, QMP::parameters::max_detour_chain_length(0u, QMP::parameters::max_wide_detour_chain_length(0u))));
     if(valences(pairs_only) == before) continue; // the pairs suffice: not a chain case
     ++cases;
     const auto s0 = QMP::compute_statistics(m);
@@ -298,6 +299,57 @@ void test_revert_rotation()
   QMP_EXPECT_EQ(checked, std::size_t(2), what);
 }
 
+// Wide detours: scrambled grids (random rotations, fixed seed) that the rotations without wide
+// detours (max_wide_detour_chain_length(0)) leave with irregular vertices. With the default
+// wide detours, no case may end with more irregular vertices, every result stays a valid quad
+// mesh without inverted quad, and some cases must end with fewer.
+template <class Mesh>
+void test_wide_detours()
+{
+  const std::string what = std::string("wide detours on ") + mesh_name<Mesh>();
+  std::mt19937 rng(23);
+  std::size_t cases = 0, better = 0, regular = 0, total_before = 0, total_after = 0;
+  for(int k = 0; k < 120; ++k)
+  {
+    Mesh m;
+    QMP::make_quad_grid(16, 16, m);
+    std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> hs;
+    for(auto e : edges(m)) if(!is_border(e, m)) hs.push_back(halfedge(e, m));
+    const std::size_t wanted = 10 + rng() % 30;
+    std::size_t scrambled = 0;
+    for(std::size_t t = 0; t < 4 * wanted && scrambled < wanted; ++t)
+    {
+      const auto h = hs[rng() % hs.size()];
+      const auto dir = rng() % 2 ? QMP::Rotation_direction::clockwise : QMP::Rotation_direction::counterclockwise;
+      if(QMP::rotate_quad_edge(h, dir, m)) ++scrambled;
+    }
+    Mesh narrow = m;
+    QMP::improve_valences_by_edge_rotations(narrow, QMP::parameters::max_wide_detour_chain_length(0u));
+    const std::size_t before = QMP::compute_statistics(narrow).valence.extraordinary;
+    if(before == 0) continue;
+    ++cases;
+    const std::size_t n = QMP::improve_valences_by_edge_rotations(m);
+    const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
+    QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+    QMP_EXPECT_EQ(count_faces(m), std::size_t(16 * 16), what << ": faces");
+    const auto s1 = QMP::compute_statistics(m);
+    QMP_EXPECT(s1.scaled_jacobian.min > 0., what << ": inverted quad");
+    QMP_EXPECT(n > 0 || s1.valence.extraordinary == before, what << ": no rotation, different result");
+    QMP_EXPECT(s1.valence.extraordinary <= before, what << ": case " << k << ": " << before << " -> " << s1.valence.extraordinary);
+    total_before += before;
+    total_after += s1.valence.extraordinary;
+    if(s1.valence.extraordinary < before) ++better;
+    if(s1.valence.extraordinary == 0) ++regular;
+  }
+  // (seed 23: 25 cases, 16 improved, 14 of them to the regular grid, 124 -> 57 irregular vertices)
+  QMP_EXPECT(cases >= 20, what << ": only " << cases << " cases that the other chains leave irregular");
+  QMP_EXPECT(better >= 12, what << ": only " << better << " of " << cases << " cases improved");
+  QMP_EXPECT(regular >= 10, what << ": only " << regular << " of " << cases << " cases made regular");
+  QMP_EXPECT(2 * total_after < total_before, what << ": irregular vertices " << total_before << " -> " << total_after);
+  std::cout << what << ": " << cases << " cases left irregular without them, " << better << " improved, " << regular
+            << " regular; irregular vertices " << total_before << " -> " << total_after << std::endl;
+}
+
 int main()
 {
   test_grid_roundtrip<SM>();
@@ -312,5 +364,7 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_rotation_chains<Polyhedron>());
   test_revert_rotation<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_revert_rotation<Polyhedron>());
+  test_wide_detours<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_wide_detours<Polyhedron>());
   return report("test_improve_valences");
 }

@@ -534,7 +534,8 @@ Remeshing_report remesh_by_simplification(const PolygonMesh& input, PolygonMesh&
   // no error bound, and on the coarse base of the tests' torus they made quads that cut across
   // the surface (Hausdorff of the remeshed torus with qCoarsen: 0.096 d_B, bound 0.04)
   const auto rotation_np = parameters::max_neutral_chain_length(
-      2u, parameters::max_detour_chain_length(0u, parameters::edge_is_constrained_map(output_features)));
+      2u, parameters::max_detour_chain_length(
+              0u, parameters::max_wide_detour_chain_length(0u, parameters::edge_is_constrained_map(output_features))));
   report.edge_rotations = improve_valences_by_edge_rotations(output, rotation_np);
   // then valence-improving diagonal collapses, and rotations again where they applied
   report.valence_collapses = internal::valence_collapse_sweep(output, output_features);

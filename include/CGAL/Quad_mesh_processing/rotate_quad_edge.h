@@ -106,18 +106,21 @@ void rotation_hexagon(typename boost::graph_traits<PolygonMesh>::halfedge_descri
   plan.end_moves = { { false, false } };
 }
 
-template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Relax = No_rotation_relaxation>
-Operation_result check_rotate_quad_edge(
-    typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir, const PolygonMesh& pm,
-    const VPM& vpm, const ECM& ecm, const GT& gt,
-    Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan,
-    const Relax& relax = Relax())
+// The combinatorial checks of check_rotate_quad_edge(), which fill the hexagon of `plan`: both
+// faces of edge(h) are quads, the edge is neither a border nor a feature edge, the hexagon has
+// six distinct vertices, the new diagonal is not an edge yet, neither end becomes a doublet or
+// a dangling border vertex, and each new quad has four unique chords. A rotation that passes
+// them can be applied with apply_rotate_quad_edge() (without end moves) and reverted with
+// revert_rotate_quad_edge() to the same connectivity, whatever the positions.
+template <typename PolygonMesh, typename ECM, typename Point>
+Operation_result check_rotation_combinatorics(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h,
+                                              Rotation_direction dir, const PolygonMesh& pm, const ECM& ecm,
+                                              Edge_rotation_plan<PolygonMesh, Point>& plan)
 {
   typedef boost::graph_traits<PolygonMesh> GTr;
   typedef typename GTr::halfedge_descriptor halfedge_descriptor;
   typedef typename GTr::vertex_descriptor vertex_descriptor;
   typedef typename GTr::face_descriptor face_descriptor;
-  typedef typename boost::property_traits<VPM>::value_type Point;
 
   if(h == GTr::null_halfedge())
     return refuse(Operation_status::invalid_input, "rotate_quad_edge: the halfedge is null");
@@ -165,6 +168,28 @@ Operation_result check_rotate_quad_edge(
         if(nb[i] != GTr::null_face() && nb[i] == nb[j])
           return refuse(Operation_status::degenerate, "rotate_quad_edge: a new quad would share two edges with a neighbour");
   }
+
+  return Operation_result();
+}
+
+template <typename PolygonMesh, typename VPM, typename ECM, typename GT, typename Relax = No_rotation_relaxation>
+Operation_result check_rotate_quad_edge(
+    typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction dir, const PolygonMesh& pm,
+    const VPM& vpm, const ECM& ecm, const GT& gt,
+    Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan,
+    const Relax& relax = Relax())
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  typedef typename GTr::halfedge_descriptor halfedge_descriptor;
+  typedef typename GTr::vertex_descriptor vertex_descriptor;
+  typedef typename GTr::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+
+  const Operation_result c = check_rotation_combinatorics(h, dir, pm, ecm, plan);
+  if(!c) return c;
+  const halfedge_descriptor h2 = opposite(h, pm);
+  const face_descriptor f1 = face(h, pm), f2 = face(h2, pm);
+  const std::size_t s = std::size_t(plan.s);
 
   // Geometry. Each new quad must have positive corners against the reference normals of
   // both replaced quads and against its own; each other quad around a moved end against

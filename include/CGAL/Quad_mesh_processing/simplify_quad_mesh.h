@@ -732,8 +732,10 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
         }
     return error_guard(plan);
   };
-  const auto rotation_np = parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
-      choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits)));
+  const auto rotation_np = parameters::max_wide_detour_chain_length(
+      choose_parameter(get_parameter(np, internal_np::max_wide_detour_chain_length), 10u),
+      parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
+          choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits))));
   if(!report.cancelled && rotations)
     report.edge_rotations += improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard);
   if(!report.cancelled && smoothing > 0)
@@ -864,6 +866,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  *   \cgalParamNBegin{feature_quality_guard} \cgalParamDescription{`Quad_mesh_processing::parameters::feature_quality_guard()`} \cgalParamDefault{`false`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{edge_rotations} \cgalParamDescription{`Quad_mesh_processing::parameters::edge_rotations()`: valence-improving rotations after the collapses (see "Rotations" above)} \cgalParamDefault{`true`} \cgalParamNEnd
+ *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()` of those rotations (0 or 1: no wide detours)} \cgalParamDefault{10} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
  *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{`Quad_mesh_processing::parameters::spatial_sorting()`: simplify a copy laid out along a Hilbert curve of the points, copied back at the end (all descriptors of `pmesh` are new afterwards, the values of its other property maps are lost); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
