@@ -7,7 +7,8 @@
 // policies on the triangulated split (2 triangles per quad) reduced to 2N
 // triangles, i.e. the same surface reduced by the same share of its faces.
 // QMS (simplify_quad_mesh()) on the same split to the same count is reported in
-// the same table; with `in-place`, both are run again with spatial_sorting(false).
+// the same table, and both with the other setting of max_wide_detour_chain_length (qcoarsen()
+// with wide detours, QMS without); with `in-place`, both are run again with spatial_sorting(false).
 // Usage: bench_qcoarsen [mesh.off [N [in-place]]]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -75,6 +76,15 @@ int main(int argc, char** argv)
   const Quad_run qc = run_quads([&](Mesh& m) { r = QMP::qcoarsen(m, QMP::parameters::target_face_count(target)); });
   QMP::Quad_simplification_report rq;
   const Quad_run qms = run_quads([&](Mesh& m) { rq = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(target)); });
+  // the wide detours of the rotations: on for qcoarsen() (off by default), off for QMS (on by default)
+  QMP::Simplification_report r_w;
+  const Quad_run qc_w = run_quads([&](Mesh& m) {
+    r_w = QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(10u)));
+  });
+  QMP::Quad_simplification_report rq_w;
+  const Quad_run qms_w = run_quads([&](Mesh& m) {
+    rq_w = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(0u)));
+  });
   // with a third argument `in-place`: both again without the spatially sorted copy
   const bool in_place = argc > 3 && std::string(argv[3]) == "in-place";
   QMP::Simplification_report r_ip;
@@ -118,6 +128,8 @@ int main(int argc, char** argv)
   };
   print_quads("qcoarsen (quads)", qc, r.faces_after, rate_qc);
   print_quads("QMS (quads)", qms, rq.final_faces, rate_qms);
+  print_quads("qcoarsen, wide detours", qc_w, r_w.faces_after, double(q0 - r_w.faces_after) / qc_w.seconds);
+  print_quads("QMS, no wide detours", qms_w, rq_w.final_faces, double(q0 - rq_w.final_faces) / qms_w.seconds);
   if(in_place)
   {
     print_quads("qcoarsen in place (quads)", qc_ip, r_ip.faces_after, double(q0 - r_ip.faces_after) / qc_ip.seconds);

@@ -8,10 +8,11 @@
 // keeps its sharp edges (PMP::detect_sharp_edges(), 30 degrees) as constraints.
 // The figures of the simplification chapter of the manual ("Geometric error in the
 // cost") come from this program.
-// Usage: bench_qcoarsen_quality [--in-place] [D [geometric_error_scale|default [mesh[:f] ...]]]
+// Usage: bench_qcoarsen_quality [--in-place] [--wide N] [D [geometric_error_scale|default [mesh[:f] ...]]]
 // (the scale defaults to qcoarsen()'s; listed meshes, by their name in CGAL's data/meshes, replace
 // the two sets, `:f` keeping the sharp edges: e.g. `4 default elephant armadillo bunny00 fandisk:f`;
-// `--in-place` runs qcoarsen() with spatial_sorting(false)).
+// `--in-place` runs qcoarsen() with spatial_sorting(false), `--wide N` with
+// max_wide_detour_chain_length(N)).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -40,7 +41,8 @@ struct Row
 };
 
 // one mesh: false if it cannot be read or simplified
-static bool run(const std::string& name, bool features, std::size_t divisor, double scale, bool sort, Row& row)
+static bool run(const std::string& name, bool features, std::size_t divisor, double scale, bool sort, unsigned int wide,
+                Row& row)
 {
   Mesh m;
   const std::string file = std::string(QMP_CGAL_DATA_DIR) + "/meshes/" + name + ".off";
@@ -53,11 +55,13 @@ static bool run(const std::string& name, bool features, std::size_t divisor, dou
     const Mesh split = m;
     const std::size_t target = m.number_of_faces() / divisor;
     if(scale < 0.)
-      QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::spatial_sorting(sort))
+      QMP::qcoarsen(m, QMP::parameters::target_face_count(
+                           target, QMP::parameters::max_wide_detour_chain_length(wide, QMP::parameters::spatial_sorting(sort)))
                            .edge_is_constrained_map(ecm));
     else
       QMP::qcoarsen(m, QMP::parameters::target_face_count(
-                           target, QMP::parameters::geometric_error_scale(scale, QMP::parameters::spatial_sorting(sort)))
+                           target, QMP::parameters::geometric_error_scale(
+                                       scale, QMP::parameters::max_wide_detour_chain_length(wide, QMP::parameters::spatial_sorting(sort))))
                            .edge_is_constrained_map(ecm));
     const auto s = QMP::compute_statistics(m);
     row.ideal = s.valence.percent_ideal;
@@ -78,11 +82,14 @@ static bool run(const std::string& name, bool features, std::size_t divisor, dou
 int main(int argc_in, char** argv_in)
 {
   // --in-place anywhere: qcoarsen() without the spatially sorted copy
+  // --wide N anywhere: qcoarsen() with max_wide_detour_chain_length(N)
   bool sort = true;
+  unsigned int wide = 0;
   std::vector<char*> args;
   for(int i = 0; i < argc_in; ++i)
   {
     if(std::string(argv_in[i]) == "--in-place") sort = false;
+    else if(std::string(argv_in[i]) == "--wide" && i + 1 < argc_in) wide = unsigned(std::atoi(argv_in[++i]));
     else args.push_back(argv_in[i]);
   }
   const int argc = int(args.size());
@@ -116,8 +123,9 @@ int main(int argc_in, char** argv_in)
     add_set("organic, no features", organic, false);
     add_set("CAD, sharp edges (30 deg) kept", cad, true);
   }
-  std::printf("# qcoarsen() on linear splits to 1/%zu, geometric_error_scale %s, %s\n", divisor,
-              scale < 0. ? "default" : std::to_string(scale).c_str(), sort ? "spatially sorted copy" : "in place");
+  std::printf("# qcoarsen() on linear splits to 1/%zu, geometric_error_scale %s, %s, max_wide_detour_chain_length %u\n",
+              divisor, scale < 0. ? "default" : std::to_string(scale).c_str(), sort ? "spatially sorted copy" : "in place",
+              wide);
   std::printf("%-26s %18s %8s %8s %8s %10s\n", "mesh", "quads", "ideal %", "SJ min", "SJ med", "Hausdorff");
   for(const auto& set : sets)
   {
@@ -128,7 +136,7 @@ int main(int argc_in, char** argv_in)
     for(const auto& mesh : set.second)
     {
       Row r;
-      if(!run(mesh.first, mesh.second, divisor, scale, sort, r)) continue;
+      if(!run(mesh.first, mesh.second, divisor, scale, sort, wide, r)) continue;
       ++n;
       mean.ideal += r.ideal;
       mean.sj_min += r.sj_min;

@@ -783,6 +783,40 @@ void test_spatial_sorting()
   }
 }
 
+// max_wide_detour_chain_length: the wide detours of the last round of rotations keep every
+// invariant of run_checked() and leave fewer irregular vertices than without them (the grid
+// with a bump of test_geometric_error() to 1/4); 0, the default, is the run without them.
+template <class Mesh>
+void test_wide_detours()
+{
+  const std::string what = std::string("wide detours, grid 32x32 with a bump, ") + mesh_name<Mesh>();
+  Mesh with, without, by_default;
+  QMP::make_quad_grid(32, 32, with, 32., 32.);
+  auto vpm = get(CGAL::vertex_point, with);
+  for(auto v : vertices(with))
+  {
+    const auto p = get(vpm, v);
+    const double x = CGAL::to_double(p.x()) - 10., y = CGAL::to_double(p.y()) - 12.;
+    put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(p.x(), p.y(), 5. * std::exp(-(x * x + y * y) / 8.)));
+  }
+  without = with;
+  by_default = with;
+  const std::size_t target = count_faces(with) / 4;
+  QMP::Simplification_report r0, r1, rd;
+  const auto s0 = run_checked(without, what + " off", target,
+                              QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(0u)), &r0);
+  const auto s1 = run_checked(with, what + " on", target,
+                              QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(10u)), &r1);
+  const auto sd = run_checked(by_default, what + " default", target, QMP::parameters::target_face_count(target), &rd);
+  // measured 15 -> 13 (both mesh types)
+  QMP_EXPECT(s1.valence.extraordinary < s0.valence.extraordinary,
+             what << ": " << s0.valence.extraordinary << " -> " << s1.valence.extraordinary << " irregular vertices");
+  QMP_EXPECT_EQ(sd.valence.extraordinary, s0.valence.extraordinary, what << ": the default is off");
+  QMP_EXPECT_EQ(rd.edge_rotations, r0.edge_rotations, what << ": the default is off");
+  std::cout << what << ": irregular interior vertices " << s0.valence.extraordinary << " -> " << s1.valence.extraordinary
+            << ", rotations " << r0.edge_rotations << " -> " << r1.edge_rotations << std::endl;
+}
+
 template <class Mesh>
 void run_all()
 {
@@ -801,6 +835,7 @@ void run_all()
   test_determinism_and_cancel<Mesh>();
   test_concurrency<Mesh>();
   test_spatial_sorting<Mesh>();
+  test_wide_detours<Mesh>();
 }
 
 // The alignment term of seed 4.3.3, (2 <x, c>^2 - 1)^2: 1 for aligned (0 or 90 degrees), 0 at 45 degrees,

@@ -288,7 +288,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   // the guarded rotations (geometry, quality guard, accept()); a chain that they refuse is
   // undone, the search state restored, and the search goes on.
   // Measured (qcoarsen() to 1/4 of the linear splits of elephant, fandisk with features,
-  // armadillo and bunny00, wide chains in its last round only): ideal vertices 92.71 % on
+  // armadillo and bunny00, with max_wide_detour_chain_length(10): in a last round only): ideal vertices 92.71 % on
   // average without them, 94.71 % with the default (fandisk 91.31 -> 92.87 %); the search from
   // one edge expands at most `wide_budget` states: 300 gave 94.42 %, 1000 94.71 %, 5000
   // 94.89 % (bunny00 to 10,000 quads: qCoarsen in 9.8 s without wide chains, 13.4 s with a
@@ -537,8 +537,10 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
  * and applied again with the checked rotations, and is undone for good when one
  * of them is refused. A search that failed is repeated in the next sweep only
  * when a rotation was kept within 8 edges of it. On issue 4's inputs simplified
- * to 1/4 by `qcoarsen()`, which uses them in its last round, the ideal vertices
- * went from 92.7 % to 94.7 % on average (fandisk with features 91.3 -> 92.9 %).
+ * to 1/4 by `qcoarsen()` with `max_wide_detour_chain_length(10)`, which adds them
+ * in a last round (they are off there by default), the ideal vertices went from
+ * 92.7 % to 94.7 % on average (fandisk with features 91.3 -> 92.9 %); QMS, which
+ * uses them by default, to 1/4 of the semi-regular spot: 90.9 -> 92.6 %.
  * The chains bound no chordal error: `qcoarsen()` adds its own guard.
  *
  * The sweeps stop when no kind applies anything or after

@@ -199,12 +199,15 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * on the smoothed mesh, whose quads let more chains of rotations pass its quality guard; when
  * it rotated something, one more pass of the same smoothing, which puts the moved ends back on
  * the input, then the shape passes, whose better quads let the next round through; a round
- * that rotates nothing ends them. A last round adds the wide detours of
- * `improve_valences_by_edge_rotations()` (chains of up to `max_wide_detour_chain_length`
- * rotations through states with two more irregular vertices, which move lone irregular
- * vertices; issue 4's four inputs at 1/4: 92.7 -> 94.7 % ideal vertices on average; bunny00
- * to 10,000 quads: 93.7 -> 95.5 %, 9.8 -> 13.4 s; 0 turns them off). The shape passes run
- * once in any case.
+ * that rotates nothing ends them. With `max_wide_detour_chain_length` at least 2, a last
+ * round adds the wide detours of `improve_valences_by_edge_rotations()` (chains of up to that
+ * many rotations through states with two more irregular vertices, which move lone irregular
+ * vertices). They are off by default: issue 4's four inputs at 1/4 went from 92.7 to 94.7 %
+ * ideal vertices on average with 10, and bunny00 to 10,000 quads from 93.7 to 95.5 %, but in
+ * 13.4 s instead of 9.8, and on the grid with a bump of the tests the Hausdorff error rose from
+ * 0.015 to 0.039 `d_B`: the lone irregular vertices that the geometric error factor leaves on
+ * a curved region are moved off it, the rotations' error guard, which measures the centroids
+ * of the changed quads, does not see it. The shape passes run once in any case.
  *
  * <b>Spatial sorting</b> (not in the seed). With `spatial_sorting` (the default) and the
  * internal vertex points, the simplification runs on a copy of `pmesh` (of the same type)
@@ -251,7 +254,7 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  *   \cgalParamNBegin{local_smoothing_iterations} \cgalParamDescription{smoothing passes after each operation} \cgalParamDefault{1} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none, and no shape improvement)} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{shape_iterations} \cgalParamDescription{sweeps of the mean-quality shape improvement after the final smoothing (0: none)} \cgalParamDefault{3} \cgalParamNEnd
- *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()`: the longest wide detour of the last round of rotations (0 or 1: none)} \cgalParamDefault{10} \cgalParamNEnd
+ *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()`: the longest wide detour of a last round of rotations (0 or 1: no such round)} \cgalParamDefault{0} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
  *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{whether to simplify a spatially sorted copy (see above); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{random_seed} \cgalParamDescription{seed of the tie-breaking between equal costs (`unsigned int`)} \cgalParamDefault{0} \cgalParamNEnd

@@ -57,7 +57,7 @@ struct Settings
   double error_scale = 2e-4; // 0: the cost without the geometric error factor
   unsigned int local_smoothing_iterations = 1;
   bool edge_rotations = true;
-  unsigned int max_wide_detour_chain_length = 10;
+  unsigned int max_wide_detour_chain_length = 0;
   unsigned int smoothing_iterations = 5;
   unsigned int shape_iterations = 3; // sweeps of improve_quad_shapes() with the mean objective
   unsigned int seed = 0;
@@ -358,26 +358,26 @@ public:
                                           parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
                                               .number_of_iterations(s_.shape_iterations)));
       };
-      // The wide detours of improve_valences_by_edge_rotations() only in a last round, after the
-      // others (issue 4's inputs at 1/4: in every round, 5.5 min for the four meshes; in the
-      // last only, and with the search memo, 1.5 min for the same valences within 0.2 points).
       bool shaped = false;
-      const unsigned int wide = s_.max_wide_detour_chain_length;
-      for(int round = 0; round < 5 && s_.edge_rotations; ++round)
-      {
-        const bool last = (round == 4);
+      auto rotation_round = [&](unsigned int wide) {
         const std::size_t late_rotations = improve_valences_by_edge_rotations_if(
             pm_,
             parameters::max_wide_detour_chain_length(
-                last ? wide : 0u, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_)),
+                wide, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_)),
             rotation_guard());
         report_.edge_rotations += late_rotations;
-        if(late_rotations == 0 && !last) { round = 3; continue; }
-        if(late_rotations == 0) break;
+        if(late_rotations == 0) return false;
         report_.smoothing_moves += smooth(1u);
         shapes();
         shaped = true;
-      }
+        return true;
+      };
+      for(int round = 0; round < 4 && s_.edge_rotations; ++round)
+        if(!rotation_round(0u)) break;
+      // The wide detours of improve_valences_by_edge_rotations(), when asked for, in a last
+      // round only (issue 4's inputs at 1/4: in every round, 5.5 min for the four meshes; in the
+      // last only, and with the search memo, 1.5 min for the same valences within 0.2 points).
+      if(s_.edge_rotations && s_.max_wide_detour_chain_length >= 2) rotation_round(s_.max_wide_detour_chain_length);
       if(!shaped) shapes();
       report_.time_smoothing = seconds_since(t2);
     }
