@@ -203,8 +203,8 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * round adds the wide detours of `improve_valences_by_edge_rotations()` (chains of up to that
  * many rotations through states with two more irregular vertices, which move lone irregular
  * vertices). They are off by default: issue 4's four inputs at 1/4 went from 92.7 to 94.7 %
- * ideal vertices on average with 10, and bunny00 to 10,000 quads from 93.7 to 95.5 %, but in
- * 13.4 s instead of 9.8, and on the grid with a bump of the tests the Hausdorff error rose from
+ * ideal vertices on average with 10, and bunny00 to 10,000 quads from 93.7 to 95.4 %, but in
+ * 13.2 s instead of 9.0, and on the grid with a bump of the tests the Hausdorff error rose from
  * 0.015 to 0.039 `d_B`: the lone irregular vertices that the geometric error factor leaves on
  * a curved region are moved off it, the rotations' error guard, which measures the centroids
  * of the changed quads, does not see it. The shape passes run once in any case.
