@@ -568,25 +568,29 @@ void test_shape_iterations()
 // The geometric error factor of the cost (geometric_error_scale): on a flat grid with a narrow bump,
 // simplified to 1/4, the quadric error keeps the operations off the bump, so the Hausdorff error is
 // much lower than with the factor left out (0); a negative or NaN scale is rejected.
+// the 32 x 32 grid of side 32 with a Gaussian bump of height 5 centred at (10, 12)
+template <class Mesh>
+void make_bump_grid(Mesh& m)
+{
+  QMP::make_quad_grid(32, 32, m, 32., 32.);
+  auto vpm = get(CGAL::vertex_point, m);
+  for(auto v : vertices(m))
+  {
+    const auto p = get(vpm, v);
+    const double x = CGAL::to_double(p.x()) - 10., y = CGAL::to_double(p.y()) - 12.;
+    put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(p.x(), p.y(), 5. * std::exp(-(x * x + y * y) / 8.)));
+  }
+}
+
 template <class Mesh>
 void test_geometric_error()
 {
   const std::string what = std::string("grid 32x32 with a bump, geometric error factor, ") + mesh_name<Mesh>();
-  auto make = [](Mesh& m) {
-    QMP::make_quad_grid(32, 32, m, 32., 32.);
-    auto vpm = get(CGAL::vertex_point, m);
-    for(auto v : vertices(m))
-    {
-      const auto p = get(vpm, v);
-      const double x = CGAL::to_double(p.x()) - 10., y = CGAL::to_double(p.y()) - 12.;
-      put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(p.x(), p.y(), 5. * std::exp(-(x * x + y * y) / 8.)));
-    }
-  };
   Mesh input, with, without, bad;
-  make(input);
-  make(with);
-  make(without);
-  make(bad);
+  make_bump_grid(input);
+  make_bump_grid(with);
+  make_bump_grid(without);
+  make_bump_grid(bad);
   const std::size_t f0 = count_faces(input), target = f0 / 4;
   QMP::Simplification_report r;
   run_checked(with, what + " default", target, QMP::parameters::target_face_count(target), &r);
@@ -785,20 +789,13 @@ void test_spatial_sorting()
 
 // max_wide_detour_chain_length: the wide detours of the last round of rotations keep every
 // invariant of run_checked() and leave fewer irregular vertices than without them (the grid
-// with a bump of test_geometric_error() to 1/4); 0, the default, is the run without them.
+// with a bump, make_bump_grid(), to 1/4); 0, the default, is the run without them.
 template <class Mesh>
 void test_wide_detours()
 {
   const std::string what = std::string("wide detours, grid 32x32 with a bump, ") + mesh_name<Mesh>();
   Mesh with, without, by_default;
-  QMP::make_quad_grid(32, 32, with, 32., 32.);
-  auto vpm = get(CGAL::vertex_point, with);
-  for(auto v : vertices(with))
-  {
-    const auto p = get(vpm, v);
-    const double x = CGAL::to_double(p.x()) - 10., y = CGAL::to_double(p.y()) - 12.;
-    put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(p.x(), p.y(), 5. * std::exp(-(x * x + y * y) / 8.)));
-  }
+  make_bump_grid(with);
   without = with;
   by_default = with;
   const std::size_t target = count_faces(with) / 4;

@@ -52,6 +52,26 @@ CGAL_QMP_NAMED_PARAMETER(max_wide_detour_chain_length)
 
 namespace internal {
 
+// The moves of the depth-first chain search of improve_valences_by_edge_rotations_if(), one set
+// for the guarded chains and one for the wide detours: depth() is the length of the chain so
+// far, last(g, dir) tries the improving rotation that completes it, step(g, dir, left) an
+// intermediate rotation after which `left` more may follow (false when refused, or skipped),
+// unstep(g, dir) undoes that step.
+template <typename Depth, typename Last, typename Step, typename Unstep>
+struct Chain_moves
+{
+  Depth depth;
+  Last last;
+  Step step;
+  Unstep unstep;
+};
+
+template <typename Depth, typename Last, typename Step, typename Unstep>
+Chain_moves<Depth, Last, Step, Unstep> make_chain_moves(Depth depth, Last last, Step step, Unstep unstep)
+{
+  return Chain_moves<Depth, Last, Step, Unstep>{ depth, last, step, unstep };
+}
+
 // The chordal-error guard of the rotations that qcoarsen() and simplify_quad_mesh() apply
 // with improve_valences_by_edge_rotations_if(), whose chains have no error bound of their
 // own: the centroids of the two new quads of a rotation may not get farther from the input
@@ -225,18 +245,19 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
           out.push_back(k);
         }
   };
-  // Extends the chain that ends with the rotation of edge(h); (F, C) is the change of the
-  // chain so far (fewer irregular vertices, smaller sum of squared deviations), `left` the
-  // number of rotations it may still take, `slack` the number of irregular vertices that an
-  // intermediate state may add. true when the chain was completed by an improving rotation.
+  // Extends the chain that ends with the rotation of edge(h), with `moves` (Chain_moves);
+  // (F, C) is the change of the chain so far (fewer irregular vertices, smaller sum of squared
+  // deviations), `left` the number of rotations it may still take, `slack` the number of
+  // irregular vertices that an intermediate state may add. true when the chain was completed
+  // by an improving rotation.
   std::vector<std::vector<Candidate>> near_lists;
-  auto extend = [&](auto& self, halfedge_descriptor h, unsigned int left, int F, int C, int slack) -> bool {
+  auto extend = [&](auto& self, auto& moves, halfedge_descriptor h, unsigned int left, int F, int C, int slack) -> bool {
     // one list per level, sized before the sweeps (a deeper level must not move this one)
-    auto& near = near_lists[chain.size()];
+    auto& near = near_lists[moves.depth()];
     candidates_near(h, near);
     for(const Candidate& k : near)
       for(int d = 0; d < 2; ++d)
-        if(Operators::is_valence_improvement(F + k.fewer[d], C + k.closer[d]) && rotate(halfedge(k.e, pmesh), directions[d]))
+        if(Operators::is_valence_improvement(F + k.fewer[d], C + k.closer[d]) && moves.last(halfedge(k.e, pmesh), directions[d]))
           return true;
     if(left <= 1) return false;
     for(const Candidate& k : near)
@@ -244,13 +265,17 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
       {
         const int f = F + k.fewer[d], c = C + k.closer[d];
         const halfedge_descriptor g = halfedge(k.e, pmesh);
-        if(budget == 0 || !is_intermediate(f, c, slack) || !apply_step(g, directions[d])) continue;
+        if(budget == 0 || !is_intermediate(f, c, slack) || !moves.step(g, directions[d], left - 1)) continue;
         --budget;
-        if(self(self, g, left - 1, f, c, slack)) return true;
-        undo_step();
+        if(self(self, moves, g, left - 1, f, c, slack)) return true;
+        moves.unstep(g, directions[d]);
       }
     return false;
   };
+  auto guarded_moves = make_chain_moves([&]() { return chain.size(); },
+                                        [&](halfedge_descriptor g, Rotation_direction dir) { return bool(rotate(g, dir)); },
+                                        [&](halfedge_descriptor g, Rotation_direction dir, unsigned int) { return apply_step(g, dir); },
+                                        [&](halfedge_descriptor, Rotation_direction) { undo_step(); });
   // a sweep of chains from every edge; returns the number of rotations kept
   auto chain_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit, unsigned int length, int slack) {
     std::size_t applied = 0;
@@ -266,7 +291,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         const std::size_t mark = touched.size();
         if(!is_intermediate(f, c, slack) || !apply_step(h, dir)) continue;
         budget = search_budget;
-        if(extend(extend, h, length - 1, f, c, slack))
+        if(extend(extend, guarded_moves, h, length - 1, f, c, slack))
         {
           applied += chain.size() + 1;
           chain.clear();
@@ -288,10 +313,10 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   // the guarded rotations (geometry, quality guard, accept()); a chain that they refuse is
   // undone, the search state restored, and the search goes on.
   // Measured (qcoarsen() to 1/4 of the linear splits of elephant, fandisk with features,
-  // armadillo and bunny00, with max_wide_detour_chain_length(10): in a last round only): ideal vertices 92.71 % on
-  // average without them, 94.71 % with the default (fandisk 91.31 -> 92.87 %); the search from
-  // one edge expands at most `wide_budget` states: 300 gave 94.42 %, 1000 94.71 %, 5000
-  // 94.89 % (bunny00 to 10,000 quads: qCoarsen in 9.8 s without wide chains, 13.4 s with a
+  // armadillo and bunny00, with max_wide_detour_chain_length(10): in a last round only): ideal
+  // vertices 92.71 % on average without them, 94.71 % with them (fandisk 91.31 -> 92.87 %); the
+  // search from one edge expands at most `wide_budget` states: 300 gave 94.42 %, 1000 94.71 %,
+  // 5000 94.89 % (bunny00 to 10,000 quads: qCoarsen in 9.8 s without wide chains, 13.4 s with a
   // budget of 1000, 17.5 s with 5000).
   typedef std::pair<halfedge_descriptor, Rotation_direction> Comb_step;
   std::vector<Comb_step> cchain;
@@ -346,41 +371,30 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
     return edge_key(cplan.hex[0], cplan.hex[3]) ^ edge_key(cplan.hex[s], cplan.hex[s + 3]);
   };
   std::unordered_map<std::uint64_t, unsigned int> expanded;
-  std::uint64_t state_key = 0;
-  auto extend_wide = [&](auto& self, halfedge_descriptor h, unsigned int left, int F, int C) -> bool {
-    auto& near = near_lists[cchain.size()];
-    candidates_near(h, near);
-    for(const Candidate& k : near)
-      for(int d = 0; d < 2; ++d)
-        if(Operators::is_valence_improvement(F + k.fewer[d], C + k.closer[d]) &&
-           Operators::check_rotation_combinatorics(halfedge(k.e, pmesh), directions[d], pmesh, ecm, cplan) &&
-           replay(Comb_step(halfedge(k.e, pmesh), directions[d])))
-          return true;
-    if(left <= 1) return false;
-    for(const Candidate& k : near)
-      for(int d = 0; d < 2; ++d)
-      {
-        const int f = F + k.fewer[d], c = C + k.closer[d];
-        const halfedge_descriptor g = halfedge(k.e, pmesh);
-        if(budget == 0 || !is_intermediate(f, c, 2) || !comb_rotate(g, directions[d])) continue;
-        const std::uint64_t key = state_key ^ rotation_key();
-        const auto seen = expanded.emplace(key, left - 1);
+  std::vector<std::uint64_t> state_keys; // the key after each rotation of cchain
+  auto wide_moves = make_chain_moves(
+      [&]() { return cchain.size(); },
+      [&](halfedge_descriptor g, Rotation_direction dir) {
+        return Operators::check_rotation_combinatorics(g, dir, pmesh, ecm, cplan) && replay(Comb_step(g, dir));
+      },
+      [&](halfedge_descriptor g, Rotation_direction dir, unsigned int left) {
+        if(!comb_rotate(g, dir)) return false;
+        const std::uint64_t key = state_keys.back() ^ rotation_key();
+        const auto seen = expanded.emplace(key, left);
         if(!seen.second)
         {
-          if(seen.first->second >= left - 1) { revert(g, directions[d]); continue; }
-          seen.first->second = left - 1;
+          if(seen.first->second >= left) { revert(g, dir); return false; }
+          seen.first->second = left;
         }
-        --budget;
-        const std::uint64_t parent_key = state_key;
-        state_key = key;
-        cchain.push_back(Comb_step(g, directions[d]));
-        if(self(self, g, left - 1, f, c)) return true;
+        state_keys.push_back(key);
+        cchain.push_back(Comb_step(g, dir));
+        return true;
+      },
+      [&](halfedge_descriptor g, Rotation_direction dir) {
         cchain.pop_back();
-        state_key = parent_key;
-        revert(g, directions[d]);
-      }
-    return false;
-  };
+        state_keys.pop_back();
+        revert(g, dir);
+      });
   // Memo of the wide sweeps: the search from an edge that failed in the previous wide sweep is
   // not repeated unless a rotation was kept since then within `memo_radius` edges of it
   // (armadillo above: 14,200 searches in the first wide sweep, then 12,600, 1,700 and 160
@@ -435,11 +449,11 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         Operators::rotation_valence_change(h, dir, pmesh, valence, on_border, f, c);
         if(!is_intermediate(f, c, 2) || !comb_rotate(h, dir)) continue;
         searched = true;
-        state_key = rotation_key();
+        state_keys.assign(1, rotation_key());
         expanded.clear();
         cchain.assign(1, Comb_step(h, dir));
         budget = wide_budget;
-        if(extend_wide(extend_wide, h, length - 1, f, c))
+        if(extend(extend, wide_moves, h, length - 1, f, c, 2))
         {
           applied += chain.size() + 1;
           chain.clear();
