@@ -221,7 +221,9 @@ void test_feature_cube()
   const auto g1 = feature_graph(m, ecm, e1);
   QMP_EXPECT_EQ(g1.first, g0.first, what << ": same number of feature corners");
   QMP_EXPECT_EQ(g1.second, g0.second, what << ": same number of feature curves");
-  QMP_EXPECT(e1 <= e0 && e1 >= 12, what << ": feature edges " << e0 << " -> " << e1);
+  // the qeMerges contract feature edges (the curves get coarser with the mesh: 72 -> 36 here; when
+  // qcoarsen() queued no candidate that contracts one, the curves kept their 72 edges)
+  QMP_EXPECT(e1 <= 48 && e1 >= 12, what << ": feature edges " << e0 << " -> " << e1);
   // corners stay at the cube's corners
   std::size_t at_corner = 0;
   for(auto v : vertices(m))
@@ -258,8 +260,10 @@ void test_feature_quality()
     QMP::Simplification_report r;
     const auto s = run_checked(m, what, target,
                                QMP::parameters::target_face_count(target, CGAL::parameters::edge_is_constrained_map(ecm)), &r);
-    // n = 4 stops at 176 faces (target 144) when no candidate is left
-    QMP_EXPECT(r.faces_after <= 2 * target, what << ": at least half of the faces removed, " << r.faces_after << " left");
+    // the target is reached: the qeMerges contract the feature edges of the split (when none was
+    // queued, n = 4 stopped at 176 faces, target 144, with no candidate left)
+    QMP_EXPECT(r.faces_after <= target, what << ": the target " << target << " is reached, " << r.faces_after << " left");
+    QMP_EXPECT(r.stop_reason == QMP::Simplification_report::target_reached, what << ": stopped by the target");
     QMP_EXPECT(s.scaled_jacobian.min >= 0.3, what << ": worst scaled Jacobian " << s.scaled_jacobian.min << ", expected >= 0.3");
     QMP_EXPECT(r.quality_refusals > 0, what << ": the guard refused candidates");
     const auto g1 = feature_graph(m, ecm, e1);

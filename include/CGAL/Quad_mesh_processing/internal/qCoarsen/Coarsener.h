@@ -688,14 +688,31 @@ public:
     }
   }
 
+  // The position the cost of a qeMerge gives the group {x, y, z} (y the end of the merged edge):
+  // where merge_quad_edge() puts a contracted feature path (its middle vertex for three feature
+  // vertices, the midpoint for two), otherwise the centroid. (Linear splits to 1/4 and 1/16 of
+  // the 10 CAD meshes of bench_qcoarsen_quality with their sharp edges, mean % ideal: the
+  // centroid for the contracted paths too 88.31 and 83.38, this 88.48 and 83.59, and also the
+  // feature vertex of a group with one, where the operator puts it, 88.56 and 83.23.)
+  Vec contracted_position(vertex_descriptor x, vertex_descriptor y, vertex_descriptor z, const Vec& px,
+                          const Vec& py, const Vec& pz) const
+  {
+    const bool fx = is_feature_v(x), fy = is_feature_v(y), fz = is_feature_v(z);
+    if(fx && fy && fz) return py;
+    if(fy && (fx != fz)) return mul(add(fx ? px : pz, py), 0.5);
+    return mul(add(add(py, px), pz), 1. / 3.);
+  }
+
   // qeMerge onto edge(h)
   bool cost_qe(halfedge_descriptor h, double& E)
   {
     const halfedge_descriptor h2 = opposite(h, pm_);
     if(is_border(h, pm_) || is_border(h2, pm_)) return false;
     if(!is_quad(face(h2, pm_))) return false;
-    for(halfedge_descriptor k : { prev(h, pm_), next(h, pm_), next(h2, pm_), prev(h2, pm_) })
-      if(get(ecm_, edge(k, pm_))) return false;
+    // A collapsed edge ((d, a), (a, e), (b, c), (b, g)) may be a feature edge: the operator
+    // contracts it when the feature graph stays homeomorphic (merge_quad_edge()), so that the
+    // feature curves get coarser with the mesh (fandisk with its sharp edges: the curves of
+    // the split kept their 1,444 edges, and at 1/16 the run stopped at 3,849 quads).
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
                             g = target(next(next(h2, pm_), pm_), pm_);
@@ -705,7 +722,7 @@ public:
     after_.add(int(val(c)) + int(val(g)) - 3, is_border_v(b));
     if(!qe_fan(h, before_, after_) || !qe_fan(h2, before_, after_)) return false;
     const Vec pa = P(a), pb = P(b), pc = P(c), pd = P(d), pe = P(e), pg = P(g);
-    const Vec ca = mul(add(add(pa, pd), pe), 1. / 3.), cb = mul(add(add(pb, pc), pg), 1. / 3.);
+    const Vec ca = contracted_position(d, a, e, pd, pa, pe), cb = contracted_position(c, b, g, pc, pb, pg);
     const double spread_a = (norm(sub(pa, ca)) + norm(sub(pd, ca)) + norm(sub(pe, ca))) / 3.;
     const double spread_b = (norm(sub(pb, cb)) + norm(sub(pc, cb)) + norm(sub(pg, cb))) / 3.;
     double imp = 0.;
