@@ -116,6 +116,21 @@ int main(int argc, char** argv)
   const double hd_gh = QMP::hausdorff_error(split, tri, 100000).relative;
 
   const double rate_gh = double(t_faces0 - t_faces1) / t_gh;
+
+  // the same again, removing as many triangles as qcoarsen() removed quads (the literal
+  // "reduced by the same number of faces" of issue 4; the fixed costs of CGAL's run, its
+  // quadrics and its queue of every edge, are then spread over half as many collapses)
+  Mesh tri_n = split;
+  PMP::triangulate_faces(tri_n);
+  const std::size_t removed = q0 - r.faces_after;
+  const auto t2 = std::chrono::steady_clock::now();
+  GH gh_n(tri_n);
+  SMS::Count_stop_predicate<Mesh> stop_n(3 * (t_faces0 - removed) / 2);
+  SMS::edge_collapse(tri_n, stop_n, CGAL::parameters::get_cost(gh_n.get_cost()).get_placement(gh_n.get_placement()));
+  const double t_gh_n = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+  tri_n.collect_garbage();
+  const std::size_t t_faces_n = nfaces(tri_n);
+  const double rate_gh_n = double(t_faces0 - t_faces_n) / t_gh_n;
   const double rate_qc = double(q0 - r.faces_after) / qc.seconds, rate_qms = double(q0 - rq.final_faces) / qms.seconds;
   std::printf("input %s: %zu triangles, split %zu quads (%.1f %% ideal)\n", file.c_str(), nfaces(input), q0,
               s0.valence.percent_ideal);
@@ -137,8 +152,12 @@ int main(int argc, char** argv)
   }
   std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10.5f\n", "CGAL GH edge_collapse (tris)", t_faces0, t_faces1,
               t_gh, rate_gh, "-", "-", "-", hd_gh);
+  std::printf("%-28s %10zu %10zu %9.3f %12.0f %8s %8s %8s %10s\n", "CGAL GH, as many removed", t_faces0, t_faces_n,
+              t_gh_n, rate_gh_n, "-", "-", "-", "-");
   std::printf("ratio of faces removed per second (qcoarsen / CGAL): %.3f, (QMS / CGAL): %.3f\n", rate_qc / rate_gh,
               rate_qms / rate_gh);
+  std::printf("the same, CGAL removing as many faces as qcoarsen: (qcoarsen / CGAL): %.3f, (QMS / CGAL): %.3f\n",
+              rate_qc / rate_gh_n, rate_qms / rate_gh_n);
   // the targets of the package (issue 4): under 10 s for bunny00 -> 10k quads, at least 1/3 of CGAL's rate
   std::printf("targets: time %.2f s %s 10 s, rate ratio %.3f %s 0.333, inverted quads %s\n", qc.seconds,
               qc.seconds < 10. ? "<" : ">=",

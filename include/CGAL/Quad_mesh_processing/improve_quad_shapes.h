@@ -131,23 +131,35 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
 
   std::vector<face_descriptor> ring;
   std::vector<V3> ring_normals;
+  // the corners of the ring quads, read once per vertex, and the corners that are the moved
+  // vertex (a bit per corner): the search below evaluates up to 32 positions
+  std::vector<std::array<Point, 4>> ring_points;
+  std::vector<unsigned char> ring_slots;
   // the objective at v moved to q: the smallest scaled Jacobian of the ring quads (worst_quad),
   // or their mean, -1 when their smallest falls below ring_floor (mean_quad)
   double ring_floor = 0.;
-  auto ring_quality = [&](vertex_descriptor v, const Point& q) {
-    const Point old = get(vpm, v);
-    put(vpm, v, q);
+  auto ring_quality = [&](const Point& q) {
     double s = 1., sum = 0.;
-    for(face_descriptor f : ring)
+    for(std::size_t i = 0; i < ring_points.size(); ++i)
     {
-      const double x = scaled_jacobian(internal::Operators::quad_points(f, pmesh, vpm));
+      std::array<Point, 4> p = ring_points[i];
+      for(int k = 0; k < 4; ++k)
+        if(ring_slots[i] & (1u << k)) p[std::size_t(k)] = q;
+      const double x = scaled_jacobian(p);
       s = (std::min)(s, x);
       sum += x;
     }
-    put(vpm, v, old);
     if(!mean_mode) return s;
-    return s < ring_floor ? -1. : sum / double(ring.size());
+    return s < ring_floor ? -1. : sum / double(ring_points.size());
   };
+
+  // the eight directions of the pattern search
+  double dir_cos[8], dir_sin[8];
+  for(int k = 0; k < 8; ++k)
+  {
+    dir_cos[k] = std::cos(0.25 * 3.14159265358979323846 * k);
+    dir_sin[k] = std::sin(0.25 * 3.14159265358979323846 * k);
+  }
 
   std::size_t moves = 0;
   const std::vector<vertex_descriptor> vs(vertices(pmesh).begin(), vertices(pmesh).end());
@@ -159,6 +171,8 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
       if(halfedge(v, pmesh) == GT::null_halfedge() || get(vcm, v)) continue;
       // combinatorial tests and the current quality first: most vertices stop here
       ring.clear();
+      ring_points.clear();
+      ring_slots.clear();
       bool free = true;
       double q0 = 1., sum0 = 0.;
       for(auto h : CGAL::halfedges_around_target(v, pmesh))
@@ -166,7 +180,16 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
         if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, edge(h, pmesh))) { free = false; break; }
         if(!internal::Operators::is_quad_face(face(h, pmesh), pmesh)) { free = false; break; }
         ring.push_back(face(h, pmesh));
-        const double x = scaled_jacobian(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm));
+        ring_points.push_back(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm));
+        unsigned char slots = 0;
+        int k = 0;
+        for(auto g : CGAL::halfedges_around_face(halfedge(face(h, pmesh), pmesh), pmesh))
+        {
+          if(k < 4 && source(g, pmesh) == v) slots = static_cast<unsigned char>(slots | (1u << k));
+          ++k;
+        }
+        ring_slots.push_back(slots);
+        const double x = scaled_jacobian(ring_points.back());
         q0 = (std::min)(q0, x);
         sum0 += x;
       }
@@ -214,12 +237,12 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
         double cand_q = best_q;
         for(int k = 0; k < 8; ++k, ++evals)
         {
-          const double c = std::cos(0.25 * 3.14159265358979323846 * k), s = std::sin(0.25 * 3.14159265358979323846 * k);
+          const double c = dir_cos[k], s = dir_sin[k];
           V3 x;
           for(int i = 0; i < 3; ++i) x[i] = best[i] + step * (c * t1[i] + s * t2[i]);
           // the mean objective searches the tangent plane and projects the best position only
           const Point xp = reference && !mean_mode ? reference->project(to_p(x)) : to_p(x);
-          const double qx = ring_quality(v, xp);
+          const double qx = ring_quality(xp);
           if(qx > cand_q) { cand_q = qx; cand_best = to_a(xp); }
         }
         if(cand_q > best_q) { best_q = cand_q; best = cand_best; }
@@ -229,7 +252,7 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
       if(mean_mode && reference)
       {
         best = to_a(reference->project(to_p(best)));
-        if(!(ring_quality(v, to_p(best)) > q0)) continue;
+        if(!(ring_quality(to_p(best)) > q0)) continue;
       }
       const Point bp = to_p(best);
       if(!internal::ring_valid_at(v, bp, ring, ring_normals, pmesh, vpm, gt, internal::no_quality_test)) continue;

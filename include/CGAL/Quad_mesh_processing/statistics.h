@@ -102,11 +102,21 @@ std::array<double, 4> corner_scaled_jacobians(const std::array<Point_3, 4>& p)
   const double nl = std::sqrt(dot(n, n));
   if(!(nl > 0.)) return sj;
   for(double& c : n) c /= nl;
+  // the edges e_i = p(i+1) - p(i) and their lengths, once each: at corner i, e1 = e_i and
+  // e2 = p(i-1) - p(i) = -e_(i-1) (a negation is exact, so |e2| is bitwise |e_(i-1)|)
+  std::array<std::array<double, 3>, 4> e;
+  std::array<double, 4> len;
   for(int i = 0; i < 4; ++i)
   {
-    const std::array<double, 3> e1 = sub(p[(i + 1) % 4], p[i]);
-    const std::array<double, 3> e2 = sub(p[(i + 3) % 4], p[i]);
-    const double l = std::sqrt(dot(e1, e1)) * std::sqrt(dot(e2, e2));
+    e[std::size_t(i)] = sub(p[std::size_t((i + 1) % 4)], p[std::size_t(i)]);
+    len[std::size_t(i)] = std::sqrt(dot(e[std::size_t(i)], e[std::size_t(i)]));
+  }
+  for(int i = 0; i < 4; ++i)
+  {
+    const std::array<double, 3>& e1 = e[std::size_t(i)];
+    const std::array<double, 3>& ep = e[std::size_t((i + 3) % 4)];
+    const std::array<double, 3> e2{ { -ep[0], -ep[1], -ep[2] } };
+    const double l = len[std::size_t(i)] * len[std::size_t((i + 3) % 4)];
     sj[std::size_t(i)] = (l > 0.) ? dot(n, cross(e1, e2)) / l : 0.;
   }
   return sj;
