@@ -6,7 +6,8 @@
 // make the corner with it. Without ends converging to it, or when they are farther than
 // the polyline, the end splits the polyline as before. Growing (seed 3.2.3) on the edge
 // cloud of a circle of radius 2.5 and 3 s_max: one polyline around it with the
-// half-length retry, broken into pieces without it.
+// half-length retry, broken into pieces without it. Corner refinement of noisy input: three
+// straight curves whose ends bend to a misplaced corner get the corner where they meet.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Polylines.h>
@@ -98,6 +99,39 @@ int main()
     const FC::Feature_polyline B = line(FC::Vec3(-0.9, 0, -5), Z, 5);
     const Completed r = complete({A, B, D});
     expect(r.stats.splits == 1, "an end not converging to it: the split is made");
+  }
+  // corner refinement (noisy input): three straight curves along the axes meet at O, but their
+  // ends bend over the last s_max to a corner made 0.46 s_max away from O; refine_corners() with
+  // the extractor's window (1.5 to 5.5 s_max from the corner) and range (3 s_max) moves it to O
+  {
+    const FC::Vec3 c0(0.3, -0.2, 0.25);
+    auto bent = [&](const FC::Vec3& d, const FC::Vec3& corner) {
+      FC::Feature_polyline f;
+      for(int k = 32; k >= 4; --k) f.pts.push_back((0.25 * double(k)) * d); // 8 s_max down to 1 s_max from O
+      f.pts.push_back(0.5 * d + 0.5 * corner);
+      f.pts.push_back(corner);
+      f.node[1] = 0;
+      return f;
+    };
+    std::vector<FC::Feature_polyline> polys = { bent(X, c0), bent(Y, c0), bent(Z, c0) };
+    std::vector<FC::Vec3> corners = { c0 };
+    const std::size_t moved = FC::refine_corners(polys, corners, 1.5, 4., 3.);
+    expect(moved == 1 && corners[0].norm() < 1e-9,
+           "refine_corners: the corner moves to where the three curves meet (" + std::to_string(corners[0].norm()) + " from it)");
+    bool ends = true;
+    for(const auto& f : polys) ends = ends && (f.pts.back() - corners[0]).norm() == 0.;
+    expect(ends, "refine_corners: the ends of the three curves follow the corner");
+    // with a range of 0.4 s_max, shorter than the move (0.46), the corner and the ends stay
+    std::vector<FC::Feature_polyline> polys_near = { bent(X, c0), bent(Y, c0), bent(Z, c0) };
+    std::vector<FC::Vec3> corners_near = { c0 };
+    expect(FC::refine_corners(polys_near, corners_near, 1.5, 4., 0.4) == 0 && corners_near[0] == c0 &&
+               polys_near[0].pts.back() == c0,
+           "refine_corners: a corner farther from the meeting point than the range is not moved");
+    // a corner with a single curve has no second line: it stays
+    std::vector<FC::Feature_polyline> one = { bent(X, c0) };
+    std::vector<FC::Vec3> corner_one = { c0 };
+    expect(FC::refine_corners(one, corner_one, 1.5, 4., 3.) == 0 && corner_one[0] == c0,
+           "refine_corners: a corner of one curve is not moved");
   }
   // growing around circles (s_max 1, an edge point every 0.05)
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;

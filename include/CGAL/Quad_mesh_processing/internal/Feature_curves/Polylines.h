@@ -671,6 +671,77 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
   return stats;
 }
 
+/// Corner refinement (not in the seed; used on noisy input). Near a corner the RMLS surfaces
+/// of the noisy path mix three sheets: the edge points and the polyline ends bend away from
+/// the curves over about R/2, and the corners made from the end tangents, the three-surface
+/// projection or a split vertex carry that bias (fandisk, 100000 points, noise 0.02 d_B: the
+/// corners 0.004-0.064 d_B from the true ones, median 0.016). Every corner moves to the point
+/// closest (least squares) to the principal lines of its polylines, fitted to the vertices at
+/// arc length `skip` to `skip + length` from it (the first half of a polyline between two
+/// corners at most, the window shrinking with it), when that point is within `max_move` of
+/// it; the ends of the polylines follow. Returns the number of corners moved.
+inline std::size_t refine_corners(std::vector<Feature_polyline>& polys, std::vector<Vec3>& corners, double skip,
+                                  double length, double max_move)
+{
+  std::vector<std::vector<std::pair<std::size_t, int>>> ends(corners.size());
+  for(std::size_t i = 0; i < polys.size(); ++i)
+    if(!polys[i].closed && polys[i].pts.size() >= 2)
+      for(int e = 0; e < 2; ++e)
+        if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
+  // arc[k]: the arc length from the end e to the k-th vertex from it
+  auto arc_from = [](const Feature_polyline& f, int e, std::vector<double>& arc) {
+    const std::size_t n = f.pts.size();
+    arc.assign(n, 0.);
+    for(std::size_t k = 1; k < n; ++k)
+      arc[k] = arc[k - 1] + (f.pts[e == 0 ? k : n - 1 - k] - f.pts[e == 0 ? k - 1 : n - k]).norm();
+  };
+  // the fitting window [s0, s1] of the end e: at most the first half of a polyline between two corners
+  auto window = [&](const Feature_polyline& f, int e, const std::vector<double>& arc, double& s0, double& s1) {
+    s1 = (std::min)(skip + length, f.node[1 - e] >= 0 ? 0.5 * arc.back() : arc.back());
+    s0 = (std::min)(skip, 0.5 * s1);
+  };
+  std::vector<Vec3> moved(corners);
+  std::vector<unsigned char> is_moved(corners.size(), 0);
+  std::vector<double> arc;
+  for(std::size_t c = 0; c < corners.size(); ++c)
+  {
+    std::vector<Vec3> lp, lt;
+    for(const auto& g : ends[c])
+    {
+      const Feature_polyline& f = polys[g.first];
+      const std::size_t n = f.pts.size();
+      arc_from(f, g.second, arc);
+      double s0, s1;
+      window(f, g.second, arc, s0, s1);
+      std::vector<std::size_t> idx;
+      for(std::size_t k = 1; k < n; ++k)
+        if(arc[k] >= s0 && arc[k] <= s1) idx.push_back(g.second == 0 ? k : n - 1 - k);
+      if(idx.size() < 2) continue;
+      const Pca_3 pca = compute_pca(f.pts, idx);
+      if(!pca.valid) continue;
+      lp.push_back(pca.centroid);
+      lt.push_back(pca.axis[0]);
+    }
+    Vec3 x;
+    if(lp.size() < 2 || !closest_to_lines(lp, lt, x) || !((x - corners[c]).norm() <= max_move)) continue;
+    moved[c] = x;
+    is_moved[c] = 1;
+  }
+  std::size_t count = 0;
+  for(std::size_t c = 0; c < corners.size(); ++c)
+  {
+    if(!is_moved[c]) continue;
+    ++count;
+    for(const auto& g : ends[c])
+    {
+      Feature_polyline& f = polys[g.first];
+      (g.second == 0 ? f.pts.front() : f.pts.back()) = moved[c];
+    }
+    corners[c] = moved[c];
+  }
+  return count;
+}
+
 /// Drops the open polylines with two free ends shorter than `free_length` and those with one
 /// free end (spurs from a corner) shorter than `spur_length` (0: none), then tidies the corners
 /// they leave (finish_corners()). Returns the number dropped (also added to `stats.dropped`).
