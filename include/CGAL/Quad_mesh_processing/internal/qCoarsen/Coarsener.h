@@ -1133,8 +1133,14 @@ public:
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
                             g = target(next(next(h2, pm_), pm_), pm_);
-    // predicted positions (the operator's placement: feature vertex or group centroid)
+    // predicted positions (the operator's placement: a contracted feature path of three goes to
+    // its middle vertex y, one of two to the midpoint of its contracted edge, a group with one
+    // feature vertex to that vertex, the others to the centroid)
     auto group_pos = [&](vertex_descriptor x, vertex_descriptor y, vertex_descriptor z) {
+      const bool fx = Operators::is_feature_vertex(x, pm_, ecm_), fy = Operators::is_feature_vertex(y, pm_, ecm_),
+                 fz = Operators::is_feature_vertex(z, pm_, ecm_);
+      if(fx && fy && fz) return P(y);
+      if(fy && (fx != fz)) return mul(add(fx ? P(x) : P(z), P(y)), 0.5);
       for(vertex_descriptor w : { x, y, z })
         if(Operators::is_feature_vertex(w, pm_, ecm_)) return P(w);
       return mul(add(add(P(x), P(y)), P(z)), 1. / 3.);
