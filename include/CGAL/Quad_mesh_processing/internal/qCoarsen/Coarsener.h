@@ -697,10 +697,19 @@ public:
   Vec contracted_position(vertex_descriptor x, vertex_descriptor y, vertex_descriptor z, const Vec& px,
                           const Vec& py, const Vec& pz) const
   {
-    const bool fx = is_feature_v(x), fy = is_feature_v(y), fz = is_feature_v(z);
-    if(fx && fy && fz) return py;
-    if(fy && (fx != fz)) return mul(add(fx ? px : pz, py), 0.5);
+    Vec p;
+    if(feature_path_position(is_feature_v(x), is_feature_v(y), is_feature_v(z), px, py, pz, p)) return p;
     return mul(add(add(py, px), pz), 1. / 3.);
+  }
+
+  // the position merge_quad_edge() gives a contracted feature path in the group {x, y, z} (fx, fy,
+  // fz: which are feature vertices): the middle vertex y of three, the midpoint of y and the other
+  // one of two; false when the feature vertices are no such path
+  static bool feature_path_position(bool fx, bool fy, bool fz, const Vec& px, const Vec& py, const Vec& pz, Vec& p)
+  {
+    if(fx && fy && fz) { p = py; return true; }
+    if(fy && (fx != fz)) { p = mul(add(fx ? px : pz, py), 0.5); return true; }
+    return false;
   }
 
   // qeMerge onto edge(h)
@@ -1137,10 +1146,10 @@ public:
     // its middle vertex y, one of two to the midpoint of its contracted edge, a group with one
     // feature vertex to that vertex, the others to the centroid)
     auto group_pos = [&](vertex_descriptor x, vertex_descriptor y, vertex_descriptor z) {
-      const bool fx = Operators::is_feature_vertex(x, pm_, ecm_), fy = Operators::is_feature_vertex(y, pm_, ecm_),
-                 fz = Operators::is_feature_vertex(z, pm_, ecm_);
-      if(fx && fy && fz) return P(y);
-      if(fy && (fx != fz)) return mul(add(fx ? P(x) : P(z), P(y)), 0.5);
+      Vec p;
+      if(feature_path_position(Operators::is_feature_vertex(x, pm_, ecm_), Operators::is_feature_vertex(y, pm_, ecm_),
+                               Operators::is_feature_vertex(z, pm_, ecm_), P(x), P(y), P(z), p))
+        return p;
       for(vertex_descriptor w : { x, y, z })
         if(Operators::is_feature_vertex(w, pm_, ecm_)) return P(w);
       return mul(add(add(P(x), P(y)), P(z)), 1. / 3.);
