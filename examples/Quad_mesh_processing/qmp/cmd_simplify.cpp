@@ -3,9 +3,11 @@
 // Copyright (c) 2026 The Quad_mesh_processing authors.
 //
 // qmp simplify IN OUT --faces N [--method qms|qcoarsen] [--features auto[:DEG]|none|FILE]
-//                              [--max-error E] [--smoothing K] [--json]
+//                              [--max-error E] [--smoothing K] [--wide L] [--json]
 // Quad-only simplification of a quad mesh (seed chapter 4). FILE lists feature
-// edges as pairs of 0-based vertex indices of IN, one pair per line.
+// edges as pairs of 0-based vertex indices of IN, one pair per line. --wide L is
+// max_wide_detour_chain_length(L) of the rotations (default: the method's, 10 for QMS, 0 for
+// qCoarsen).
 
 #include "qmp_common.h"
 
@@ -28,7 +30,7 @@ namespace QMP = CGAL::Quad_mesh_processing;
 namespace qmp_cmd_simplify {
 
 const char* const synopsis =
-  "simplify  IN OUT --faces N [--method qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--max-error E] [--smoothing K] [--json]";
+  "simplify  IN OUT --faces N [--method qms|qcoarsen] [--features auto[:DEG]|none|FILE] [--max-error E] [--smoothing K] [--wide L] [--json]";
 
 typedef qmp::Feature_map Feature_map;
 
@@ -54,7 +56,7 @@ struct Qcoarsen_progress : QMP::Quad_coarsening_visitor_base
 
 int run(int argc, char** argv)
 {
-  qmp::Args args(argc, argv, { "--faces", "--method", "--features", "--max-error", "--smoothing" }, { "--json" });
+  qmp::Args args(argc, argv, { "--faces", "--method", "--features", "--max-error", "--smoothing", "--wide" }, { "--json" });
   args.require_positional(2, 2, synopsis);
   if(!args.has("--faces")) throw qmp::Usage_error("--faces N is required; expected: qmp " + std::string(synopsis));
   const long faces = args.get_long("--faces", 0);
@@ -64,6 +66,9 @@ int run(int argc, char** argv)
   const double max_error = args.get_double("--max-error", std::numeric_limits<double>::infinity());
   const long smoothing = args.get_long("--smoothing", 5);
   if(smoothing < 0) throw qmp::Usage_error("--smoothing must be non-negative");
+  // the longest wide detour of the rotations: QMS's default 10, qCoarsen's 0 (off)
+  const long wide = args.get_long("--wide", method == "qms" ? 10 : 0);
+  if(wide < 0) throw qmp::Usage_error("--wide must be non-negative");
   const std::string in = args.positional()[0], out = args.positional()[1];
 
   qmp::Mesh mesh;
@@ -93,7 +98,9 @@ int run(int argc, char** argv)
   if(method == "qms")
   {
     const QMP::Quad_simplification_report r = QMP::simplify_quad_mesh(mesh,
-        QMP::parameters::target_face_count(std::size_t(faces), QMP::parameters::max_relative_error(max_error))
+        QMP::parameters::target_face_count(std::size_t(faces),
+                                           QMP::parameters::max_relative_error(
+                                               max_error, QMP::parameters::max_wide_detour_chain_length(unsigned(wide))))
             .edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)).visitor(Qms_progress(&bar)));
     counts = "\"polychord_collapses\": " + std::to_string(r.polychord_collapses) + ", \"diagonal_collapses\": " +
              std::to_string(r.diagonal_collapses) + ", \"edge_rotations\": " + std::to_string(r.edge_rotations);
@@ -101,7 +108,9 @@ int run(int argc, char** argv)
   else
   {
     const QMP::Simplification_report r = QMP::qcoarsen(mesh,
-        QMP::parameters::target_face_count(std::size_t(faces), QMP::parameters::max_relative_error(max_error))
+        QMP::parameters::target_face_count(std::size_t(faces),
+                                           QMP::parameters::max_relative_error(
+                                               max_error, QMP::parameters::max_wide_detour_chain_length(unsigned(wide))))
             .edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)).visitor(Qcoarsen_progress(&bar)));
     counts = "\"quad_edge_merges\": " + std::to_string(r.qe_merges) + ", \"diagonal_collapses\": " + std::to_string(r.qu_merges) +
              ", \"edge_rotations\": " + std::to_string(r.edge_rotations);
@@ -127,7 +136,7 @@ int run(int argc, char** argv)
     std::cout << "{\n  \"command\": \"simplify\",\n  \"method\": " << qmp::json_string(method)
               << ",\n  \"input_file\": " << qmp::json_string(in) << ",\n  \"output_file\": " << qmp::json_string(out)
               << ",\n  \"target_faces\": " << faces << ",\n  \"input_doublets_removed\": " << input_doublets
-              << ",\n  \"feature_edges\": " << nfeatures
+              << ",\n  \"feature_edges\": " << nfeatures << ",\n  \"max_wide_detour_chain_length\": " << wide
               << ",\n  \"operations\": { " << counts << " }"
               << ",\n  \"time_seconds\": { \"simplify\": " << json_number(t_simplify) << ", \"hausdorff\": " << json_number(t_h) << " }"
               << ",\n  \"hausdorff\": { \"relative\": " << json_number(h.relative) << ", \"symmetric\": " << json_number(h.symmetric)
