@@ -100,36 +100,34 @@ int main(int argc, char** argv)
     });
   }
 
-  // CGAL Garland-Heckbert edge collapse on the triangulated split
-  Mesh tri = split;
-  PMP::triangulate_faces(tri);
-  const std::size_t t_faces0 = nfaces(tri);
+  // CGAL Garland-Heckbert edge collapse on the triangulated split, to `left` triangles: time,
+  // triangles left, the reduced mesh
   typedef SMS::GarlandHeckbert_plane_policies<Mesh, K> GH;
-  const auto t1 = std::chrono::steady_clock::now();
-  GH gh(tri);
-  // CGAL 5.5 counts edges: 2N triangles of a closed mesh have 3N edges
-  SMS::Count_stop_predicate<Mesh> stop(3 * target);
-  SMS::edge_collapse(tri, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
-  const double t_gh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  tri.collect_garbage();
-  const std::size_t t_faces1 = nfaces(tri);
+  auto run_gh = [&](std::size_t left, double& seconds, Mesh& tri) {
+    tri = split;
+    PMP::triangulate_faces(tri);
+    const auto t1 = std::chrono::steady_clock::now();
+    GH gh(tri);
+    // CGAL 5.5 counts edges: 2N triangles of a closed mesh have 3N edges
+    SMS::Count_stop_predicate<Mesh> stop(3 * left / 2);
+    SMS::edge_collapse(tri, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    tri.collect_garbage();
+    return nfaces(tri);
+  };
+  const std::size_t t_faces0 = 2 * q0;
+  // reduced to 2N triangles: the same share of the faces removed
+  Mesh tri;
+  double t_gh = 0.;
+  const std::size_t t_faces1 = run_gh(2 * target, t_gh, tri);
   const double hd_gh = QMP::hausdorff_error(split, tri, 100000).relative;
-
   const double rate_gh = double(t_faces0 - t_faces1) / t_gh;
-
-  // the same again, removing as many triangles as qcoarsen() removed quads (the literal
-  // "reduced by the same number of faces" of issue 4; the fixed costs of CGAL's run, its
-  // quadrics and its queue of every edge, are then spread over half as many collapses)
-  Mesh tri_n = split;
-  PMP::triangulate_faces(tri_n);
-  const std::size_t removed = q0 - r.faces_after;
-  const auto t2 = std::chrono::steady_clock::now();
-  GH gh_n(tri_n);
-  SMS::Count_stop_predicate<Mesh> stop_n(3 * (t_faces0 - removed) / 2);
-  SMS::edge_collapse(tri_n, stop_n, CGAL::parameters::get_cost(gh_n.get_cost()).get_placement(gh_n.get_placement()));
-  const double t_gh_n = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-  tri_n.collect_garbage();
-  const std::size_t t_faces_n = nfaces(tri_n);
+  // reduced by as many triangles as qcoarsen() removed quads (the literal "reduced by the same
+  // number of faces" of issue 4; the fixed costs of CGAL's run, its quadrics and its queue of
+  // every edge, are then spread over half as many collapses)
+  Mesh tri_n;
+  double t_gh_n = 0.;
+  const std::size_t t_faces_n = run_gh(t_faces0 - (q0 - r.faces_after), t_gh_n, tri_n);
   const double rate_gh_n = double(t_faces0 - t_faces_n) / t_gh_n;
   const double rate_qc = double(q0 - r.faces_after) / qc.seconds, rate_qms = double(q0 - rq.final_faces) / qms.seconds;
   std::printf("input %s: %zu triangles, split %zu quads (%.1f %% ideal)\n", file.c_str(), nfaces(input), q0,

@@ -180,14 +180,20 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
         if(is_border(h, pmesh) || is_border(opposite(h, pmesh), pmesh) || get(ecm, edge(h, pmesh))) { free = false; break; }
         if(!internal::Operators::is_quad_face(face(h, pmesh), pmesh)) { free = false; break; }
         ring.push_back(face(h, pmesh));
-        ring_points.push_back(internal::Operators::quad_points(face(h, pmesh), pmesh, vpm));
+        // the corners in the order of quad_points() (from halfedge(f)), and which of them are v
+        std::array<Point, 4> corners;
         unsigned char slots = 0;
         int k = 0;
         for(auto g : CGAL::halfedges_around_face(halfedge(face(h, pmesh), pmesh), pmesh))
         {
-          if(k < 4 && source(g, pmesh) == v) slots = static_cast<unsigned char>(slots | (1u << k));
+          if(k < 4)
+          {
+            corners[std::size_t(k)] = get(vpm, source(g, pmesh));
+            if(source(g, pmesh) == v) slots = static_cast<unsigned char>(slots | (1u << k));
+          }
           ++k;
         }
+        ring_points.push_back(corners);
         ring_slots.push_back(slots);
         const double x = scaled_jacobian(ring_points.back());
         q0 = (std::min)(q0, x);

@@ -357,6 +357,18 @@ struct Completion_stats
   std::size_t gaps = 0, corners = 0, splits = 0, darts = 0, merged_corners = 0, dropped = 0, joined = 0, duplicates = 0;
 };
 
+/// ends[c]: the (polyline, end) pairs of the open polylines that end at corner c (end 0: front)
+inline std::vector<std::vector<std::pair<std::size_t, int>>> corner_ends(const std::vector<Feature_polyline>& polys,
+                                                                         std::size_t n_corners)
+{
+  std::vector<std::vector<std::pair<std::size_t, int>>> ends(n_corners);
+  for(std::size_t i = 0; i < polys.size(); ++i)
+    if(!polys[i].closed && polys[i].pts.size() >= 2)
+      for(int e = 0; e < 2; ++e)
+        if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
+  return ends;
+}
+
 /// The end of the completion (also run again after polylines were dropped): joins the two
 /// polylines at every corner where exactly two ends meet and continue each other, drops the
 /// corners no polyline uses and counts the free ends (`stats.darts`, recounted).
@@ -372,11 +384,7 @@ inline void finish_corners(std::vector<Feature_polyline>& polys, std::vector<Vec
   for(bool changed = true; changed;)
   {
     changed = false;
-    std::vector<std::vector<std::pair<std::size_t, int>>> ends(corners.size());
-    for(std::size_t i = 0; i < polys.size(); ++i)
-      if(!polys[i].closed && polys[i].pts.size() >= 2)
-        for(int e = 0; e < 2; ++e)
-          if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
+    const auto ends = corner_ends(polys, corners.size());
     for(std::size_t c = 0; c < corners.size() && !changed; ++c)
     {
       if(ends[c].size() != 2) continue;
@@ -683,11 +691,7 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
 inline std::size_t refine_corners(std::vector<Feature_polyline>& polys, std::vector<Vec3>& corners, double skip,
                                   double length, double max_move)
 {
-  std::vector<std::vector<std::pair<std::size_t, int>>> ends(corners.size());
-  for(std::size_t i = 0; i < polys.size(); ++i)
-    if(!polys[i].closed && polys[i].pts.size() >= 2)
-      for(int e = 0; e < 2; ++e)
-        if(polys[i].node[e] >= 0) ends[std::size_t(polys[i].node[e])].push_back(std::make_pair(i, e));
+  const auto ends = corner_ends(polys, corners.size());
   // arc[k]: the arc length from the end e to the k-th vertex from it
   auto arc_from = [](const Feature_polyline& f, int e, std::vector<double>& arc) {
     const std::size_t n = f.pts.size();
@@ -700,8 +704,8 @@ inline std::size_t refine_corners(std::vector<Feature_polyline>& polys, std::vec
     s1 = (std::min)(skip + length, f.node[1 - e] >= 0 ? 0.5 * arc.back() : arc.back());
     s0 = (std::min)(skip, 0.5 * s1);
   };
-  std::vector<Vec3> moved(corners);
-  std::vector<unsigned char> is_moved(corners.size(), 0);
+  // (corner, new position): all computed from the polylines before any end moves
+  std::vector<std::pair<std::size_t, Vec3>> moves;
   std::vector<double> arc;
   for(std::size_t c = 0; c < corners.size(); ++c)
   {
@@ -724,22 +728,18 @@ inline std::size_t refine_corners(std::vector<Feature_polyline>& polys, std::vec
     }
     Vec3 x;
     if(lp.size() < 2 || !closest_to_lines(lp, lt, x) || !((x - corners[c]).norm() <= max_move)) continue;
-    moved[c] = x;
-    is_moved[c] = 1;
+    moves.push_back(std::make_pair(c, x));
   }
-  std::size_t count = 0;
-  for(std::size_t c = 0; c < corners.size(); ++c)
+  for(const auto& m : moves)
   {
-    if(!is_moved[c]) continue;
-    ++count;
-    for(const auto& g : ends[c])
+    for(const auto& g : ends[m.first])
     {
       Feature_polyline& f = polys[g.first];
-      (g.second == 0 ? f.pts.front() : f.pts.back()) = moved[c];
+      (g.second == 0 ? f.pts.front() : f.pts.back()) = m.second;
     }
-    corners[c] = moved[c];
+    corners[m.first] = m.second;
   }
-  return count;
+  return moves.size();
 }
 
 /// Drops the open polylines with two free ends shorter than `free_length` and those with one
