@@ -76,10 +76,10 @@ int main(int argc, char** argv)
   const Quad_run qc = run_quads([&](Mesh& m) { r = QMP::qcoarsen(m, QMP::parameters::target_face_count(target)); });
   QMP::Quad_simplification_report rq;
   const Quad_run qms = run_quads([&](Mesh& m) { rq = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(target)); });
-  // the wide detours of the rotations: on for qcoarsen() (off by default), off for QMS (on by default)
+  // the wide detours of the rotations: off for qcoarsen() (6 by default), off for QMS (10 by default)
   QMP::Simplification_report r_w;
   const Quad_run qc_w = run_quads([&](Mesh& m) {
-    r_w = QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(10u)));
+    r_w = QMP::qcoarsen(m, QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(0u)));
   });
   QMP::Quad_simplification_report rq_w;
   const Quad_run qms_w = run_quads([&](Mesh& m) {
@@ -141,7 +141,7 @@ int main(int argc, char** argv)
   };
   print_quads("qcoarsen (quads)", qc, r.faces_after, rate_qc);
   print_quads("QMS (quads)", qms, rq.final_faces, rate_qms);
-  print_quads("qcoarsen, wide detours", qc_w, r_w.faces_after, double(q0 - r_w.faces_after) / qc_w.seconds);
+  print_quads("qcoarsen, no wide detours", qc_w, r_w.faces_after, double(q0 - r_w.faces_after) / qc_w.seconds);
   print_quads("QMS, no wide detours", qms_w, rq_w.final_faces, double(q0 - rq_w.final_faces) / qms_w.seconds);
   if(in_place)
   {

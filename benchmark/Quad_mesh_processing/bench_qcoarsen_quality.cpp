@@ -41,7 +41,7 @@ struct Row
 };
 
 // one mesh: false if it cannot be read or simplified
-static bool run(const std::string& name, bool features, std::size_t divisor, double scale, bool sort, unsigned int wide,
+static bool run(const std::string& name, bool features, std::size_t divisor, double scale, bool sort, int wide,
                 Row& row)
 {
   Mesh m;
@@ -54,15 +54,18 @@ static bool run(const std::string& name, bool features, std::size_t divisor, dou
     QMP::linear_quad_split(m, CGAL::parameters::edge_is_constrained_map(ecm));
     const Mesh split = m;
     const std::size_t target = m.number_of_faces() / divisor;
+    // the run with max_wide_detour_chain_length(wide), or qcoarsen()'s default when wide < 0
+    auto coarsen = [&](const auto& np) {
+      if(wide < 0)
+        QMP::qcoarsen(m, np.edge_is_constrained_map(ecm));
+      else
+        QMP::qcoarsen(m, QMP::parameters::max_wide_detour_chain_length(unsigned(wide), np).edge_is_constrained_map(ecm));
+    };
     if(scale < 0.)
-      QMP::qcoarsen(m, QMP::parameters::target_face_count(
-                           target, QMP::parameters::max_wide_detour_chain_length(wide, QMP::parameters::spatial_sorting(sort)))
-                           .edge_is_constrained_map(ecm));
+      coarsen(QMP::parameters::target_face_count(target, QMP::parameters::spatial_sorting(sort)));
     else
-      QMP::qcoarsen(m, QMP::parameters::target_face_count(
-                           target, QMP::parameters::geometric_error_scale(
-                                       scale, QMP::parameters::max_wide_detour_chain_length(wide, QMP::parameters::spatial_sorting(sort))))
-                           .edge_is_constrained_map(ecm));
+      coarsen(QMP::parameters::target_face_count(
+          target, QMP::parameters::geometric_error_scale(scale, QMP::parameters::spatial_sorting(sort))));
     const auto s = QMP::compute_statistics(m);
     row.ideal = s.valence.percent_ideal;
     row.sj_min = s.scaled_jacobian.min;
@@ -84,12 +87,12 @@ int main(int argc_in, char** argv_in)
   // --in-place anywhere: qcoarsen() without the spatially sorted copy
   // --wide N anywhere: qcoarsen() with max_wide_detour_chain_length(N)
   bool sort = true;
-  unsigned int wide = 0;
+  int wide = -1; // qcoarsen()'s default
   std::vector<char*> args;
   for(int i = 0; i < argc_in; ++i)
   {
     if(std::string(argv_in[i]) == "--in-place") sort = false;
-    else if(std::string(argv_in[i]) == "--wide" && i + 1 < argc_in) wide = unsigned(std::atoi(argv_in[++i]));
+    else if(std::string(argv_in[i]) == "--wide" && i + 1 < argc_in) wide = std::atoi(argv_in[++i]);
     else args.push_back(argv_in[i]);
   }
   const int argc = int(args.size());
@@ -123,9 +126,9 @@ int main(int argc_in, char** argv_in)
     add_set("organic, no features", organic, false);
     add_set("CAD, sharp edges (30 deg) kept", cad, true);
   }
-  std::printf("# qcoarsen() on linear splits to 1/%zu, geometric_error_scale %s, %s, max_wide_detour_chain_length %u\n",
+  std::printf("# qcoarsen() on linear splits to 1/%zu, geometric_error_scale %s, %s, max_wide_detour_chain_length %s\n",
               divisor, scale < 0. ? "default" : std::to_string(scale).c_str(), sort ? "spatially sorted copy" : "in place",
-              wide);
+              wide < 0 ? "default" : std::to_string(wide).c_str());
   std::printf("%-26s %18s %8s %8s %8s %10s\n", "mesh", "quads", "ideal %", "SJ min", "SJ med", "Hausdorff");
   for(const auto& set : sets)
   {

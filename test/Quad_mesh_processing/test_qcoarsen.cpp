@@ -699,7 +699,9 @@ void test_spatial_sorting()
   }
   {
     // in place: the faces far from every operation keep their descriptors and the values the
-    // caller's map gives them; with and without sorting the map stays usable
+    // caller's map gives them; with and without sorting the map stays usable. Without the wide
+    // detours: their searches undo rotations everywhere, and an undone rotation exchanges the
+    // face descriptors of its two quads (see qcoarsen(): no face kept here with them)
     for(const bool sort : { false, true })
     {
       Mesh m;
@@ -723,7 +725,8 @@ void test_spatial_sorting()
         by_id.push_back(corners(f));
       }
       run_checked(m, what + (sort ? " sorted" : " in place"), f0 / 2,
-                  QMP::parameters::target_face_count(f0 / 2, QMP::parameters::spatial_sorting(sort)));
+                  QMP::parameters::target_face_count(
+                      f0 / 2, QMP::parameters::max_wide_detour_chain_length(0u, QMP::parameters::spatial_sorting(sort))));
       std::size_t kept = 0, total = 0;
       for(face_descriptor f : faces(m))
       {
@@ -793,29 +796,35 @@ void test_spatial_sorting()
 
 // max_wide_detour_chain_length: the wide detours of the last round of rotations keep every
 // invariant of run_checked() and leave fewer irregular vertices than without them (the grid
-// with a bump, make_bump_grid(), to 1/4); 0, the default, is the run without them.
+// with a bump, make_bump_grid(), to 1/4); the default is the run with 6.
 template <class Mesh>
 void test_wide_detours()
 {
   const std::string what = std::string("wide detours, grid 32x32 with a bump, ") + mesh_name<Mesh>();
-  Mesh with, without, by_default;
+  Mesh with, without, by_default, six;
   make_bump_grid(with);
   without = with;
   by_default = with;
+  six = with;
   const std::size_t target = count_faces(with) / 4;
-  QMP::Simplification_report r0, r1, rd;
+  QMP::Simplification_report r0, r1, rd, r6;
   const auto s0 = run_checked(without, what + " off", target,
                               QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(0u)), &r0);
-  const auto s1 = run_checked(with, what + " on", target,
+  const auto s1 = run_checked(with, what + " 10", target,
                               QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(10u)), &r1);
+  const auto s6 = run_checked(six, what + " 6", target,
+                              QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(6u)), &r6);
   const auto sd = run_checked(by_default, what + " default", target, QMP::parameters::target_face_count(target), &rd);
   // measured 15 -> 13 (both mesh types)
   QMP_EXPECT(s1.valence.extraordinary < s0.valence.extraordinary,
              what << ": " << s0.valence.extraordinary << " -> " << s1.valence.extraordinary << " irregular vertices");
-  QMP_EXPECT_EQ(sd.valence.extraordinary, s0.valence.extraordinary, what << ": the default is off");
-  QMP_EXPECT_EQ(rd.edge_rotations, r0.edge_rotations, what << ": the default is off");
-  std::cout << what << ": irregular interior vertices " << s0.valence.extraordinary << " -> " << s1.valence.extraordinary
-            << ", rotations " << r0.edge_rotations << " -> " << r1.edge_rotations << std::endl;
+  QMP_EXPECT(s6.valence.extraordinary <= s0.valence.extraordinary,
+             what << ": " << s0.valence.extraordinary << " -> " << s6.valence.extraordinary << " irregular vertices with 6");
+  QMP_EXPECT_EQ(sd.valence.extraordinary, s6.valence.extraordinary, what << ": the default is 6");
+  QMP_EXPECT_EQ(rd.edge_rotations, r6.edge_rotations, what << ": the default is 6");
+  std::cout << what << ": irregular interior vertices " << s0.valence.extraordinary << " -> " << s6.valence.extraordinary
+            << " (6) and " << s1.valence.extraordinary << " (10), rotations " << r0.edge_rotations << " -> " << r6.edge_rotations
+            << " and " << r1.edge_rotations << std::endl;
 }
 
 template <class Mesh>

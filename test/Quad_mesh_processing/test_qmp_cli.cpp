@@ -193,19 +193,19 @@ int main()
       QMP_EXPECT(j.num("output.scaled_jacobian.inverted_fraction") == 0., method);
       QMP_EXPECT(j.has("hausdorff.relative") && j.has("time_seconds.simplify"), method);
       QMP_EXPECT(j.has("operations.edge_rotations") && j.num("operations.edge_rotations") >= 0., method << ": rotations reported");
-      QMP_EXPECT_EQ(j.str("max_wide_detour_chain_length"), std::string(std::string(method) == "qms" ? "10" : "0"),
+      QMP_EXPECT_EQ(j.str("max_wide_detour_chain_length"), std::string(std::string(method) == "qms" ? "10" : "6"),
                     method << ": the method's default wide detours");
       check_stats_json(res, std::string("simplify --method ") + method);
       std::remove(res.c_str());
     }
     QMP_EXPECT_EQ(qmp("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --method qms", out, err), 0, "--features auto by default: " + err);
     {
-      // --wide L: qCoarsen with wide detours (a last round of rotations), reported in the JSON
+      // --wide L: qCoarsen without wide detours (a last round of rotations), reported in the JSON
       const std::string res = tmp("cube-wide.off");
-      QMP_EXPECT_EQ(qmp("simplify " + cube96 + " " + res + " --faces 24 --features none --json --method qcoarsen --wide 6", out, err), 0, err);
+      QMP_EXPECT_EQ(qmp("simplify " + cube96 + " " + res + " --faces 24 --features none --json --method qcoarsen --wide 0", out, err), 0, err);
       const Flat_json j(out);
-      QMP_EXPECT(j.ok() && j.str("max_wide_detour_chain_length") == "6", "simplify --wide 6: " << j.str("max_wide_detour_chain_length"));
-      QMP_EXPECT_EQ(j.str("output.quad_only"), std::string("true"), "simplify --wide 6");
+      QMP_EXPECT(j.ok() && j.str("max_wide_detour_chain_length") == "0", "simplify --wide 0: " << j.str("max_wide_detour_chain_length"));
+      QMP_EXPECT_EQ(j.str("output.quad_only"), std::string("true"), "simplify --wide 0");
       std::remove(res.c_str());
     }
     expect_usage_error("simplify " + cube24 + " " + tmp("x.off") + " --faces 6 --wide -1");

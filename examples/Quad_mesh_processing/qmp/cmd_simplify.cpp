@@ -6,7 +6,7 @@
 //                              [--max-error E] [--smoothing K] [--wide L] [--json]
 // Quad-only simplification of a quad mesh (seed chapter 4). FILE lists feature
 // edges as pairs of 0-based vertex indices of IN, one pair per line. --wide L is
-// max_wide_detour_chain_length(L) of the rotations (default: the method's, 10 for QMS, 0 for
+// max_wide_detour_chain_length(L) of the rotations (default: the method's, 10 for QMS, 6 for
 // qCoarsen).
 
 #include "qmp_common.h"
@@ -66,8 +66,8 @@ int run(int argc, char** argv)
   const double max_error = args.get_double("--max-error", std::numeric_limits<double>::infinity());
   const long smoothing = args.get_long("--smoothing", 5);
   if(smoothing < 0) throw qmp::Usage_error("--smoothing must be non-negative");
-  // the longest wide detour of the rotations: QMS's default 10, qCoarsen's 0 (off)
-  const long wide = args.get_long("--wide", method == "qms" ? 10 : 0);
+  // the longest wide detour of the rotations: QMS's default 10, qCoarsen's 6
+  const long wide = args.get_long("--wide", method == "qms" ? 10 : 6);
   if(wide < 0) throw qmp::Usage_error("--wide must be non-negative");
   const std::string in = args.positional()[0], out = args.positional()[1];
 

@@ -123,8 +123,12 @@ private:
 // improve_valences_by_edge_rotations() with a caller's test on every rotation: `accept(plan)`
 // sees the validated plan of check_rotate_quad_edge() (old and new quads) after the quality
 // guard, and a rotation it refuses is not applied (qcoarsen() bounds the chordal error there).
+// With `wide_first`, the first sweep is a sweep of wide detours only: the caller knows that
+// the single rotations and the other chains find nothing on the mesh as it is (a call that
+// applied nothing just returned, and nothing moved since).
 template <typename PolygonMesh, typename NamedParameters, typename Accept>
-std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept)
+std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept,
+                                                  bool wide_first = false)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -169,7 +173,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   // vertices, and with as many, no larger sum of squared deviations
   auto is_intermediate = [](int F, int C, int slack) { return F <= 0 && F >= -slack && (F < 0 || C == 0); };
   const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
-  // the vertices of the hexagons of the kept rotations since the last sweep of wide detours
+  // the vertices of the hexagons of the kept rotations, in order (for the memos below)
   std::vector<vertex_descriptor> touched;
   // the guarded rotation (the operator applies it directly after an accepting test)
   auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) {
@@ -180,7 +184,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
       if(ok)
       {
         shift_valences(h, dir);
-        if(wide_length >= 2) touched.insert(touched.end(), plan.hex.begin(), plan.hex.end());
+        if(detour_length >= 2 || wide_length >= 2) touched.insert(touched.end(), plan.hex.begin(), plan.hex.end());
       }
       return ok;
     });
@@ -276,30 +280,91 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
                                         [&](halfedge_descriptor g, Rotation_direction dir) { return bool(rotate(g, dir)); },
                                         [&](halfedge_descriptor g, Rotation_direction dir, unsigned int) { return apply_step(g, dir); },
                                         [&](halfedge_descriptor, Rotation_direction) { undo_step(); });
-  // a sweep of chains from every edge; returns the number of rotations kept
-  auto chain_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit, unsigned int length, int slack) {
+  // Memos of the sweeps of detours and of wide detours: the search from an edge that failed
+  // in the previous sweep of its kind is not repeated unless a rotation was kept since then
+  // within `memo_radius` edges of it (wide detours on armadillo, qCoarsen to 1/4: 14,200
+  // searches in the first wide sweep, then 12,600, 1,700 and 160 instead of about 14,000 each;
+  // detours on bunny00, qCoarsen to 10,000 quads: each sweep that found nothing took 0.18 s).
+  typedef decltype(get(CGAL::dynamic_edge_property_t<bool>(), pmesh)) Edge_flags;
+  typedef decltype(get(CGAL::dynamic_vertex_property_t<unsigned int>(), pmesh)) Vertex_stamps;
+  struct Sweep_memo
+  {
+    Edge_flags failed;
+    Vertex_stamps near;      // == sweeps: within memo_radius edges of a rotation kept since the last sweep
+    unsigned int sweeps;
+    std::size_t seen;        // the rotations of `touched` before it were seen by the last sweep
+  };
+  const unsigned int memo_radius = 8;
+  std::vector<vertex_descriptor> front, next_front;
+  auto begin_memo_sweep = [&](Sweep_memo& m, const std::vector<typename GTr::edge_descriptor>& edges_to_visit) {
+    ++m.sweeps;
+    if(m.sweeps == 1)
+    {
+      for(const auto e : edges_to_visit) put(m.failed, e, false);
+      for(const vertex_descriptor v : vertices(pmesh)) put(m.near, v, 0u);
+    }
+    else
+    {
+      front.clear();
+      for(std::size_t i = m.seen; i < touched.size(); ++i)
+        if(get(m.near, touched[i]) != m.sweeps) { put(m.near, touched[i], m.sweeps); front.push_back(touched[i]); }
+      for(unsigned int r = 0; r < memo_radius && !front.empty(); ++r)
+      {
+        next_front.clear();
+        for(const vertex_descriptor v : front)
+          for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, pmesh))
+          {
+            const vertex_descriptor w = source(g, pmesh);
+            if(get(m.near, w) != m.sweeps) { put(m.near, w, m.sweeps); next_front.push_back(w); }
+          }
+        front.swap(next_front);
+      }
+    }
+    m.seen = touched.size();
+  };
+  // whether the memo skips the search from e (and forgets its failure when it does not)
+  auto memo_skips = [&](Sweep_memo& m, typename GTr::edge_descriptor e) {
+    if(!get(m.failed, e)) return false;
+    const halfedge_descriptor h = halfedge(e, pmesh);
+    if(get(m.near, source(h, pmesh)) != m.sweeps && get(m.near, target(h, pmesh)) != m.sweeps) return true;
+    put(m.failed, e, false);
+    return false;
+  };
+  Sweep_memo detour_memo{ get(CGAL::dynamic_edge_property_t<bool>(), pmesh),
+                          get(CGAL::dynamic_vertex_property_t<unsigned int>(), pmesh), 0u, 0u };
+  Sweep_memo wide_memo{ get(CGAL::dynamic_edge_property_t<bool>(), pmesh),
+                        get(CGAL::dynamic_vertex_property_t<unsigned int>(), pmesh), 0u, 0u };
+
+  // a sweep of chains from every edge, with a memo or none; returns the number of rotations kept
+  auto chain_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit, unsigned int length, int slack,
+                         Sweep_memo* memo) {
     std::size_t applied = 0;
     if(length < 2) return applied;
+    if(memo) begin_memo_sweep(*memo, edges_to_visit);
     for(const auto e : edges_to_visit)
     {
-      if(!rotatable(e)) continue;
+      if(!rotatable(e) || (memo && memo_skips(*memo, e))) continue;
       const halfedge_descriptor h = halfedge(e, pmesh);
+      bool searched = false;
       for(const Rotation_direction dir : directions)
       {
         int f, c;
         Operators::rotation_valence_change(h, dir, pmesh, valence, on_border, f, c);
         const std::size_t mark = touched.size();
         if(!is_intermediate(f, c, slack) || !apply_step(h, dir)) continue;
+        searched = true;
         budget = search_budget;
         if(extend(extend, guarded_moves, h, length - 1, f, c, slack))
         {
           applied += chain.size() + 1;
           chain.clear();
+          searched = false;
           break;
         }
         undo_step();
         touched.resize(mark);
       }
+      if(memo && searched) put(memo->failed, e, true);
     }
     return applied;
   };
@@ -395,53 +460,14 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         state_keys.pop_back();
         revert(g, dir);
       });
-  // Memo of the wide sweeps: the search from an edge that failed in the previous wide sweep is
-  // not repeated unless a rotation was kept since then within `memo_radius` edges of it
-  // (armadillo above: 14,200 searches in the first wide sweep, then 12,600, 1,700 and 160
-  // instead of about 14,000 each).
-  auto wide_failed = get(CGAL::dynamic_edge_property_t<bool>(), pmesh);
-  auto near_stamp = get(CGAL::dynamic_vertex_property_t<unsigned int>(), pmesh);
-  unsigned int wide_sweeps = 0;
-  const unsigned int memo_radius = 8;
-  std::vector<vertex_descriptor> front, next_front;
-  auto mark_near_touched = [&]() {
-    front.clear();
-    for(const vertex_descriptor v : touched)
-      if(get(near_stamp, v) != wide_sweeps) { put(near_stamp, v, wide_sweeps); front.push_back(v); }
-    for(unsigned int r = 0; r < memo_radius && !front.empty(); ++r)
-    {
-      next_front.clear();
-      for(const vertex_descriptor v : front)
-        for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, pmesh))
-        {
-          const vertex_descriptor w = source(g, pmesh);
-          if(get(near_stamp, w) != wide_sweeps) { put(near_stamp, w, wide_sweeps); next_front.push_back(w); }
-        }
-      front.swap(next_front);
-    }
-    touched.clear();
-  };
   auto wide_sweep = [&](const std::vector<typename GTr::edge_descriptor>& edges_to_visit, unsigned int length) {
     std::size_t applied = 0;
     if(length < 2) return applied;
-    ++wide_sweeps;
-    if(wide_sweeps == 1)
-    {
-      for(const auto e : edges_to_visit) put(wide_failed, e, false);
-      for(const vertex_descriptor v : vertices(pmesh)) put(near_stamp, v, 0u);
-      touched.clear();
-    }
-    else
-      mark_near_touched();
+    begin_memo_sweep(wide_memo, edges_to_visit);
     for(const auto e : edges_to_visit)
     {
-      if(!rotatable(e)) continue;
+      if(!rotatable(e) || memo_skips(wide_memo, e)) continue;
       const halfedge_descriptor h = halfedge(e, pmesh);
-      if(get(wide_failed, e))
-      {
-        if(get(near_stamp, source(h, pmesh)) != wide_sweeps && get(near_stamp, target(h, pmesh)) != wide_sweeps) continue;
-        put(wide_failed, e, false);
-      }
       bool searched = false;
       for(const Rotation_direction dir : directions)
       {
@@ -464,7 +490,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         revert(h, dir);
         cchain.clear();
       }
-      if(searched) put(wide_failed, e, true);
+      if(searched) put(wide_memo.failed, e, true);
     }
     return applied;
   };
@@ -476,6 +502,13 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   for(unsigned int sweep = 0; sweep < sweeps; ++sweep)
   {
     std::size_t applied = 0;
+    if(sweep == 0 && wide_first)
+    {
+      applied = wide_sweep(es, wide_length);
+      total += applied;
+      if(applied == 0) break;
+      continue;
+    }
     for(const auto e : es)
     {
       if(!rotatable(e)) continue;
@@ -496,8 +529,8 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         if(rotate(h, order[k])) { ++applied; break; }
       }
     }
-    if(applied == 0) applied = chain_sweep(es, neutral_length, 0);
-    if(applied == 0) applied = chain_sweep(es, detour_length, 1);
+    if(applied == 0) applied = chain_sweep(es, neutral_length, 0, nullptr);
+    if(applied == 0) applied = chain_sweep(es, detour_length, 1, &detour_memo);
     if(applied == 0) applied = wide_sweep(es, wide_length);
     total += applied;
     if(applied == 0) break;

@@ -57,7 +57,7 @@ struct Settings
   double error_scale = 2e-4; // 0: the cost without the geometric error factor
   unsigned int local_smoothing_iterations = 1;
   bool edge_rotations = true;
-  unsigned int max_wide_detour_chain_length = 0;
+  unsigned int max_wide_detour_chain_length = 6;
   unsigned int smoothing_iterations = 5;
   unsigned int shape_iterations = 3; // sweeps of improve_quad_shapes() with the mean objective
   unsigned int seed = 0;
@@ -333,11 +333,15 @@ public:
         for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) { s += get(imp_, target(h, pm_)); ++n; }
         put(fw, f, n ? s / n : 1.);
       }
+      // the vertices that the smoothing and shape passes do not move (none but after the round
+      // of wide detours, see below)
+      auto frozen = get(CGAL::dynamic_vertex_property_t<bool>(), pm_);
+      for(vertex_descriptor v : vertices(pm_)) put(frozen, v, false);
       auto smooth = [&](unsigned int iterations) {
         return smooth_quad_mesh(
             pm_, ref_.get(),
             parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-                .number_of_iterations(iterations));
+                .vertex_is_constrained_map(frozen).number_of_iterations(iterations));
       };
       report_.smoothing_moves = smooth(s_.smoothing_iterations);
       // Then rounds of the rotations, with detours, on the smoothed mesh, whose quads pass the
@@ -350,34 +354,105 @@ public:
       // 0.957 -> 0.967; bunny00 to 10,000 quads: the final phase 1.1 -> 1.8 s).
       auto shapes = [&]() {
         report_.shape_moves += improve_quad_shapes(
-            pm_, ref_.get(), parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_));
+            pm_, ref_.get(),
+            parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_).vertex_is_constrained_map(frozen));
         if(s_.shape_iterations > 0)
           report_.shape_moves += improve_quad_shapes(
               pm_, ref_.get(),
               parameters::shape_objective(Shape_objective::mean_quad,
                                           parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-                                              .number_of_iterations(s_.shape_iterations)));
+                                              .vertex_is_constrained_map(frozen).number_of_iterations(s_.shape_iterations)));
       };
-      bool shaped = false;
-      auto rotation_round = [&](unsigned int wide) {
+      bool shaped = false; // the shape passes ran on the whole mesh
+      // A round of rotations, then, when it applied some, the passes: one more smoothing pass and
+      // the shape passes on the whole mesh, or, for the round of wide detours (`wide_round`), local
+      // passes: two smoothing passes of the ends that the rotations moved and of the corners of
+      // the changed quads below the bound of the deletions (0.3), then the shape passes within
+      // `local_rings` rings of quads of the vertices that the round moved or whose valence it
+      // changed.
+      const int local_rings = 3;
+      auto before_valence = get(CGAL::dynamic_vertex_property_t<int>(), pm_);
+      auto before_point = get(CGAL::dynamic_vertex_property_t<Point>(), pm_);
+      std::vector<vertex_descriptor> front, next_front;
+      // frees the vertices within `rings` rings of quads of those of `front`
+      auto free_rings = [&](int rings) {
+        for(int r = 0; r < rings && !front.empty(); ++r)
+        {
+          next_front.clear();
+          for(vertex_descriptor v : front)
+            for(halfedge_descriptor g : CGAL::halfedges_around_target(v, pm_))
+            {
+              if(is_border(g, pm_)) continue;
+              for(vertex_descriptor w : CGAL::vertices_around_face(g, pm_))
+                if(get(frozen, w)) { put(frozen, w, false); next_front.push_back(w); }
+            }
+          front.swap(next_front);
+        }
+      };
+      auto rotation_round = [&](unsigned int wide, bool wide_first, bool wide_round) {
+        if(wide_round)
+          for(vertex_descriptor v : vertices(pm_))
+          {
+            put(before_valence, v, int(degree(v, pm_)));
+            put(before_point, v, get(vpm_, v));
+          }
         const std::size_t late_rotations = improve_valences_by_edge_rotations_if(
             pm_,
-            parameters::max_wide_detour_chain_length(
-                wide, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_)),
-            rotation_guard());
+            parameters::max_detour_chain_length(
+                wide_round ? 0u : 10u,
+                parameters::max_wide_detour_chain_length(
+                    wide, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_))),
+            rotation_guard(), wide_first);
         report_.edge_rotations += late_rotations;
         if(late_rotations == 0) return false;
-        report_.smoothing_moves += smooth(1u);
+        if(!wide_round)
+        {
+          report_.smoothing_moves += smooth(1u);
+          shapes();
+          shaped = true;
+          return true;
+        }
+        for(vertex_descriptor v : vertices(pm_)) put(frozen, v, get(vpm_, v) == get(before_point, v));
+        for(face_descriptor f : faces(pm_))
+        {
+          bool changed = false;
+          for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, pm_), pm_))
+            if(!get(frozen, w) || int(degree(w, pm_)) != get(before_valence, w)) { changed = true; break; }
+          if(changed && is_quad(f) &&
+             scaled_jacobian(Operators::quad_points(f, pm_, vpm_)) < Operators::default_quality_bound)
+            for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, pm_), pm_)) put(frozen, w, false);
+        }
+        report_.smoothing_moves += smooth(2u);
+        front.clear();
+        for(vertex_descriptor v : vertices(pm_))
+          if(!get(frozen, v) || int(degree(v, pm_)) != get(before_valence, v))
+          {
+            put(frozen, v, false);
+            front.push_back(v);
+          }
+        free_rings(local_rings);
         shapes();
-        shaped = true;
+        for(vertex_descriptor v : vertices(pm_)) put(frozen, v, false);
         return true;
       };
-      for(int round = 0; round < 4 && s_.edge_rotations; ++round)
-        if(!rotation_round(0u)) break;
+      bool settled = false; // the last round applied nothing
+      for(int round = 0; round < 4 && s_.edge_rotations && !settled; ++round)
+        settled = !rotation_round(0u, false, false);
       // The wide detours of improve_valences_by_edge_rotations(), when asked for, in a last
       // round only (issue 4's inputs at 1/4: in every round, 5.5 min for the four meshes; in the
       // last only, and with the search memo, 1.5 min for the same valences within 0.2 points).
-      if(s_.edge_rotations && s_.max_wide_detour_chain_length >= 2) rotation_round(s_.max_wide_detour_chain_length);
+      // After a round that applied nothing, it starts with the wide detours (the other sweeps
+      // would find nothing again), and it has no narrow detours (issue 4's inputs at 1/4 and
+      // 1/16: the same valences within 0.04 point without them; 0.16 s on bunny00). Its passes are local: on bunny00 to 10,000 quads the
+      // whole-mesh passes took 0.4 s there. Its smoothing leaves the other vertices in place: on
+      // the grid with a bump of the tests, smoothing the vertices whose valence changed moved the
+      // lone irregular vertex that let the coarse quads follow the bump (Hausdorff 0.015 -> 0.039
+      // d_B; with the whole mesh smoothed, the same), and the moved ends alone left a quad of
+      // 0.298 at a feature corner of fandisk at 1/4 (which the shape passes, which move no
+      // feature vertex, cannot raise); a quality bound of 0.3 on the round's rotations instead
+      // cost fandisk 0.24 point of ideal vertices (92.94 %).
+      if(s_.edge_rotations && s_.max_wide_detour_chain_length >= 2)
+        rotation_round(s_.max_wide_detour_chain_length, settled, true);
       if(!shaped) shapes();
       report_.time_smoothing = seconds_since(t2);
     }
