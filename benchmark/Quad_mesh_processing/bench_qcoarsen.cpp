@@ -7,8 +7,8 @@
 // policies on the triangulated split (2 triangles per quad) reduced to 2N
 // triangles, i.e. the same surface reduced by the same share of its faces.
 // QMS (simplify_quad_mesh()) on the same split to the same count is reported in
-// the same table, and both with the other setting of max_wide_detour_chain_length (qcoarsen()
-// with wide detours, QMS without); with `in-place`, both are run again with spatial_sorting(false).
+// the same table, and both with the other setting of max_wide_detour_chain_length (both
+// without wide detours); with `in-place`, both are run again with spatial_sorting(false).
 // Usage: bench_qcoarsen [mesh.off [N [in-place]]]
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -207,15 +207,18 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * on the smoothed mesh, whose quads let more chains of rotations pass its quality guard; when
  * it rotated something, one more pass of the same smoothing, which puts the moved ends back on
  * the input, then the shape passes, whose better quads let the next round through; a round
- * that rotates nothing ends them. With `max_wide_detour_chain_length` at least 2, a last
- * round adds the wide detours of `improve_valences_by_edge_rotations()` (chains of up to that
- * many rotations through states with two more irregular vertices, which move lone irregular
- * vertices). They are off by default: issue 4's four inputs at 1/4 went from 92.7 to 94.7 %
- * ideal vertices on average with 10, and bunny00 to 10,000 quads from 93.7 to 95.4 %, but in
- * 13.2 s instead of 9.0, and on the grid with a bump of the tests the Hausdorff error rose from
- * 0.015 to 0.039 `d_B`: the lone irregular vertices that the geometric error factor leaves on
- * a curved region are moved off it, the rotations' error guard, which measures the centroids
- * of the changed quads, does not see it. The shape passes run once in any case.
+ * that rotates nothing ends them. With `max_wide_detour_chain_length` at least 2 (the default
+ * is 6), a last round adds the wide detours of `improve_valences_by_edge_rotations()` (chains of
+ * up to that many rotations through states with two more irregular vertices, which move lone
+ * irregular vertices), without its narrow detours, and local passes after it: two smoothing
+ * passes of the ends that its rotations moved and of the corners of the changed quads below
+ * 0.3, then the shape passes within three rings of quads of the vertices it changed. Issue 4's
+ * four inputs at 1/4 went from 92.96 to 93.87 % ideal vertices on average with them (fandisk
+ * with features 92.33 -> 93.18 %, and 87.97 -> 89.21 % at 1/16), bunny00 to 10,000 quads from
+ * 93.66 to 94.19 % for 0.8-1.1 s more. Smoothing more vertices after that round moved the lone
+ * irregular vertex at the top of the bump of the tests' grid, which lets the coarse quads
+ * follow it (Hausdorff 0.015 -> 0.039 `d_B`). The shape passes run on the whole mesh at least
+ * once.
  *
  * <b>Spatial sorting</b> (not in the seed). With `spatial_sorting` (the default) and the
  * internal vertex points, the simplification runs on a copy of `pmesh` (of the same type)
@@ -266,7 +269,7 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  *   \cgalParamNBegin{local_smoothing_iterations} \cgalParamDescription{smoothing passes after each operation} \cgalParamDefault{1} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{iterations of the final smoothing (0: none, and no shape improvement)} \cgalParamDefault{5} \cgalParamNEnd
  *   \cgalParamNBegin{shape_iterations} \cgalParamDescription{sweeps of the mean-quality shape improvement after the final smoothing (0: none)} \cgalParamDefault{3} \cgalParamNEnd
- *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()`: the longest wide detour of a last round of rotations (0 or 1: no such round)} \cgalParamDefault{0} \cgalParamNEnd
+ *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()`: the longest wide detour of a last round of rotations (0 or 1: no such round)} \cgalParamDefault{6} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
  *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{whether to simplify a spatially sorted copy (see above); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{random_seed} \cgalParamDescription{seed of the tie-breaking between equal costs (`unsigned int`)} \cgalParamDefault{0} \cgalParamNEnd
