@@ -251,9 +251,9 @@ void test_rotation_chains()
   std::cout << what << ": " << walks << " walks, " << cases << " need chains, " << restored << " restored" << std::endl;
 }
 
-// revert_rotate_quad_edge() after a rotation restores every face's corners (as cycles) and,
-// with the two old ends put back, every point; the rotated halfedge is reversed.
-// (The faces are compared after the points are put back.)
+// revert_rotate_quad_edge() after a rotation restores every face's corners (as cycles, by
+// face descriptor) and, with the two old ends put back, every point; the rotated halfedge is
+// as it was. (The faces are compared after the points are put back.)
 template <class Mesh>
 void test_revert_rotation()
 {
@@ -262,7 +262,7 @@ void test_revert_rotation()
   // the faces as cycles of their corner points (the grid's points are distinct)
   auto cycles = [](const Mesh& m) {
     std::vector<std::vector<std::array<double, 3>>> out;
-    for(auto f : faces(m))
+    for(auto f : faces(m)) // in the order of the face descriptors
     {
       std::vector<std::array<double, 3>> c;
       for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
@@ -273,7 +273,6 @@ void test_revert_rotation()
       std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
       out.push_back(c);
     }
-    std::sort(out.begin(), out.end());
     return out;
   };
   std::size_t checked = 0;
@@ -291,7 +290,7 @@ void test_revert_rotation()
     put(get(CGAL::vertex_point, m), a, pa);
     put(get(CGAL::vertex_point, m), b, pb);
     QMP_EXPECT(cycles(m) == c0, what << ": faces not restored");
-    QMP_EXPECT(source(h, m) == b && target(h, m) == a, what << ": the halfedge is not reversed");
+    QMP_EXPECT(source(h, m) == a && target(h, m) == b, what << ": the halfedge is not restored");
     QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": invalid mesh");
     QMP_EXPECT(QMP::compute_statistics(m).scaled_jacobian.min > 0.999, what << ": the grid's quads are not back");
     ++checked;

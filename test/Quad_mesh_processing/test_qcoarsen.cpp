@@ -699,9 +699,9 @@ void test_spatial_sorting()
   }
   {
     // in place: the faces far from every operation keep their descriptors and the values the
-    // caller's map gives them; with and without sorting the map stays usable. Without the wide
-    // detours: their searches undo rotations everywhere, and an undone rotation exchanges the
-    // face descriptors of its two quads (see qcoarsen(): no face kept here with them)
+    // caller's map gives them (the searches of the rotations undo rotations everywhere, and an
+    // undone rotation gives its two quads back with their descriptors); with and without sorting
+    // the map stays usable
     for(const bool sort : { false, true })
     {
       Mesh m;
@@ -725,8 +725,7 @@ void test_spatial_sorting()
         by_id.push_back(corners(f));
       }
       run_checked(m, what + (sort ? " sorted" : " in place"), f0 / 2,
-                  QMP::parameters::target_face_count(
-                      f0 / 2, QMP::parameters::max_wide_detour_chain_length(0u, QMP::parameters::spatial_sorting(sort))));
+                  QMP::parameters::target_face_count(f0 / 2, QMP::parameters::spatial_sorting(sort)));
       std::size_t kept = 0, total = 0;
       for(face_descriptor f : faces(m))
       {

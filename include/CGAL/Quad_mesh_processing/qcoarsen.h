@@ -232,11 +232,8 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * `pmesh` is new afterwards, the values of its other property maps are lost (a `Surface_mesh`
  * keeps the maps themselves, default-valued), and the visitor is given the working copy. With
  * `spatial_sorting(false)` the simplification runs in place and the elements it does not touch
- * keep their descriptors. (The searches of the rotations touch more than they keep: a rotation
- * that a search applies and undoes restores the two quads with their face descriptors
- * exchanged. With the wide detours, which search from every irregular vertex, the split
- * icosahedron of the tests halved in place kept none of its face descriptors, 97 of 478 without
- * them.)
+ * keep their descriptors (a rotation that a search of the rotations applies and undoes gives
+ * its two quads back with their descriptors).
  *
  * The result is deterministic: the queue breaks ties with pseudo-random numbers
  * drawn from `random_seed`, all traversals follow the mesh's own orders (with spatial

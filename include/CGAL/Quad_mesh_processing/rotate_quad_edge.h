@@ -321,18 +321,46 @@ inline Rotation_direction reversed(Rotation_direction dir)
 }
 
 // Undoes the last rotation of edge(h), applied in direction `applied` (h is the
-// halfedge that was passed to the rotation): the rotation of the same halfedge in the
-// other direction restores the two quads, without checks and without moving a vertex.
-// The caller puts back the positions of the two old ends (the only vertices a rotation
-// moves); h is reversed afterwards. Valid directly after the rotation, or after
-// operations that were all undone.
+// halfedge that was passed to the rotation): restores the two quads exactly, with the same
+// face descriptors and h as it was, without checks and without moving a vertex. The caller
+// puts back the positions of the two old ends (the only vertices a rotation moves). Valid
+// directly after the rotation, or after operations that were all undone.
 template <typename PolygonMesh, typename VPM>
 void revert_rotate_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h, Rotation_direction applied,
-                             PolygonMesh& pm, VPM vpm)
+                             PolygonMesh& pm, VPM)
 {
-  Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type> plan;
-  rotation_hexagon(h, reversed(applied), pm, plan);
-  apply_rotate_quad_edge(plan, pm, vpm);
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  const halfedge_descriptor h2 = opposite(h, pm);
+  const face_descriptor f1 = face(h, pm), f2 = face(h2, pm);
+  // now face(h) is h, H[s], H[s + 1], H[s + 2] and face(h2) is h2, H[s + 3], H[s + 4], H[s + 5]
+  // (indices modulo 6) in the hexagon of the rotation, whose H[0] followed h before it
+  const std::size_t s = applied == Rotation_direction::counterclockwise ? 1 : 2;
+  std::array<halfedge_descriptor, 6> H;
+  H[s % 6] = next(h, pm);
+  H[(s + 1) % 6] = next(H[s % 6], pm);
+  H[(s + 2) % 6] = next(H[(s + 1) % 6], pm);
+  H[(s + 3) % 6] = next(h2, pm);
+  H[(s + 4) % 6] = next(H[(s + 3) % 6], pm);
+  H[(s + 5) % 6] = next(H[(s + 4) % 6], pm);
+  // the ends of the diagonal that goes keep a halfedge that targets them (H[i] targets the
+  // source of H[i + 1])
+  if(halfedge(target(h, pm), pm) == h) set_halfedge(target(h, pm), H[s - 1], pm);
+  if(halfedge(target(h2, pm), pm) == h2) set_halfedge(target(h2, pm), H[s + 2], pm);
+  set_target(h, source(H[0], pm), pm);
+  set_target(h2, source(H[3], pm), pm);
+  for(std::size_t q = 0; q < 2; ++q)
+  {
+    const halfedge_descriptor d = q == 0 ? h : h2;
+    const face_descriptor f = q == 0 ? f1 : f2;
+    const halfedge_descriptor k0 = H[3 * q], k1 = H[3 * q + 1], k2 = H[3 * q + 2];
+    set_next(d, k0, pm);
+    set_next(k0, k1, pm);
+    set_next(k1, k2, pm);
+    set_next(k2, d, pm);
+    for(halfedge_descriptor k : { k0, k1, k2, d }) set_face(k, f, pm);
+    set_halfedge(f, d, pm);
+  }
 }
 
 // Change of the valences of the four vertices that a rotation of edge(h) in direction `dir`
