@@ -213,9 +213,9 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * irregular vertices), without its narrow detours, and local passes after it: two smoothing
  * passes of the ends that its rotations moved and of the corners of the changed quads below
  * 0.3, then the shape passes within three rings of quads of the vertices it changed. Issue 4's
- * four inputs at 1/4 went from 92.96 to 93.87 % ideal vertices on average with them (fandisk
- * with features 92.33 -> 93.18 %, and 87.97 -> 89.21 % at 1/16), bunny00 to 10,000 quads from
- * 93.66 to 94.19 % for 0.8-1.1 s more. Smoothing more vertices after that round moved the lone
+ * four inputs at 1/4 went from 92.96 to 93.82 % ideal vertices on average with them (fandisk
+ * with features 92.33 -> 93.11 %, and 87.97 -> 88.51 % at 1/16), bunny00 to 10,000 quads from
+ * 93.67 to 94.21 % for 0.8-1.0 s more. Smoothing more vertices after that round moved the lone
  * irregular vertex at the top of the bump of the tests' grid, which lets the coarse quads
  * follow it (Hausdorff 0.015 -> 0.039 `d_B`). The shape passes run on the whole mesh at least
  * once.

@@ -267,6 +267,22 @@ Operation_result check_rotate_quad_edge(
 }
 
 // Commits a plan accepted by check_rotate_quad_edge: h becomes hex[s+3] -> hex[s].
+// Makes d, k0, k1, k2 the cycle of the face f (and d its halfedge).
+template <typename PolygonMesh>
+void link_quad(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor d,
+               typename boost::graph_traits<PolygonMesh>::halfedge_descriptor k0,
+               typename boost::graph_traits<PolygonMesh>::halfedge_descriptor k1,
+               typename boost::graph_traits<PolygonMesh>::halfedge_descriptor k2,
+               typename boost::graph_traits<PolygonMesh>::face_descriptor f, PolygonMesh& pm)
+{
+  set_next(d, k0, pm);
+  set_next(k0, k1, pm);
+  set_next(k1, k2, pm);
+  set_next(k2, d, pm);
+  for(const auto k : { d, k0, k1, k2 }) set_face(k, f, pm);
+  set_halfedge(f, d, pm);
+}
+
 template <typename PolygonMesh, typename VPM>
 void apply_rotate_quad_edge(const Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan,
                             PolygonMesh& pm, VPM vpm)
@@ -282,19 +298,8 @@ void apply_rotate_quad_edge(const Edge_rotation_plan<PolygonMesh, typename boost
   if(halfedge(a, pm) == h2) set_halfedge(a, plan.H[2], pm);
   set_target(h, plan.hex[s], pm);
   set_target(h2, plan.hex[s + 3], pm);
-  for(std::size_t q = 0; q < 2; ++q)
-  {
-    const halfedge_descriptor d = (q == 0) ? h : h2;
-    const face_descriptor f = (q == 0) ? f1 : f2;
-    const halfedge_descriptor k0 = plan.H[(s + 3 * q) % 6], k1 = plan.H[(s + 3 * q + 1) % 6],
-                              k2 = plan.H[(s + 3 * q + 2) % 6];
-    set_next(k0, k1, pm);
-    set_next(k1, k2, pm);
-    set_next(k2, d, pm);
-    set_next(d, k0, pm);
-    for(halfedge_descriptor k : { k0, k1, k2, d }) set_face(k, f, pm);
-    set_halfedge(f, d, pm);
-  }
+  link_quad(h, plan.H[s], plan.H[s + 1], plan.H[s + 2], f1, pm);
+  link_quad(h2, plan.H[(s + 3) % 6], plan.H[(s + 4) % 6], plan.H[(s + 5) % 6], f2, pm);
   if(plan.end_moves[0]) put(vpm, b, plan.end_position[0]);
   if(plan.end_moves[1]) put(vpm, a, plan.end_position[1]);
 }
@@ -349,18 +354,8 @@ void revert_rotate_quad_edge(typename boost::graph_traits<PolygonMesh>::halfedge
   if(halfedge(target(h2, pm), pm) == h2) set_halfedge(target(h2, pm), H[s + 2], pm);
   set_target(h, source(H[0], pm), pm);
   set_target(h2, source(H[3], pm), pm);
-  for(std::size_t q = 0; q < 2; ++q)
-  {
-    const halfedge_descriptor d = q == 0 ? h : h2;
-    const face_descriptor f = q == 0 ? f1 : f2;
-    const halfedge_descriptor k0 = H[3 * q], k1 = H[3 * q + 1], k2 = H[3 * q + 2];
-    set_next(d, k0, pm);
-    set_next(k0, k1, pm);
-    set_next(k1, k2, pm);
-    set_next(k2, d, pm);
-    for(halfedge_descriptor k : { k0, k1, k2, d }) set_face(k, f, pm);
-    set_halfedge(f, d, pm);
-  }
+  link_quad(h, H[0], H[1], H[2], f1, pm);
+  link_quad(h2, H[3], H[4], H[5], f2, pm);
 }
 
 // Change of the valences of the four vertices that a rotation of edge(h) in direction `dir`
