@@ -389,20 +389,22 @@ public:
           front.swap(next_front);
         }
       };
-      auto rotation_round = [&](unsigned int wide, bool wide_first, bool wide_round) {
+      auto rotation_round = [&](bool wide_round, bool wide_first) {
         if(wide_round)
           for(vertex_descriptor v : vertices(pm_))
           {
             put(before_valence, v, int(degree(v, pm_)));
             put(before_point, v, get(vpm_, v));
           }
-        const std::size_t late_rotations = improve_valences_by_edge_rotations_if(
-            pm_,
-            parameters::max_detour_chain_length(
-                wide_round ? 0u : 10u,
-                parameters::max_wide_detour_chain_length(
-                    wide, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_))),
-            rotation_guard(), wide_first);
+        const auto rotation_np = parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_);
+        const std::size_t late_rotations =
+            wide_round ? improve_valences_by_edge_rotations_if(
+                             pm_,
+                             parameters::max_detour_chain_length(
+                                 0u, parameters::max_wide_detour_chain_length(s_.max_wide_detour_chain_length, rotation_np)),
+                             rotation_guard(), wide_first)
+                       : improve_valences_by_edge_rotations_if(
+                             pm_, parameters::max_wide_detour_chain_length(0u, rotation_np), rotation_guard(), wide_first);
         report_.edge_rotations += late_rotations;
         if(late_rotations == 0) return false;
         if(!wide_round)
@@ -412,12 +414,17 @@ public:
           shaped = true;
           return true;
         }
-        for(vertex_descriptor v : vertices(pm_)) put(frozen, v, get(vpm_, v) == get(before_point, v));
+        // frozen: not moved; before_valence -1: the valence changed
+        for(vertex_descriptor v : vertices(pm_))
+        {
+          put(frozen, v, get(vpm_, v) == get(before_point, v));
+          if(int(degree(v, pm_)) != get(before_valence, v)) put(before_valence, v, -1);
+        }
         for(face_descriptor f : faces(pm_))
         {
           bool changed = false;
           for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, pm_), pm_))
-            if(!get(frozen, w) || int(degree(w, pm_)) != get(before_valence, w)) { changed = true; break; }
+            if(!get(frozen, w) || get(before_valence, w) < 0) { changed = true; break; }
           if(changed && is_quad(f) &&
              scaled_jacobian(Operators::quad_points(f, pm_, vpm_)) < Operators::default_quality_bound)
             for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, pm_), pm_)) put(frozen, w, false);
@@ -425,7 +432,7 @@ public:
         report_.smoothing_moves += smooth(2u);
         front.clear();
         for(vertex_descriptor v : vertices(pm_))
-          if(!get(frozen, v) || int(degree(v, pm_)) != get(before_valence, v))
+          if(!get(frozen, v) || get(before_valence, v) < 0)
           {
             put(frozen, v, false);
             front.push_back(v);
@@ -437,7 +444,7 @@ public:
       };
       bool settled = false; // the last round applied nothing
       for(int round = 0; round < 4 && s_.edge_rotations && !settled; ++round)
-        settled = !rotation_round(0u, false, false);
+        settled = !rotation_round(false, false);
       // The wide detours of improve_valences_by_edge_rotations(), when asked for, in a last
       // round only (issue 4's inputs at 1/4: in every round, 5.5 min for the four meshes; in the
       // last only, and with the search memo, 1.5 min for the same valences within 0.2 points).
@@ -452,7 +459,7 @@ public:
       // feature vertex, cannot raise); a quality bound of 0.3 on the round's rotations instead
       // cost fandisk 0.24 point of ideal vertices (92.94 %).
       if(s_.edge_rotations && s_.max_wide_detour_chain_length >= 2)
-        rotation_round(s_.max_wide_detour_chain_length, settled, true);
+        rotation_round(true, settled);
       if(!shaped) shapes();
       report_.time_smoothing = seconds_since(t2);
     }
