@@ -205,20 +205,26 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * `min(0.5, before)` (elephant at 1/4: median 0.931 -> 0.958, Hausdorff 0.0075 -> 0.0070 d_B).
  * With `edge_rotations`, up to four rounds follow the smoothing: `improve_valences_by_edge_rotations()`
  * on the smoothed mesh, whose quads let more chains of rotations pass its quality guard; when
- * it rotated something, one more pass of the same smoothing, which puts the moved ends back on
- * the input, then the shape passes, whose better quads let the next round through; a round
- * that rotates nothing ends them. With `max_wide_detour_chain_length` at least 2 (the default
+ * it rotated something, passes whose better quads let the next round through: after the
+ * first round, one more pass of the same smoothing, which puts the moved ends back on the
+ * input, and the shape passes, on the whole mesh; after the later rounds, local passes: two
+ * passes of the same smoothing on the ends that the round's rotations moved and on the
+ * corners of the changed quads below 0.3, then the shape passes within three rings of quads
+ * of the vertices it changed. A round that rotates nothing ends them.
+ * With `max_wide_detour_chain_length` at least 2 (the default
  * is 6), a last round adds the wide detours of `improve_valences_by_edge_rotations()` (chains of
  * up to that many rotations through states with two more irregular vertices, which move lone
- * irregular vertices), without its narrow detours, and local passes after it: two smoothing
- * passes of the ends that its rotations moved and of the corners of the changed quads below
- * 0.3, then the shape passes within three rings of quads of the vertices it changed. Issue 4's
+ * irregular vertices), without its narrow detours, with the same local passes. Issue 4's
  * four inputs at 1/4 went from 92.96 to 93.82 % ideal vertices on average with them (fandisk
  * with features 92.33 -> 93.11 %, and 87.97 -> 88.51 % at 1/16), bunny00 to 10,000 quads from
  * 93.67 to 94.21 % for 0.8-1.0 s more. Smoothing more vertices after that round moved the lone
  * irregular vertex at the top of the bump of the tests' grid, which lets the coarse quads
- * follow it (Hausdorff 0.015 -> 0.039 `d_B`). The shape passes run on the whole mesh at least
- * once.
+ * follow it (Hausdorff 0.015 -> 0.039 `d_B`). The shape passes run on the whole mesh once
+ * more at the end. (Whole-mesh passes after every round, as before: bunny00 to 10,000 quads
+ * 10.7 s instead of 9.7 s, issue 4's four inputs at 1/4 93.82 % ideal on average instead of
+ * 93.84 %. Local passes after the first round too: 0.15 s less, but fandisk, blade, cheese,
+ * couplingdown, turbine, elephant and bunny00 at 1/4 88.63 % instead of 89.19 % on average,
+ * blade's median scaled Jacobian 0.795 instead of 0.808.)
  *
  * <b>Spatial sorting</b> (not in the seed). With `spatial_sorting` (the default) and the
  * internal vertex points, the simplification runs on a copy of `pmesh` (of the same type)

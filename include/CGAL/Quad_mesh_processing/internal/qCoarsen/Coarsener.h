@@ -333,8 +333,8 @@ public:
         for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm_), pm_)) { s += get(imp_, target(h, pm_)); ++n; }
         put(fw, f, n ? s / n : 1.);
       }
-      // the vertices that the smoothing and shape passes do not move (none but after the round
-      // of wide detours, see below)
+      // the vertices that the smoothing and shape passes do not move (none but in the local
+      // passes after a round of rotations, see below)
       auto frozen = get(CGAL::dynamic_vertex_property_t<bool>(), pm_);
       for(vertex_descriptor v : vertices(pm_)) put(frozen, v, false);
       auto smooth = [&](unsigned int iterations) {
@@ -347,8 +347,9 @@ public:
       // Then rounds of the rotations, with detours, on the smoothed mesh, whose quads pass the
       // quality guard of more chains (issue 4's inputs at 1/4, all chains before the smoothing
       // and none after it, without error guard: elephant 92.70 % ideal; after it: 93.08 %),
-      // each followed by one more smoothing pass, which puts the moved ends back on the input,
-      // and the shape passes, whose better quads let the next round's chains through. At most
+      // each followed by smoothing and shape passes (see rotation_round()), whose better quads
+      // let the next round's chains through, and the shape passes on the whole mesh once more at
+      // the end. At most
       // four rounds (issue 4's inputs at 1/4 with the guard's floor at 0.008 d_B: one round and
       // the shape passes once at the end, elephant 92.94 %; four rounds, 93.04 %, SJ median
       // 0.957 -> 0.967; bunny00 to 10,000 quads: the final phase 1.1 -> 1.8 s).
@@ -363,13 +364,14 @@ public:
                                           parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
                                               .vertex_is_constrained_map(frozen).number_of_iterations(s_.shape_iterations)));
       };
-      bool shaped = false; // the shape passes ran on the whole mesh
-      // A round of rotations, then, when it applied some, the passes: one more smoothing pass and
-      // the shape passes on the whole mesh, or, for the round of wide detours (`wide_round`), local
-      // passes: two smoothing passes of the ends that the rotations moved and of the corners of
+      // A round of rotations, then, when it applied some, the passes: one more smoothing pass
+      // and the shape passes on the whole mesh, or, with `local_passes` (every round but the
+      // first), two smoothing passes of the ends that the rotations moved and of the corners of
       // the changed quads below the bound of the deletions (0.3), then the shape passes within
       // `local_rings` rings of quads of the vertices that the round moved or whose valence it
-      // changed.
+      // changed. (Whole-mesh passes after every round: bunny00 to 10,000 quads, the final phase
+      // 3.3 s instead of 2.4 s; local passes after the first round too: 2.2 s, but the CAD
+      // meshes lose quality, see qcoarsen().)
       const int local_rings = 3;
       auto before_valence = get(CGAL::dynamic_vertex_property_t<int>(), pm_);
       auto before_point = get(CGAL::dynamic_vertex_property_t<Point>(), pm_);
@@ -389,13 +391,12 @@ public:
           front.swap(next_front);
         }
       };
-      auto rotation_round = [&](bool wide_round, bool wide_first) {
-        if(wide_round)
-          for(vertex_descriptor v : vertices(pm_))
-          {
-            put(before_valence, v, int(degree(v, pm_)));
-            put(before_point, v, get(vpm_, v));
-          }
+      auto rotation_round = [&](bool wide_round, bool wide_first, bool local_passes) {
+        for(vertex_descriptor v : vertices(pm_))
+        {
+          put(before_valence, v, int(degree(v, pm_)));
+          put(before_point, v, get(vpm_, v));
+        }
         const auto rotation_np = parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_);
         const std::size_t late_rotations =
             wide_round ? improve_valences_by_edge_rotations_if(
@@ -407,11 +408,10 @@ public:
                              pm_, parameters::max_wide_detour_chain_length(0u, rotation_np), rotation_guard(), wide_first);
         report_.edge_rotations += late_rotations;
         if(late_rotations == 0) return false;
-        if(!wide_round)
+        if(!local_passes)
         {
           report_.smoothing_moves += smooth(1u);
           shapes();
-          shaped = true;
           return true;
         }
         // frozen: not moved; before_valence -1: the valence changed
@@ -444,23 +444,23 @@ public:
       };
       bool settled = false; // the last round applied nothing
       for(int round = 0; round < 4 && s_.edge_rotations && !settled; ++round)
-        settled = !rotation_round(false, false);
+        settled = !rotation_round(false, false, round > 0);
       // The wide detours of improve_valences_by_edge_rotations(), when asked for, in a last
       // round only (issue 4's inputs at 1/4: in every round, 5.5 min for the four meshes; in the
       // last only, and with the search memo, 1.5 min for the same valences within 0.2 points).
       // After a round that applied nothing, it starts with the wide detours (the other sweeps
       // would find nothing again), and it has no narrow detours (issue 4's inputs at 1/4 and
-      // 1/16: the same valences within 0.04 point without them; 0.16 s on bunny00). Its passes are local: on bunny00 to 10,000 quads the
-      // whole-mesh passes took 0.4 s there. Its smoothing leaves the other vertices in place: on
-      // the grid with a bump of the tests, smoothing the vertices whose valence changed moved the
-      // lone irregular vertex that let the coarse quads follow the bump (Hausdorff 0.015 -> 0.039
-      // d_B; with the whole mesh smoothed, the same), and the moved ends alone left a quad of
-      // 0.298 at a feature corner of fandisk at 1/4 (which the shape passes, which move no
-      // feature vertex, cannot raise); a quality bound of 0.3 on the round's rotations instead
-      // cost fandisk 0.24 point of ideal vertices (92.94 %).
+      // 1/16: the same valences within 0.04 point without them; 0.16 s on bunny00). Its local
+      // passes leave the other vertices in place: on the grid with a bump of the tests,
+      // smoothing the vertices whose valence changed moved the lone irregular vertex that let
+      // the coarse quads follow the bump (Hausdorff 0.015 -> 0.039 d_B; with the whole mesh
+      // smoothed, the same), and the moved ends alone left a quad of 0.298 at a feature corner
+      // of fandisk at 1/4 (which the shape passes, which move no feature vertex, cannot raise);
+      // a quality bound of 0.3 on the round's rotations instead cost fandisk 0.24 point of
+      // ideal vertices (92.94 %).
       if(s_.edge_rotations && s_.max_wide_detour_chain_length >= 2)
-        rotation_round(true, settled);
-      if(!shaped) shapes();
+        rotation_round(true, settled, true);
+      shapes();
       report_.time_smoothing = seconds_since(t2);
     }
     report_.faces_after = nfaces_;
