@@ -209,7 +209,7 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * first round, one more pass of the same smoothing, which puts the moved ends back on the
  * input, and the shape passes, on the whole mesh; after the later rounds, local passes: two
  * passes of the same smoothing on the ends that the round's rotations moved and on the
- * corners of the changed quads below 0.3, then the shape passes within three rings of quads
+ * corners of every quad below 0.3, then the shape passes within three rings of quads
  * of the vertices it changed. A round that rotates nothing ends them.
  * With `max_wide_detour_chain_length` at least 2 (the default
  * is 6), a last round adds the wide detours of `improve_valences_by_edge_rotations()` (chains of

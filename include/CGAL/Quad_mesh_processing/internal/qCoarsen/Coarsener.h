@@ -367,7 +367,7 @@ public:
       // A round of rotations, then, when it applied some, the passes: one more smoothing pass
       // and the shape passes on the whole mesh, or, with `local_passes` (every round but the
       // first), two smoothing passes of the ends that the rotations moved and of the corners of
-      // the changed quads below the bound of the deletions (0.3), then the shape passes within
+      // every quad below the bound of the deletions (0.3), then the shape passes within
       // `local_rings` rings of quads of the vertices that the round moved or whose valence it
       // changed. (Whole-mesh passes after every round: bunny00 to 10,000 quads, the final phase
       // 3.3 s instead of 2.4 s; local passes after the first round too: 2.2 s, but the CAD
@@ -420,15 +420,12 @@ public:
           put(frozen, v, get(vpm_, v) == get(before_point, v));
           if(int(degree(v, pm_)) != get(before_valence, v)) put(before_valence, v, -1);
         }
+        // the corners of every quad below the bound, changed by the round or not: man at 1/16
+        // kept a quad of 0.0006 from the queue through the whole-mesh passes, which these two
+        // smoothing passes and the shape passes after them raise to 0.32
         for(face_descriptor f : faces(pm_))
-        {
-          bool changed = false;
-          for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, pm_), pm_))
-            if(!get(frozen, w) || get(before_valence, w) < 0) { changed = true; break; }
-          if(changed && is_quad(f) &&
-             scaled_jacobian(Operators::quad_points(f, pm_, vpm_)) < Operators::default_quality_bound)
+          if(is_quad(f) && scaled_jacobian(Operators::quad_points(f, pm_, vpm_)) < Operators::default_quality_bound)
             for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, pm_), pm_)) put(frozen, w, false);
-        }
         report_.smoothing_moves += smooth(2u);
         front.clear();
         for(vertex_descriptor v : vertices(pm_))
