@@ -266,7 +266,6 @@ Operation_result check_rotate_quad_edge(
                 "rotate_quad_edge: a new or moved quad would not be positively oriented against the replaced quads or itself");
 }
 
-// Commits a plan accepted by check_rotate_quad_edge: h becomes hex[s+3] -> hex[s].
 // Makes d, k0, k1, k2 the cycle of the face f (and d its halfedge).
 template <typename PolygonMesh>
 void link_quad(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor d,
@@ -283,6 +282,7 @@ void link_quad(typename boost::graph_traits<PolygonMesh>::halfedge_descriptor d,
   set_halfedge(f, d, pm);
 }
 
+// Commits a plan accepted by check_rotate_quad_edge: h becomes hex[s+3] -> hex[s].
 template <typename PolygonMesh, typename VPM>
 void apply_rotate_quad_edge(const Edge_rotation_plan<PolygonMesh, typename boost::property_traits<VPM>::value_type>& plan,
                             PolygonMesh& pm, VPM vpm)

@@ -392,11 +392,12 @@ public:
         }
       };
       auto rotation_round = [&](bool wide_round, bool wide_first, bool local_passes) {
-        for(vertex_descriptor v : vertices(pm_))
-        {
-          put(before_valence, v, int(degree(v, pm_)));
-          put(before_point, v, get(vpm_, v));
-        }
+        if(local_passes) // what the local passes compare against
+          for(vertex_descriptor v : vertices(pm_))
+          {
+            put(before_valence, v, int(degree(v, pm_)));
+            put(before_point, v, get(vpm_, v));
+          }
         const auto rotation_np = parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_);
         const std::size_t late_rotations =
             wide_round ? improve_valences_by_edge_rotations_if(
