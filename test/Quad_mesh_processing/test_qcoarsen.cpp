@@ -450,6 +450,20 @@ void test_concurrency()
     QMP_EXPECT(s1.faces == s2.faces, what << ", features: the same faces");
     QMP_EXPECT(s1.points == s2.points, what << ", features: the same points");
   }
+  {
+    // non-planar quads: the reference built on the other thread triangulates them along the
+    // same diagonals (it was built from a copy of a copy, whose faces start at other corners:
+    // 92 of the 94 points differed)
+    Mesh m1, m2;
+    QMP::make_quad_torus(24, 16, m1, 2., 0.7);
+    QMP::make_quad_torus(24, 16, m2, 2., 0.7);
+    const QMP::Simplification_report r1 = QMP::qcoarsen<CGAL::Sequential_tag>(m1, QMP::parameters::target_face_count(std::size_t(96)));
+    const QMP::Simplification_report r2 = QMP::qcoarsen<CGAL::Parallel_tag>(m2, QMP::parameters::target_face_count(std::size_t(96)));
+    QMP_EXPECT(r1.smoothing_moves > 0, what << ", torus: the final smoothing moved vertices");
+    const Soup s1 = to_soup(m1), s2 = to_soup(m2);
+    QMP_EXPECT(s1.faces == s2.faces, what << ", torus: the same faces");
+    QMP_EXPECT(s1.points == s2.points, what << ", torus: the same points");
+  }
 #else
   std::cout << "qcoarsen concurrency test skipped: CGAL is not linked with TBB" << std::endl;
 #endif
@@ -826,6 +840,111 @@ void test_wide_detours()
             << " and " << r1.edge_rotations << std::endl;
 }
 
+// The partitioned start of large meshes (partition_face_count(), lowered here to 500 faces):
+// two parts simplified each to its share, the second on a copy, then put back and the queue
+// run over the whole mesh. On a closed mesh, a mesh with a border, a torus and a cube with
+// feature edges: a valid quad-only manifold with the same topology and feature graph, no
+// inverted quad, the target reached, the same result with Sequential_tag and Parallel_tag and
+// from one run to the next, and about the share of ideal vertices of the run without it.
+// A visitor that cancels leaves a valid mesh.
+template <class Mesh>
+void test_partition()
+{
+  struct Case
+  {
+    std::string name;
+    std::function<void(Mesh&)> make;
+    bool features;
+  };
+  const std::vector<Case> cases = {
+    { "split icosahedron 3", [](Mesh& m) { QMP::make_split_icosahedron(3, m); }, false },
+    { "grid 40x40", [](Mesh& m) { QMP::make_quad_grid(40, 40, m, 40., 40.); }, false },
+    { "torus 48x32", [](Mesh& m) { QMP::make_quad_torus(48, 32, m, 2., 0.7); }, false },
+    { "split cube 8 with features",
+      [](Mesh& m) {
+        QMP::make_quad_cube(8, m, 8.);
+        CGAL::Polygon_mesh_processing::triangulate_faces(m);
+        QMP::linear_quad_split(m);
+      },
+      true },
+  };
+  for(const Case& c : cases)
+  {
+    const std::string what = "partitioned queue, " + c.name + ", " + mesh_name<Mesh>();
+    Mesh m[4];
+    for(Mesh& mi : m) c.make(mi);
+    const std::size_t f0 = count_faces(m[0]), target = f0 / 4;
+    const Topo t0 = topo(m[0]);
+    typedef typename boost::property_map<Mesh, CGAL::dynamic_edge_property_t<bool>>::type ECM;
+    std::vector<ECM> ecm;
+    for(Mesh& mi : m)
+    {
+      ecm.push_back(get(CGAL::dynamic_edge_property_t<bool>(), mi));
+      for(auto e : edges(mi)) put(ecm.back(), e, false);
+      if(c.features) CGAL::Polygon_mesh_processing::detect_sharp_edges(mi, 30., ecm.back());
+    }
+    std::size_t n0 = 0;
+    const auto g0 = feature_graph(m[0], ecm[0], n0);
+    QMP::Simplification_report r[4];
+    auto np = [&](int i, std::size_t partition) {
+      return QMP::parameters::target_face_count(
+          target, QMP::parameters::partition_face_count(partition, CGAL::parameters::edge_is_constrained_map(ecm[i])));
+    };
+    r[0] = QMP::qcoarsen<CGAL::Sequential_tag>(m[0], np(0, 500));
+    r[1] = QMP::qcoarsen(m[1], np(1, 500));
+    r[2] = QMP::qcoarsen(m[2], np(2, 500));
+    r[3] = QMP::qcoarsen(m[3], np(3, 0));
+    QMP_EXPECT(r[0].partition_seam_edges > 0, what << ": partitioned");
+    QMP_EXPECT_EQ(r[3].partition_seam_edges, std::size_t(0), what << ": partition_face_count(0): not partitioned");
+    for(int i = 0; i < 3; ++i)
+    {
+      const QMP::Mesh_validity v = QMP::check_mesh_validity(m[i]);
+      QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+      const Topo t1 = topo(m[i]);
+      QMP_EXPECT_EQ(t1.euler, t0.euler, what << ": Euler characteristic");
+      QMP_EXPECT_EQ(t1.loops, t0.loops, what << ": boundary loops");
+      QMP_EXPECT_EQ(t1.components, t0.components, what << ": components");
+      QMP_EXPECT(r[i].stop_reason == QMP::Simplification_report::target_reached, what << ": target reached");
+      QMP_EXPECT(r[i].faces_after <= target && r[i].faces_after + 4 > target, what << ": faces " << r[i].faces_after);
+      QMP_EXPECT_EQ(r[i].faces_after, count_faces(m[i]), what << ": report faces after");
+      std::size_t n1 = 0;
+      const auto g1 = feature_graph(m[i], ecm[i], n1);
+      QMP_EXPECT(g1 == g0, what << ": feature corners " << g0.first << " -> " << g1.first << ", curves " << g0.second
+                                << " -> " << g1.second);
+    }
+    QMP_EXPECT_EQ(r[0].evaluations, r[1].evaluations, what << ": Sequential_tag and the default tag, evaluations");
+    const Soup s0 = to_soup(m[0]), s1 = to_soup(m[1]), s2 = to_soup(m[2]);
+    QMP_EXPECT(s0.faces == s1.faces && s0.points == s1.points, what << ": Sequential_tag and the default tag, the same mesh");
+    QMP_EXPECT(s1.faces == s2.faces && s1.points == s2.points, what << ": two runs, the same mesh");
+    const auto st = QMP::compute_statistics(m[1]), st3 = QMP::compute_statistics(m[3]);
+    QMP_EXPECT(st.scaled_jacobian.min > 0., what << ": min scaled Jacobian " << st.scaled_jacobian.min);
+    QMP_EXPECT(st.valence.percent_ideal >= st3.valence.percent_ideal - 6.,
+               what << ": ideal vertices " << st.valence.percent_ideal << " %, without the partition "
+                    << st3.valence.percent_ideal << " %");
+    std::cout << what << ": " << f0 << " -> " << r[1].faces_after << " faces, seam " << r[1].partition_seam_edges
+              << " edges, ideal " << st.valence.percent_ideal << " % (without the partition " << st3.valence.percent_ideal
+              << " %), SJ min " << st.scaled_jacobian.min << " (" << st3.scaled_jacobian.min << ")" << std::endl;
+  }
+  // cancel during the parts
+  {
+    const std::string what = std::string("partitioned queue, cancelled, ") + mesh_name<Mesh>();
+    Mesh m;
+    QMP::make_split_icosahedron(3, m);
+    const Topo t0 = topo(m);
+    Recording_visitor vis;
+    vis.cancel_after = 40;
+    const QMP::Simplification_report r = QMP::qcoarsen(
+        m, QMP::parameters::target_face_count(count_faces(m) / 4, QMP::parameters::partition_face_count(std::size_t(500)))
+               .visitor(std::ref(vis)));
+    QMP_EXPECT(r.stop_reason == QMP::Simplification_report::cancelled, what << ": cancelled");
+    QMP_EXPECT(r.partition_seam_edges > 0, what << ": partitioned");
+    const QMP::Mesh_validity v = QMP::check_mesh_validity(m);
+    QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+    QMP_EXPECT_EQ(topo(m).euler, t0.euler, what << ": Euler characteristic");
+    QMP_EXPECT_EQ(r.faces_after, count_faces(m), what << ": report faces after");
+  }
+}
+
 template <class Mesh>
 void run_all()
 {
@@ -845,6 +964,7 @@ void run_all()
   test_concurrency<Mesh>();
   test_spatial_sorting<Mesh>();
   test_wide_detours<Mesh>();
+  test_partition<Mesh>();
 }
 
 // The alignment term of seed 4.3.3, (2 <x, c>^2 - 1)^2: 1 for aligned (0 or 90 degrees), 0 at 45 degrees,

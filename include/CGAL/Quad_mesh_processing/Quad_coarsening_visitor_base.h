@@ -54,6 +54,7 @@ struct Simplification_report
   std::size_t stale_pops = 0;         ///< popped entries whose neighbourhood had changed since their evaluation
   std::size_t evaluations = 0;        ///< candidate cost evaluations
   std::size_t requeued = 0;           ///< popped candidates whose cost had grown since their evaluation (pushed back with the new cost)
+  std::size_t partition_seam_edges = 0; ///< edges between the two parts of a partitioned start (see `qcoarsen()`, "Partitioned start"; 0: none)
   std::size_t smoothing_moves = 0;    ///< accepted vertex moves of the final smoothing
   std::size_t shape_moves = 0;        ///< vertex moves of `improve_quad_shapes()` after the final smoothing (both objectives)
   double max_vertex_error = 0.;       ///< largest distance, relative to `d_B`, of a merged vertex to the input when it was placed

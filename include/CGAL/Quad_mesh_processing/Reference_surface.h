@@ -96,7 +96,20 @@ public:
    */
   template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
   explicit Reference_surface(const PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
-    : mesh_(new Triangle_mesh())
+    : Reference_surface(copy_of(pmesh, np))
+  {}
+
+  /// \cond SKIP_IN_MANUAL
+  // The two steps of the constructor above: copy_of() copies the mesh (not yet triangulated)
+  // and its curves, the constructor from the copy triangulates it and builds the trees. The
+  // second step can run on another thread while the input changes: the same object.
+  struct Copy
+  {
+    std::unique_ptr<Triangle_mesh> mesh;
+    std::vector<Segment_3> segments;
+  };
+  template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+  static Copy copy_of(const PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
@@ -106,15 +119,21 @@ public:
     auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pmesh));
     auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
                                 CGAL::Constant_property_map<typename boost::graph_traits<PolygonMesh>::edge_descriptor, bool>(false));
+    Copy c;
+    c.mesh.reset(new Triangle_mesh());
     for(auto e : edges(pmesh))
       if(get(ecm, e) || CGAL::is_border(e, pmesh))
       {
         const auto& a = get(vpm, source(e, pmesh));
         const auto& b = get(vpm, target(e, pmesh));
-        segments_.push_back(Segment_3(Point_3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())),
-                                      Point_3(CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z()))));
+        c.segments.push_back(Segment_3(Point_3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())),
+                                       Point_3(CGAL::to_double(b.x()), CGAL::to_double(b.y()), CGAL::to_double(b.z()))));
       }
-    CGAL::copy_face_graph(pmesh, *mesh_, parameters::vertex_point_map(vpm));
+    CGAL::copy_face_graph(pmesh, *c.mesh, parameters::vertex_point_map(vpm));
+    return c;
+  }
+  explicit Reference_surface(Copy&& c) : mesh_(std::move(c.mesh)), segments_(std::move(c.segments))
+  {
     if(!CGAL::is_triangle_mesh(*mesh_)) CGAL::Polygon_mesh_processing::triangulate_faces(*mesh_);
     tri_tree_.reset(new Tri_tree(faces(*mesh_).first, faces(*mesh_).second, *mesh_));
     tri_tree_->accelerate_distance_queries();
@@ -124,6 +143,7 @@ public:
       seg_tree_->accelerate_distance_queries();
     }
   }
+  /// \endcond
 
   /// the closest point of the reference surface to `p`.
   Point_3 project(const Point_3& p) const { return tri_tree_->closest_point(p); }

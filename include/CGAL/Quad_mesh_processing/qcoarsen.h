@@ -36,6 +36,7 @@ enum irregular_vertex_factor_t { irregular_vertex_factor };
 enum geometric_error_scale_t { geometric_error_scale };
 enum local_smoothing_iterations_t { local_smoothing_iterations };
 enum shape_iterations_t { shape_iterations };
+enum partition_face_count_t { partition_face_count };
 } // namespace internal_np
 
 namespace parameters {
@@ -53,6 +54,11 @@ CGAL_QMP_QC_PARAM(face_importance_map)
 /// a readable property map from faces to `std::array<double, 3>`: the alignment vector of each face
 /// (a null vector means no alignment). Default: `compute_curvature_attributes()`.
 CGAL_QMP_QC_PARAM(face_alignment_map)
+/// \ingroup PkgQuadMeshProcessingRef
+/// the smallest number of faces (`std::size_t`) for which `qcoarsen()` with a parallel
+/// `ConcurrencyTag` starts with two parts of the mesh simplified at the same time on two threads
+/// (see `qcoarsen()`, "Concurrency"); 0: never. Default: 100000.
+CGAL_QMP_QC_PARAM(partition_face_count)
 /// \ingroup PkgQuadMeshProcessingRef
 /// the constant `a` added to each factor of the qCoarsen cost (`double`). Default: 0.01.
 CGAL_QMP_QC_PARAM(cost_offset)
@@ -322,6 +328,7 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
       choose_parameter(get_parameter(np, internal_np::max_wide_detour_chain_length), s.max_wide_detour_chain_length);
   s.seed = choose_parameter(get_parameter(np, internal_np::random_seed), 0u);
   s.parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+  s.partition_face_count = choose_parameter(get_parameter(np, internal_np::partition_face_count), s.partition_face_count);
 
   VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, pmesh));
   GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
@@ -342,7 +349,7 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
                                      std::array<double, 3>{ { 0., 0., 0. } }));
   // the engine on `mesh` with the maps of `mesh`
   auto run_on = [&](PolygonMesh& mesh, auto mvpm, auto mecm, const auto& mimp, const auto& malign) {
-    internal::qCoarsen::Coarsener<PolygonMesh, decltype(mvpm), GT, decltype(mecm), Visitor> engine(mesh, mvpm, gt, mecm, vis, s);
+    internal::qCoarsen::Coarsener<PolygonMesh, decltype(mvpm), GT, decltype(mecm), Visitor> engine(mesh, mvpm, gt, mecm, &vis, s);
     engine.init_attributes(has_imp, has_align, mimp, malign);
     return engine.run();
   };

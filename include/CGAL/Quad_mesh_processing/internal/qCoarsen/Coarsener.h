@@ -26,14 +26,20 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/property_map.h>
 
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/Face_filtered_graph.h>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <thread>
+#include <type_traits>
 #include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -62,6 +68,9 @@ struct Settings
   unsigned int shape_iterations = 3; // sweeps of improve_quad_shapes() with the mean objective
   unsigned int seed = 0;
   bool parallel = false; // the reference of the final smoothing built on another thread (only with TBB)
+  // with `parallel`, meshes of at least this many faces are simplified in two parts on two
+  // threads first (see Coarsener::partitioned_queue()); 0: never
+  std::size_t partition_face_count = 100000;
 };
 
 typedef std::array<double, 3> Vec;
@@ -155,7 +164,7 @@ class Coarsener
   };
 
 public:
-  Coarsener(PolygonMesh& pm, VPM vpm, GT gt, ECM ecm, Visitor& vis, const Settings& s)
+  Coarsener(PolygonMesh& pm, VPM vpm, GT gt, ECM ecm, Visitor* vis, const Settings& s)
     : pm_(pm), vpm_(vpm), gt_(gt), ecm_(ecm), vis_(vis), s_(s), rng_(s.seed),
       imp_(get(CGAL::dynamic_vertex_property_t<double>(), pm)),
       align_(get(CGAL::dynamic_vertex_property_t<Vec>(), pm)),
@@ -176,6 +185,7 @@ public:
       if(first) { lo = hi = p; first = false; }
       for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
       put(vstamp_, v, 0);
+      put(vinfo_, v, 0);
       refresh_info(v);
     }
     for(int k = -8; k <= 8; ++k) irregular_pow_[std::size_t(k + 8)] = std::pow(s_.irregular_factor, double(k));
@@ -240,16 +250,11 @@ public:
       // (the same reference as below; bad input is detected here, before the simplification).
       if(parallel_ && !std::isfinite(s_.max_error) && has_finite_points())
       {
-        typedef typename Reference_surface<GT>::Triangle_mesh Ref_mesh;
-        std::shared_ptr<Ref_mesh> copy(new Ref_mesh());
-        std::vector<std::pair<halfedge_descriptor, typename Ref_mesh::Halfedge_index>> h2h;
-        CGAL::copy_face_graph(pm_, *copy, parameters::vertex_point_map(vpm_).halfedge_to_halfedge_output_iterator(std::back_inserter(h2h)));
-        auto feature = copy->template add_property_map<typename Ref_mesh::Edge_index, bool>("e:qmp_reference_feature", false).first;
-        for(const auto& hh : h2h)
-          if(get(ecm_, edge(hh.first, pm_))) put(feature, edge(hh.second, *copy), true);
-        ref_task_.run([this, copy, feature]() {
-          ref_.reset(new Reference_surface<GT>(*copy, parameters::edge_is_constrained_map(feature)));
-        });
+        // the copy here, the triangulation and the trees on the other thread: the same reference
+        // as below (a copy of a copy could triangulate its quads along the other diagonals)
+        std::shared_ptr<typename Reference_surface<GT>::Copy> copy(new typename Reference_surface<GT>::Copy(
+            Reference_surface<GT>::copy_of(pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_))));
+        ref_task_.run([this, copy]() { ref_.reset(new Reference_surface<GT>(std::move(*copy))); });
         ref_pending_ = true;
       }
       else
@@ -262,42 +267,21 @@ public:
   Simplification_report run()
   {
     const auto t1 = std::chrono::steady_clock::now();
-    bool cancelled = !vis_.on_started(static_cast<const PolygonMesh&>(pm_), nfaces_);
+    bool cancelled = !vis_->on_started(static_cast<const PolygonMesh&>(pm_), nfaces_);
     if(!cancelled && nfaces_ > s_.target)
     {
-      // initial queue: every face
-      std::vector<face_descriptor> all(faces(pm_).begin(), faces(pm_).end());
       // the heap stays below the compaction bound of push() (live entries: at most 4 per face)
       heap_.reserve(8 * nfaces_ + 1025);
-      push_candidates(all);
       const double total = double(nfaces_ - s_.target);
-      while(!heap_.empty())
+      const Partition_result pr = partitioned_queue(total);
+      cancelled = pr == Partition_result::cancelled;
+      if(pr == Partition_result::not_partitioned)
       {
-        if(nfaces_ <= s_.target) { report_.stop_reason = Simplification_report::target_reached; break; }
-        const Entry e = pop();
-        ++report_.queue_pops;
-        if((report_.queue_pops & 1023) == 0 &&
-           !vis_.on_progress(double(report_.faces_before - nfaces_) / (total > 0. ? total : 1.)))
-        { cancelled = true; break; }
-        if(is_stale(e)) { ++report_.stale_pops; continue; }
-        // the costs of candidates beyond the updated two-ring may have grown: re-evaluate before applying
-        double E;
-        ++report_.evaluations;
-        if(!(e.qe ? cost_qe(e.h, E) : cost_qu(e.h, E))) continue;
-        if(E > e.cost * (1. + 1e-12))
-        {
-          Entry r = e;
-          r.cost = E;
-          push(r);
-          ++report_.requeued;
-          continue;
-        }
-        const bool applied = e.qe ? apply_qe(e.h) : apply_qu(e.h);
-        if(!applied) continue;
-        if(!vis_.on_operation(static_cast<const PolygonMesh&>(pm_),
-                              e.qe ? Coarsening_operation::qe_merge : Coarsening_operation::qu_merge, nfaces_))
-        { cancelled = true; break; }
+        // initial queue: every face
+        std::vector<face_descriptor> all(faces(pm_).begin(), faces(pm_).end());
+        push_candidates(all);
       }
+      if(!cancelled) cancelled = !queue_loop(s_.target, total);
       if(!cancelled && nfaces_ <= s_.target) report_.stop_reason = Simplification_report::target_reached;
     }
     else if(!cancelled)
@@ -462,10 +446,350 @@ public:
       report_.time_smoothing = seconds_since(t2);
     }
     report_.faces_after = nfaces_;
-    vis_.on_progress(1.);
+    vis_->on_progress(1.);
     report_.time_total = seconds_since(t0_);
-    vis_.on_finished(report_);
+    vis_->on_finished(report_);
     return report_;
+  }
+
+  // Pops and applies candidates until at most `stop_at` faces are left or the queue is empty;
+  // false when the visitor (or, for the second part of partitioned_queue(), the first part's
+  // thread) cancelled. `total`: the number of faces to remove, for the progress.
+  bool queue_loop(std::size_t stop_at, double total)
+  {
+    while(!heap_.empty())
+    {
+      if(nfaces_ <= stop_at) break;
+      const Entry e = pop();
+      ++report_.queue_pops;
+      if((report_.queue_pops & 1023) == 0)
+      {
+        if(vis_ && !vis_->on_progress(double(progress_offset_ + report_.faces_before - nfaces_) / (total > 0. ? total : 1.)))
+          return false;
+        if(cancel_ && cancel_->load(std::memory_order_relaxed)) return false;
+      }
+      if(is_stale(e)) { ++report_.stale_pops; continue; }
+      // the costs of candidates beyond the updated two-ring may have grown: re-evaluate before applying
+      double E;
+      ++report_.evaluations;
+      if(!(e.qe ? cost_qe(e.h, E) : cost_qu(e.h, E))) continue;
+      if(E > e.cost * (1. + 1e-12))
+      {
+        Entry r = e;
+        r.cost = E;
+        push(r);
+        ++report_.requeued;
+        continue;
+      }
+      const bool applied = e.qe ? apply_qe(e.h) : apply_qu(e.h);
+      if(!applied) continue;
+      if(vis_ && !progress_only_ && !vis_->on_operation(static_cast<const PolygonMesh&>(pm_),
+                                     e.qe ? Coarsening_operation::qe_merge : Coarsening_operation::qu_merge, nfaces_))
+        return false;
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------- partitioned queue
+  enum class Partition_result { not_partitioned, partitioned, cancelled };
+  typedef typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type Internal_VPM;
+  typedef typename boost::property_map<PolygonMesh, CGAL::dynamic_edge_property_t<bool>>::type Dynamic_ECM;
+  typedef Static_boolean_property_map<edge_descriptor, false> No_ECM;
+  static constexpr bool can_partition = std::is_default_constructible<PolygonMesh>::value &&
+                                        std::is_same<VPM, Internal_VPM>::value &&
+                                        (std::is_same<ECM, Dynamic_ECM>::value || std::is_same<ECM, No_ECM>::value);
+
+  // The faces of `fs` (side 0) and the others (side 1) make two parts whose meshes are
+  // manifold: no vertex has two fans of faces of one side. Returns false if the repairs (all
+  // faces around such a vertex go to the side of its first face) did not converge.
+  template <typename Side>
+  bool repair_sides(Side side) const
+  {
+    for(int pass = 0; pass < 16; ++pass)
+    {
+      bool changed = false;
+      for(vertex_descriptor v : vertices(pm_))
+      {
+        int runs[2] = { 0, 0 }, first = -2, prev = -2;
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+        {
+          const int l = is_border(h, pm_) ? -1 : get(side, face(h, pm_));
+          if(first == -2) first = l;
+          if(l >= 0 && l != prev) ++runs[l];
+          prev = l;
+        }
+        // the cyclic sequence: a run that wraps around was counted twice
+        if(first >= 0 && first == prev && (runs[first] > 1)) --runs[first];
+        if(runs[0] <= 1 && runs[1] <= 1) continue;
+        int to = -1;
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+          if(!is_border(h, pm_)) { if(to < 0) to = get(side, face(h, pm_)); put(side, face(h, pm_), to); }
+        changed = true;
+      }
+      if(!changed) return true;
+    }
+    return false;
+  }
+
+  // Meshes of at least Settings::partition_face_count faces without an error bound (the second
+  // part has no reference surface) are first simplified in two parts: the faces are split at the
+  // median of their centroids along the longest side of the bounding box, the second part is
+  // copied into its own mesh, and each part is simplified by the queue of the rules above to its
+  // share of the target plus the number of edges between the parts. The vertices of the other
+  // part's faces are frozen (the first part simplifies `pm_` in place, the second its copy), so
+  // the seam between them stays as it is. With `parallel_` the parts run on two threads, else
+  // one after the other: the same result, which does not depend on the threads' timing. The
+  // second part's result then replaces its faces in `pm_`, with its attributes, and the queue
+  // goes on over the whole mesh (every face evaluated again) to the target: it starts with the
+  // small quads along the seam.
+  Partition_result partitioned_queue(double total)
+  {
+    if constexpr(!can_partition)
+      return Partition_result::not_partitioned;
+    else
+    {
+      if(s_.partition_face_count == 0 || nfaces_ < s_.partition_face_count ||
+         std::isfinite(s_.max_error) || 2 * s_.target > nfaces_)
+        return Partition_result::not_partitioned;
+      const std::vector<face_descriptor> fs(faces(pm_).begin(), faces(pm_).end());
+      // the longest axis of the bounding box
+      Vec lo{ { 0., 0., 0. } }, hi = lo;
+      bool first = true;
+      for(vertex_descriptor v : vertices(pm_))
+      {
+        const Vec p = P(v);
+        if(first) { lo = hi = p; first = false; }
+        for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
+      }
+      int axis = 0;
+      for(int k = 1; k < 3; ++k)
+        if(hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+      std::vector<std::pair<double, std::size_t>> key(fs.size());
+      for(std::size_t i = 0; i < fs.size(); ++i)
+      {
+        double c = 0.;
+        int n = 0;
+        for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(fs[i], pm_), pm_)) { c += P(w)[axis]; ++n; }
+        key[i] = std::make_pair(c / double((std::max)(n, 1)), i);
+      }
+      const std::size_t half = fs.size() / 2;
+      std::nth_element(key.begin(), key.begin() + std::ptrdiff_t(half), key.end());
+      auto side = get(CGAL::dynamic_face_property_t<int>(), pm_);
+      for(std::size_t r = 0; r < key.size(); ++r) put(side, fs[key[r].second], r < half ? 0 : 1);
+      if(!repair_sides(side)) return Partition_result::not_partitioned;
+      std::vector<face_descriptor> part_a, part_b;
+      for(face_descriptor f : fs) (get(side, f) == 0 ? part_a : part_b).push_back(f);
+      if(4 * part_a.size() < fs.size() || 4 * part_b.size() < fs.size()) return Partition_result::not_partitioned;
+
+      // frozen in pm_: every vertex of a face of the second part; the seam: those of both parts
+      auto seam = get(CGAL::dynamic_vertex_property_t<bool>(), pm_);
+      std::size_t seam_edges = 0;
+      for(vertex_descriptor v : vertices(pm_))
+      {
+        bool in_a = false, in_b = false;
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm_))
+          if(!is_border(h, pm_)) (get(side, face(h, pm_)) == 0 ? in_a : in_b) = true;
+        put(seam, v, in_a && in_b);
+        set_frozen(v, in_b);
+      }
+      for(face_descriptor f : part_a)
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm_), pm_))
+          if(!is_border(opposite(h, pm_), pm_) && get(side, face(opposite(h, pm_), pm_)) == 1) ++seam_edges;
+      has_frozen_ = true;
+      report_.partition_seam_edges = seam_edges;
+
+      // the second part's mesh, its maps and its engine (no visitor, no final phase)
+      PolygonMesh bm;
+      CGAL::Face_filtered_graph<PolygonMesh> ffg(pm_, part_b);
+      std::vector<std::pair<vertex_descriptor, vertex_descriptor>> v2v;
+      std::vector<std::pair<halfedge_descriptor, halfedge_descriptor>> h2h;
+      CGAL::copy_face_graph(ffg, bm,
+                            parameters::vertex_point_map(vpm_).vertex_to_vertex_output_iterator(std::back_inserter(v2v))
+                                .halfedge_to_halfedge_output_iterator(std::back_inserter(h2h)));
+      ECM becm = part_ecm(bm);
+      if constexpr(std::is_same<ECM, Dynamic_ECM>::value)
+      {
+        for(edge_descriptor e : edges(bm)) put(becm, e, false);
+        for(const auto& hh : h2h)
+          if(get(ecm_, edge(hh.first, pm_))) put(becm, edge(hh.second, bm), true);
+      }
+      Settings sb = s_;
+      const auto share = [&](std::size_t n) {
+        return std::size_t(double(s_.target) * double(n) / double(fs.size()) + 0.5) + seam_edges;
+      };
+      sb.target = share(part_b.size());
+      sb.seed = s_.seed + 1;
+      sb.parallel = false;
+      sb.partition_face_count = 0;
+      sb.smoothing_iterations = 0;
+      Coarsener part(bm, get(CGAL::vertex_point, bm), gt_, becm, static_cast<Visitor*>(nullptr), sb);
+      part.adopt(*this, v2v, seam);
+      const std::size_t stop_a = part_b.size() + share(part_a.size());
+      bool ok = true;
+      auto run_part = [&part, &sb, total]() {
+        std::vector<face_descriptor> all(faces(part.pm_).begin(), faces(part.pm_).end());
+        part.heap_.reserve(8 * all.size() + 1025);
+        part.push_candidates(all);
+        return part.queue_loop(sb.target, total);
+      };
+      if(parallel_)
+      {
+        std::atomic<bool> cancel(false);
+        part.cancel_ = &cancel;
+        std::exception_ptr error;
+        std::thread worker([&run_part, &error]() {
+          try { run_part(); }
+          catch(...) { error = std::current_exception(); }
+        });
+        try
+        {
+          push_candidates(part_a);
+          ok = queue_loop(stop_a, total);
+        }
+        catch(...)
+        {
+          cancel = true;
+          worker.join();
+          throw;
+        }
+        if(!ok) cancel = true;
+        worker.join();
+        if(error) std::rethrow_exception(error);
+      }
+      else
+      {
+        // the same parts, one after the other: the same result
+        push_candidates(part_a);
+        ok = queue_loop(stop_a, total);
+        if(ok)
+        {
+          part.vis_ = vis_;
+          part.progress_only_ = true;
+          part.progress_offset_ = report_.faces_before - nfaces_;
+          ok = run_part();
+        }
+      }
+      absorb(part, part_b, v2v, seam);
+      return ok ? Partition_result::partitioned : Partition_result::cancelled;
+    }
+  }
+
+  template <typename M = PolygonMesh>
+  static ECM part_ecm(M& bm)
+  {
+    if constexpr(std::is_same<ECM, Dynamic_ECM>::value) return get(CGAL::dynamic_edge_property_t<bool>(), bm);
+    else return ECM();
+  }
+
+  // the attributes of the vertices of the second part's mesh (v2v: vertex of `whole` -> vertex
+  // of pm_) and its frozen vertices, those of the seam
+  template <typename SeamMap>
+  void adopt(const Coarsener& whole, const std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& v2v, SeamMap seam)
+  {
+    quadrics_.reset(new Quad_quadrics<PolygonMesh>(pm_, 1., parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
+    for(const auto& vv : v2v)
+    {
+      put(imp_, vv.second, get(whole.imp_, vv.first));
+      put(align_, vv.second, get(whole.align_, vv.first));
+      quadrics_->set(vv.second, (*whole.quadrics_)[vv.first]);
+      set_frozen(vv.second, get(seam, vv.first));
+    }
+    has_frozen_ = true;
+  }
+
+  // Replaces the faces `part_b` of pm_ by the faces of the simplified second part (v2v: vertex
+  // of pm_ -> vertex of the part's mesh as it was copied; seam: the vertices of pm_ on both
+  // parts), with the part's attributes, points
+  // and feature edges; unfreezes every vertex, adds the part's counts to the report and queues
+  // every face again.
+  template <typename SeamMap>
+  void absorb(Coarsener& part, const std::vector<face_descriptor>& part_b,
+              const std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& v2v, SeamMap seam)
+  {
+    PolygonMesh& bm = part.pm_;
+    // vertex of the part's mesh -> vertex of pm_ (the seam vertices, which the part kept)
+    auto b2p = get(CGAL::dynamic_vertex_property_t<vertex_descriptor>(), bm);
+    for(vertex_descriptor w : vertices(bm)) put(b2p, w, GTr::null_vertex());
+    for(const auto& vv : v2v) // (the part's other vertices of v2v may be gone)
+      if(get(seam, vv.first)) put(b2p, vv.second, vv.first);
+    for(face_descriptor f : part_b) CGAL::Euler::remove_face(halfedge(f, pm_), pm_);
+    for(vertex_descriptor w : vertices(bm))
+    {
+      if(get(b2p, w) != GTr::null_vertex()) continue;
+      const vertex_descriptor v = add_vertex(pm_);
+      put(b2p, w, v);
+      put(vpm_, v, get(part.vpm_, w));
+      put(imp_, v, get(part.imp_, w));
+      put(align_, v, get(part.align_, w));
+      quadrics_->set(v, (*part.quadrics_)[w]);
+      put(vstamp_, v, 0);
+      put(vinfo_, v, 0);
+    }
+    // the faces in the order of a search from the seam, so that each one is added next to
+    // those already there
+    auto added = get(CGAL::dynamic_face_property_t<bool>(), bm);
+    std::vector<face_descriptor> order, seeds;
+    for(face_descriptor f : faces(bm))
+    {
+      put(added, f, false);
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, bm), bm))
+        if(is_border(opposite(h, bm), bm) && part.is_frozen_v(source(h, bm)) && part.is_frozen_v(target(h, bm)))
+        { seeds.push_back(f); break; }
+    }
+    for(face_descriptor f : faces(bm)) seeds.push_back(f); // parts without a seam
+    std::vector<vertex_descriptor> vs;
+    for(face_descriptor s : seeds)
+    {
+      if(get(added, s)) continue;
+      put(added, s, true);
+      std::size_t i = order.size();
+      order.push_back(s);
+      for(; i < order.size(); ++i)
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(order[i], bm), bm))
+        {
+          const halfedge_descriptor o = opposite(h, bm);
+          if(is_border(o, bm) || get(added, face(o, bm))) continue;
+          put(added, face(o, bm), true);
+          order.push_back(face(o, bm));
+        }
+    }
+    for(face_descriptor f : order)
+    {
+      vs.clear();
+      for(vertex_descriptor w : CGAL::vertices_around_face(halfedge(f, bm), bm)) vs.push_back(get(b2p, w));
+      const face_descriptor g = CGAL::Euler::add_face(vs, pm_);
+      if(g == GTr::null_face())
+        throw std::logic_error("qcoarsen: the second part of the partitioned queue could not be put back");
+      // every edge of the new face (a new edge can have the descriptor, hence the value, of a
+      // removed one)
+      if constexpr(std::is_same<ECM, Dynamic_ECM>::value)
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, bm), bm))
+        {
+          const auto ph = halfedge(get(b2p, source(h, bm)), get(b2p, target(h, bm)), pm_);
+          if(ph.second) put(ecm_, edge(ph.first, pm_), bool(get(part.ecm_, edge(h, bm))));
+        }
+    }
+    has_frozen_ = false;
+    nfaces_ = 0;
+    for(vertex_descriptor v : vertices(pm_)) { set_frozen(v, false); refresh_info(v); }
+    for(face_descriptor f : faces(pm_)) { put(fstamp_, f, 0); put(acache_, f, Alignment_cache()); ++nfaces_; }
+    for(edge_descriptor e : edges(pm_)) put(estamp_, e, 0);
+    const Simplification_report& r = part.report_;
+    report_.qe_merges += r.qe_merges;
+    report_.qu_merges += r.qu_merges;
+    for(std::size_t k = 0; k < report_.refusals.size(); ++k) report_.refusals[k] += r.refusals[k];
+    report_.quality_refusals += r.quality_refusals;
+    report_.edge_rotations += r.edge_rotations;
+    report_.rotation_refusals += r.rotation_refusals;
+    report_.rotation_quality_refusals += r.rotation_quality_refusals;
+    report_.queue_pops += r.queue_pops;
+    report_.stale_pops += r.stale_pops;
+    report_.evaluations += r.evaluations;
+    report_.requeued += r.requeued;
+    heap_.clear();
+    compacted_size_ = 0;
+    std::vector<face_descriptor> all(faces(pm_).begin(), faces(pm_).end());
+    push_candidates(all);
   }
 
   // the chordal-error guard of the rotations of improve_valences_by_edge_rotations_if(), its
@@ -481,9 +805,12 @@ public:
   static Vec to_vec(const Point& p) { return Vec{ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } }; }
   Vec P(vertex_descriptor v) const { return to_vec(get(vpm_, v)); }
 
-  // cached per vertex: valence * 4 + 2 * (feature vertex) + (border vertex); refreshed for
-  // every vertex of the faces around the kept vertices after each operation, which holds
-  // every vertex whose valence, border or feature status can have changed
+  // cached per vertex: valence * 8 + 4 * (frozen) + 2 * (feature vertex) + (border vertex);
+  // refreshed for every vertex of the faces around the kept vertices after each operation,
+  // which holds every vertex whose valence, border or feature status can have changed. A
+  // frozen vertex (only in partitioned_queue()) is not moved, and no operation changes its
+  // faces: every candidate with a frozen vertex among those it merges or whose faces it
+  // changes is refused.
   void refresh_info(vertex_descriptor v)
   {
     int n = 0;
@@ -494,11 +821,13 @@ public:
       if(!border && (is_border(h, pm_) || is_border(opposite(h, pm_), pm_))) border = true;
       if(!feature && get(ecm_, edge(h, pm_))) feature = true;
     }
-    put(vinfo_, v, 4 * n + (feature ? 2 : 0) + (border ? 1 : 0));
+    put(vinfo_, v, 8 * n + (get(vinfo_, v) & 4) + (feature ? 2 : 0) + (border ? 1 : 0));
   }
   bool is_border_v(vertex_descriptor v) const { return (get(vinfo_, v) & 1) != 0; }
   bool is_feature_v(vertex_descriptor v) const { return (get(vinfo_, v) & 2) != 0; }
-  bool is_constrained_v(vertex_descriptor v) const { return (get(vinfo_, v) & 3) != 0; }
+  bool is_constrained_v(vertex_descriptor v) const { return (get(vinfo_, v) & 7) != 0; }
+  bool is_frozen_v(vertex_descriptor v) const { return (get(vinfo_, v) & 4) != 0; }
+  void set_frozen(vertex_descriptor v, bool z) { put(vinfo_, v, (get(vinfo_, v) & ~4) | (z ? 4 : 0)); }
 
   // QEM position of the merge of u and w (the operators override it for constrained vertices)
   Vec qem_position(vertex_descriptor u, vertex_descriptor w) const
@@ -652,7 +981,7 @@ public:
     return g * g;
   }
 
-  std::size_t val(vertex_descriptor v) const { return std::size_t(get(vinfo_, v) >> 2); }
+  std::size_t val(vertex_descriptor v) const { return std::size_t(get(vinfo_, v) >> 3); }
 
   // ---------------------------------------------------------------- candidate costs
   // quMerge of source(h) and target(next(h)); false if obviously invalid
@@ -661,6 +990,7 @@ public:
     Valence_set before_, after_;
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_);
+    if(has_frozen_ && (is_frozen_v(a) || is_frozen_v(b) || is_frozen_v(c) || is_frozen_v(d))) return false;
     const bool ba = is_border_v(a), bc = is_border_v(c);
     if(ba && bc) return false;
     const bool ca = ba || is_feature_v(a), cc = bc || is_feature_v(c);
@@ -805,6 +1135,9 @@ public:
     const vertex_descriptor a = source(h, pm_), b = target(h, pm_), c = target(next(h, pm_), pm_),
                             d = target(next(next(h, pm_), pm_), pm_), e = target(next(h2, pm_), pm_),
                             g = target(next(next(h2, pm_), pm_), pm_);
+    if(has_frozen_)
+      for(vertex_descriptor v : { a, b, c, d, e, g })
+        if(is_frozen_v(v)) return false;
     Valence_set before_, after_;
     for(vertex_descriptor v : { a, b, c, d, e, g }) before_.add(int(val(v)), is_border_v(v));
     after_.add(int(val(d)) + int(val(e)) - 3, is_border_v(a));
@@ -1004,6 +1337,10 @@ public:
   bool try_rotate(halfedge_descriptor h, std::vector<vertex_descriptor>* touched)
   {
     if(is_border(h, pm_) || is_border(opposite(h, pm_), pm_) || get(ecm_, edge(h, pm_))) return false;
+    if(has_frozen_)
+      for(halfedge_descriptor g : { h, opposite(h, pm_) })
+        for(halfedge_descriptor k : CGAL::halfedges_around_face(g, pm_))
+          if(is_frozen_v(target(k, pm_))) return false;
     int g1 = 0, g2 = 0;
     const bool ok1 = rotation_gain(h, 1, g1), ok2 = rotation_gain(h, 2, g2);
     if(!ok1 && !ok2) return false;
@@ -1165,7 +1502,7 @@ public:
   void refused(bool qe, const Operation_result& r)
   {
     ++report_.refusals[std::size_t(r.status())];
-    vis_.on_refused(qe ? Coarsening_operation::qe_merge : Coarsening_operation::qu_merge, r.status());
+    if(vis_ && !progress_only_) vis_->on_refused(qe ? Coarsening_operation::qe_merge : Coarsening_operation::qu_merge, r.status());
   }
 
   bool apply_qu(halfedge_descriptor h)
@@ -1311,7 +1648,7 @@ private:
   VPM vpm_;
   GT gt_;
   ECM ecm_;
-  Visitor& vis_;
+  Visitor* vis_; // null for the second part of partitioned_queue()
   Settings s_;
   CGAL::Random rng_;
   VDouble imp_;
@@ -1327,6 +1664,10 @@ private:
   tbb::task_group ref_task_; // builds ref_ (see init_attributes())
 #endif
   bool ref_pending_ = false;
+  bool has_frozen_ = false; // some vertices are frozen (partitioned_queue())
+  std::atomic<bool>* cancel_ = nullptr; // set by the first part's thread to cancel the second part
+  bool progress_only_ = false; // the second part run after the first one: on_progress() only
+  std::size_t progress_offset_ = 0; // faces removed before this engine's queue (by the first part)
   std::vector<Entry> heap_; // a binary min-heap (std::push_heap / std::pop_heap with std::greater)
   std::size_t compacted_size_ = 0; // heap size after the last compaction
   bool parallel_ = false; // build the reference of the final smoothing on another thread (TBB)
