@@ -17,6 +17,7 @@
 #include <CGAL/Quad_mesh_processing/internal/spatially_sorted_copy.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -860,6 +861,22 @@ void test_partition()
     { "split icosahedron 3", [](Mesh& m) { QMP::make_split_icosahedron(3, m); }, false },
     { "grid 40x40", [](Mesh& m) { QMP::make_quad_grid(40, 40, m, 40., 40.); }, false },
     { "torus 48x32", [](Mesh& m) { QMP::make_quad_torus(48, 32, m, 2., 0.7); }, false },
+    // two components, one in each part: no seam
+    { "two tori",
+      [](Mesh& m) {
+        QMP::make_quad_torus(24, 16, m, 2., 0.7);
+        Mesh other;
+        QMP::make_quad_torus(24, 16, other, 2., 0.7);
+        auto vpm = get(CGAL::vertex_point, other);
+        typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
+        for(auto v : vertices(other))
+        {
+          const Point p = get(vpm, v);
+          put(vpm, v, Point(p.x() + 10., p.y(), p.z()));
+        }
+        CGAL::copy_face_graph(other, m);
+      },
+      false },
     { "split cube 8 with features",
       [](Mesh& m) {
         QMP::make_quad_cube(8, m, 8.);
@@ -894,7 +911,7 @@ void test_partition()
     r[1] = QMP::qcoarsen(m[1], np(1, 500));
     r[2] = QMP::qcoarsen(m[2], np(2, 500));
     r[3] = QMP::qcoarsen(m[3], np(3, 0));
-    QMP_EXPECT(r[0].partition_seam_edges > 0, what << ": partitioned");
+    QMP_EXPECT(r[0].partition_seam_edges > 0 || c.name == "two tori", what << ": partitioned");
     QMP_EXPECT_EQ(r[3].partition_seam_edges, std::size_t(0), what << ": partition_face_count(0): not partitioned");
     for(int i = 0; i < 3; ++i)
     {

@@ -108,12 +108,15 @@ struct Quad_coarsening_visitor_base
   /// called once before the first operation with the initial face count; `false` cancels.
   template <typename PolygonMesh>
   bool on_started(const PolygonMesh&, std::size_t /*faces*/) { return true; }
-  /// called after each applied operation with the current face count; `false` cancels.
+  /// called after each applied operation with the current face count; `false` cancels. (Not
+  /// for the operations of the second part of a partitioned start, see `qcoarsen()`.)
   template <typename PolygonMesh>
   bool on_operation(const PolygonMesh&, Coarsening_operation /*op*/, std::size_t /*faces*/) { return true; }
-  /// called when an operator refuses a candidate taken from the queue.
+  /// called when an operator refuses a candidate taken from the queue (not in the second part
+  /// of a partitioned start).
   void on_refused(Coarsening_operation /*op*/, Operation_status /*reason*/) {}
   /// called every 1024 queue pops and at the end, with the fraction of the work done in `[0, 1]`; `false` cancels.
+  /// (In a partitioned start on two threads, for the pops of the first part only, on the caller's thread.)
   bool on_progress(double /*fraction*/) { return true; }
   /// called once at the end (also after a cancel), with the report.
   void on_finished(const Simplification_report&) {}

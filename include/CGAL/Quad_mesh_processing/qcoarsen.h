@@ -55,9 +55,9 @@ CGAL_QMP_QC_PARAM(face_importance_map)
 /// (a null vector means no alignment). Default: `compute_curvature_attributes()`.
 CGAL_QMP_QC_PARAM(face_alignment_map)
 /// \ingroup PkgQuadMeshProcessingRef
-/// the smallest number of faces (`std::size_t`) for which `qcoarsen()` with a parallel
-/// `ConcurrencyTag` starts with two parts of the mesh simplified at the same time on two threads
-/// (see `qcoarsen()`, "Concurrency"); 0: never. Default: 100000.
+/// the smallest number of faces (`std::size_t`) for which `qcoarsen()` starts with two parts of
+/// the mesh simplified separately, at the same time on two threads with a parallel
+/// `ConcurrencyTag` (see `qcoarsen()`, "Partitioned start"); 0: never. Default: 100000.
 CGAL_QMP_QC_PARAM(partition_face_count)
 /// \ingroup PkgQuadMeshProcessingRef
 /// the constant `a` added to each factor of the qCoarsen cost (`double`). Default: 0.01.
@@ -251,12 +251,37 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * drawn from `random_seed`, all traversals follow the mesh's own orders (with spatial
  * sorting, the orders of the copy).
  *
+ * <b>Partitioned start.</b> A mesh of at least `partition_face_count` faces (default 100000)
+ * with a target below half its faces and no `max_relative_error` is first simplified in two
+ * parts. Its faces are split at the median of their centroids along the longest side of the
+ * bounding box (faces around a vertex that would have two fans of one part change sides). The
+ * second part is copied into a mesh of its own; each part is simplified by the queue above, to
+ * its share of the target plus the number of edges between the parts, while the vertices of the
+ * faces of the other part stay frozen: no candidate that merges them or changes their faces is
+ * queued, and they do not move. So the seam between the parts is unchanged. The second part's
+ * result then replaces its faces in the mesh, with its vertices' attributes and feature edges,
+ * and the queue goes on over the whole mesh (every candidate evaluated again) to the target,
+ * starting with the fine quads along the seam. Each part has its own tie-breaking numbers (seeds
+ * `random_seed` and `random_seed + 1`). With a parallel `ConcurrencyTag` the two parts run at
+ * the same time on two threads, with `CGAL::Sequential_tag` one after the other: the result is
+ * the same. The visitor's `on_operation()` and `on_refused()` are called for the operations of
+ * the first part and of the whole-mesh queue, not for those of the second part (whose face
+ * count is not the mesh's); the report counts them all, and `partition_seam_edges` is the number
+ * of edges between the parts. Cancelling from the visitor stops both parts and leaves a valid
+ * mesh. The costs of both parts are those of the whole mesh (its `d_B`, its attributes and
+ * quadrics). Measured on the split of CGAL's `bunny00.off` (226,224 quads) to 10,000 quads on 2
+ * cores: 9.1 s -> 6.4 s, 94.15 -> 94.31 % ideal vertices, Hausdorff error 0.0055 -> 0.0042 d_B;
+ * issue 4's inputs at 1/4 (armadillo and bunny00 are partitioned): armadillo 94.27 -> 94.08 %,
+ * bunny00 94.10 -> 93.98 %; at 1/16 94.64 -> 94.38 % and 94.48 -> 94.58 %. On small meshes the
+ * seam costs more (a 48 x 32 torus to 1/4 with `partition_face_count(500)`: 97.9 -> 94.3 %),
+ * hence the threshold.
+ *
  * <b>Concurrency.</b> With `CGAL::Parallel_tag` (the default `CGAL::Parallel_if_available_tag`
- * is it when \cgal is linked with TBB) and no `max_relative_error`, the reference surface of
- * the final smoothing (an AABB tree of a copy of the input) is built on another thread while
- * the simplification runs; the result is identical to the sequential one. (The default
- * attributes are estimated on several threads whenever TBB is linked, see
- * `compute_curvature_attributes()`.)
+ * is it when \cgal is linked with TBB) the two parts of the partitioned start run on two
+ * threads, and, without `max_relative_error`, the reference surface of the final smoothing (an
+ * AABB tree of a copy of the input) is built on another thread while the simplification runs.
+ * The result is identical to the sequential one. (The default attributes are estimated on
+ * several threads whenever TBB is linked, see `compute_curvature_attributes()`.)
  *
  * \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
  *         `CGAL::Parallel_if_available_tag`
@@ -280,6 +305,7 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  *   \cgalParamNBegin{shape_iterations} \cgalParamDescription{sweeps of the mean-quality shape improvement after the final smoothing (0: none)} \cgalParamDefault{3} \cgalParamNEnd
  *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()`: the longest wide detour of a last round of rotations (0 or 1: no such round)} \cgalParamDefault{6} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a visitor with the hooks of `Quad_coarsening_visitor_base`; pass `std::ref(v)` to keep its state in `v` (otherwise a copy is used)} \cgalParamDefault{`Quad_coarsening_visitor_base()`} \cgalParamNEnd
+ *   \cgalParamNBegin{partition_face_count} \cgalParamDescription{`Quad_mesh_processing::parameters::partition_face_count()`: the smallest mesh simplified in two parts first (see above; 0: never)} \cgalParamDefault{100000} \cgalParamNEnd
  *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{whether to simplify a spatially sorted copy (see above); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{random_seed} \cgalParamDescription{seed of the tie-breaking between equal costs (`unsigned int`)} \cgalParamDefault{0} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd

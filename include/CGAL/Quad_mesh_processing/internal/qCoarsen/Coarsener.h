@@ -535,7 +535,8 @@ public:
   // part has no reference surface) are first simplified in two parts: the faces are split at the
   // median of their centroids along the longest side of the bounding box, the second part is
   // copied into its own mesh, and each part is simplified by the queue of the rules above to its
-  // share of the target plus the number of edges between the parts. The vertices of the other
+  // share of the target plus the number of edges between the parts and 8 (each part stops within
+  // an operation of its target: the queue over the whole mesh reaches the target). The vertices of the other
   // part's faces are frozen (the first part simplifies `pm_` in place, the second its copy), so
   // the seam between them stays as it is. With `parallel_` the parts run on two threads, else
   // one after the other: the same result, which does not depend on the threads' timing. The
@@ -615,7 +616,7 @@ public:
       }
       Settings sb = s_;
       const auto share = [&](std::size_t n) {
-        return std::size_t(double(s_.target) * double(n) / double(fs.size()) + 0.5) + seam_edges;
+        return std::size_t(double(s_.target) * double(n) / double(fs.size()) + 0.5) + seam_edges + 8;
       };
       sb.target = share(part_b.size());
       sb.seed = s_.seed + 1;
@@ -682,10 +683,12 @@ public:
   }
 
   // the attributes of the vertices of the second part's mesh (v2v: vertex of `whole` -> vertex
-  // of pm_) and its frozen vertices, those of the seam
+  // of pm_), its frozen vertices, those of the seam, and the whole mesh's d_B
   template <typename SeamMap>
   void adopt(const Coarsener& whole, const std::vector<std::pair<vertex_descriptor, vertex_descriptor>>& v2v, SeamMap seam)
   {
+    // the whole mesh's d_B, which scales the D term and the error factor of the costs
+    diag_ = whole.diag_;
     quadrics_.reset(new Quad_quadrics<PolygonMesh>(pm_, 1., parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
     for(const auto& vv : v2v)
     {
