@@ -6,3 +6,6 @@ qmp_add_test(test_operators_random_long SOURCES test_operators_random.cpp ARGS 2
 qmp_add_test(test_operators_features)
 qmp_add_test(test_operators_rotate)
 qmp_add_test(test_operators_flat_map)
+# qcoarsen()'s partitioned start (remove and add faces, a second thread): here, in a suite that the
+# sanitized build runs
+qmp_add_test(test_operators_partition)
