@@ -68,8 +68,8 @@ struct Settings
   unsigned int shape_iterations = 3; // sweeps of improve_quad_shapes() with the mean objective
   unsigned int seed = 0;
   bool parallel = false; // the reference of the final smoothing built on another thread (only with TBB)
-  // with `parallel`, meshes of at least this many faces are simplified in two parts on two
-  // threads first (see Coarsener::partitioned_queue()); 0: never
+  // meshes of at least this many faces are simplified in two parts first, on two threads with
+  // `parallel` (see Coarsener::partitioned_queue()); 0: never
   std::size_t partition_face_count = 100000;
 };
 
@@ -178,7 +178,8 @@ public:
     t0_ = std::chrono::steady_clock::now();
     parallel_ = s.parallel;
     bool first = true;
-    Vec lo{ { 0., 0., 0. } }, hi = lo;
+    Vec& lo = bbox_lo_;
+    Vec& hi = bbox_hi_;
     for(vertex_descriptor v : vertices(pm_))
     {
       const Vec p = P(v);
@@ -553,18 +554,10 @@ public:
          std::isfinite(s_.max_error) || 2 * s_.target > nfaces_)
         return Partition_result::not_partitioned;
       const std::vector<face_descriptor> fs(faces(pm_).begin(), faces(pm_).end());
-      // the longest axis of the bounding box
-      Vec lo{ { 0., 0., 0. } }, hi = lo;
-      bool first = true;
-      for(vertex_descriptor v : vertices(pm_))
-      {
-        const Vec p = P(v);
-        if(first) { lo = hi = p; first = false; }
-        for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
-      }
+      // the longest axis of the input's bounding box (the points have not moved yet)
       int axis = 0;
       for(int k = 1; k < 3; ++k)
-        if(hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+        if(bbox_hi_[k] - bbox_lo_[k] > bbox_hi_[axis] - bbox_lo_[axis]) axis = k;
       std::vector<std::pair<double, std::size_t>> key(fs.size());
       for(std::size_t i = 0; i < fs.size(); ++i)
       {
@@ -731,19 +724,10 @@ public:
     // the faces in the order of a search from the seam, so that each one is added next to
     // those already there
     auto added = get(CGAL::dynamic_face_property_t<bool>(), bm);
-    std::vector<face_descriptor> order, seeds;
-    for(face_descriptor f : faces(bm))
-    {
-      put(added, f, false);
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, bm), bm))
-        if(is_border(opposite(h, bm), bm) && part.is_frozen_v(source(h, bm)) && part.is_frozen_v(target(h, bm)))
-        { seeds.push_back(f); break; }
-    }
-    for(face_descriptor f : faces(bm)) seeds.push_back(f); // parts without a seam
-    std::vector<vertex_descriptor> vs;
-    for(face_descriptor s : seeds)
-    {
-      if(get(added, s)) continue;
+    for(face_descriptor f : faces(bm)) put(added, f, false);
+    std::vector<face_descriptor> order;
+    auto grow_from = [&](face_descriptor s) {
+      if(get(added, s)) return;
       put(added, s, true);
       std::size_t i = order.size();
       order.push_back(s);
@@ -755,7 +739,14 @@ public:
           put(added, face(o, bm), true);
           order.push_back(face(o, bm));
         }
-    }
+    };
+    // from the faces on a seam edge, then from any face left (the components without a seam)
+    for(face_descriptor f : faces(bm))
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, bm), bm))
+        if(is_border(opposite(h, bm), bm) && part.is_frozen_v(source(h, bm)) && part.is_frozen_v(target(h, bm)))
+        { grow_from(f); break; }
+    for(face_descriptor f : faces(bm)) grow_from(f);
+    std::vector<vertex_descriptor> vs;
     for(face_descriptor f : order)
     {
       vs.clear();
@@ -1679,7 +1670,8 @@ private:
   std::vector<halfedge_descriptor> buf_h_;
   Operators::Edge_rotation_plan<PolygonMesh, Point> rot_plan_;
   std::vector<std::array<double, 3>> ring_n_;
-  double diag_ = 1.;
+  Vec bbox_lo_{ { 0., 0., 0. } }, bbox_hi_{ { 0., 0., 0. } }; // the input's bounding box
+  double diag_ = 1.; // its diagonal
   static constexpr double quality_bound_ = Operators::default_quality_bound;
   static constexpr double rotation_quality_ = Operators::default_rotation_quality_bound;
   std::array<double, 17> irregular_pow_; // irregular_factor^k for k = -8..8
