@@ -15,6 +15,7 @@
 //                      [--vcm-offset 5,10] [--vcm-convolution 3,6]   (VCM radii, x spacing)
 //                      [--write-points PREFIX] [--diagnose] [--breakdown] [--denoise N]
 //                      [--stride K]   (candidate_stride(K); without it the library's automatic choice)
+//                      [--fold-gain G] (fold_gain(G); without it the library's default, 0 turns the test off)
 //
 // --diagnose runs the stages one at a time and
 // prints, for every radius factor, per stage the counts and the precision of the intermediate results
@@ -368,6 +369,7 @@ int main(int argc, char** argv)
   double angle = 30., vcm_threshold = 0.16;
   bool vcm = true, diagnose = false, breakdown = false;
   int stride = 0;    // --stride K: candidate_stride(K); without it the library's automatic choice
+  double fold_gain = -1.;   // --fold-gain G: fold_gain(G); negative: the library's default
   int denoise = -1;   // --denoise N: denoising_iterations(N); without it the library's automatic choice
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
@@ -388,6 +390,7 @@ int main(int argc, char** argv)
     else if(a == "--no-vcm") vcm = false;
     else if(a == "--denoise") denoise = int(std::atol(next().c_str()));
     else if(a == "--stride") stride = int(std::atol(next().c_str()));
+    else if(a == "--fold-gain") fold_gain = std::atof(next().c_str());
     else if(a == "--diagnose") diagnose = true;
     else if(a == "--breakdown") breakdown = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
@@ -481,7 +484,8 @@ int main(int argc, char** argv)
         // 0 for denoising_iterations and candidate_stride: the library's automatic choice
         const unsigned int automatic_passes = (std::numeric_limits<unsigned int>::max)();
         QMP::Feature_curves_3<K> res = extract(QMP::parameters::denoising_iterations(
-            denoise < 0 ? automatic_passes : unsigned(denoise), QMP::parameters::candidate_stride(unsigned(stride))));
+            denoise < 0 ? automatic_passes : unsigned(denoise), QMP::parameters::candidate_stride(unsigned(stride),
+            QMP::parameters::fold_gain(fold_gain >= 0. ? fold_gain : QMP::Feature_curve_extractor<K>::default_fold_gain))));
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
         std::vector<std::size_t> owner;

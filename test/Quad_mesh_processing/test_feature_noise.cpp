@@ -6,6 +6,7 @@
 // of the bounding box). The noise is estimated from the data and the
 // defaults adapt to it; exact curve counts and distance bounds keep the
 // noisy path from silently regressing. Parallel and sequential runs agree.
+// A shallow edge of 40 degrees is found by the fold test of single-surface neighbourhoods.
 // A clean but coarse sample (a cube of 6000 points, where most
 // neighbourhoods hold an edge) is not mistaken for a noisy one.
 
@@ -460,6 +461,39 @@ static void test_denoising()
 #endif
 }
 
+// A shallow edge (two planes at 140 degrees: a dihedral angle of 40 degrees) with noise 0.02 d_B:
+// the plane of the robust search holds most of both sides (the far side's offset grows as
+// sin 40 deg of the distance to the edge), so few balls give two surfaces. The fold test of
+// single-surface balls (fold_gain, Rmls_engine::fold()) finds the edge there. Measured on seeds
+// 21 / 24 / 25, coverage@0.01 without -> with the test: 0.17 / 0.67 / 0.36 -> 0.97 / 0.99 / 1.00,
+// edge points 40 / 60 / 39 -> 1069 / 1211 / 1045, max 0.015 / 0.005 / 0.006 -> 0.013 / 0.005 /
+// 0.007 d_B. A fold gain outside [0, 1) is refused.
+static void test_shallow_edge()
+{
+  const double dB = std::sqrt(3.), l = 0.02 * dB;
+  const std::string tag = "two planes at 140 degrees, uniform noise 0.02 d_B: ";
+  double without = 0.;
+  for(unsigned seed : { 21u, 24u, 25u })
+  {
+    std::vector<Point> pts = two_planes_points(16000, 140., l, seed);
+    QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts);
+    const std::string t = tag + "seed " + std::to_string(seed) + ": ";
+    expect(r.curves.size() == 1, t + "1 curve, got " + std::to_string(r.curves.size()));
+    expect_crease(crease_accuracy(r, dB), t, 0.004, 0.015, 0.95);
+    QMP::Feature_curves_3<K> off =
+      QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(pts, QMP::parameters::fold_gain(0.));
+    without += crease_accuracy(off, dB).coverage[1] / 3.;
+    expect(off.edge_points * 5 < r.edge_points, t + "the fold test adds most edge points: " +
+           std::to_string(off.edge_points) + " without it, " + std::to_string(r.edge_points) + " with it");
+  }
+  std::cout << tag << "mean coverage@0.01 without the fold test " << without << std::endl;
+  expect(without < 0.8, tag + "without the fold test the mean coverage@0.01 is below 0.8, got " + str(without));
+  bool thrown = false;
+  try { QMP::extract_feature_curves(two_planes_points(2000, 140., l, 21), QMP::parameters::fold_gain(1.)); }
+  catch(const QMP::Bad_input_error&) { thrown = true; }
+  expect(thrown, tag + "fold_gain(1): Bad_input_error");
+}
+
 int main()
 {
   test_two_planes_noisy();
@@ -476,5 +510,6 @@ int main()
   test_sparse_search();
   test_cube_coarse_clean();
   test_denoising();
+  test_shallow_edge();
   return report();
 }

@@ -113,6 +113,11 @@ int main()
   expect(rc == 2, "--denoise -1 -> exit 2, got " + std::to_string(rc));
   rc = run(qmp + " features " + xyz + " " + prefix + " --stride 0", out);
   expect(rc == 2, "--stride 0 -> exit 2, got " + std::to_string(rc));
+  rc = run(qmp + " features " + xyz + " " + prefix + " --fold-gain 1", out);
+  expect(rc == 2, "--fold-gain 1 -> exit 2, got " + std::to_string(rc));
+  // --fold-gain: the fold test applies to noisy input only, a clean cube gives its 12 curves
+  rc = run(qmp + " features " + xyz + " " + prefix + " --fold-gain 0 --json", out);
+  expect(rc == 0 && out.find("\"curves\": 12") != std::string::npos, "--fold-gain 0, clean cube: exit 0, 12 curves");
   rc = run(qmp + " features " + g_dir + "/does_not_exist.xyz " + prefix, out);
   expect(rc == 1, "missing input -> exit 1, got " + std::to_string(rc));
   {

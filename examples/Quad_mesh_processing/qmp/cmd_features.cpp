@@ -3,9 +3,12 @@
 // Copyright (c) 2026 The Quad_mesh_processing authors.
 //
 // qmp features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S]
-//              [--spline-tol T] [--seg-radius R] [--denoise N] [--stride K] [--sequential] [--json]
+//              [--spline-tol T] [--seg-radius R] [--denoise N] [--stride K] [--fold-gain G]
+//              [--sequential] [--json]
 // --denoise N: N passes of the feature-preserving denoising of noisy input (default: automatic)
 // --stride K: on noisy input, stages 1 and 2 visit every K-th point (candidate_stride; default: automatic)
+// --fold-gain G: on noisy input, the shallow-edge test of single-surface neighbourhoods (fold_gain;
+//                default 0.1, 0 turns it off)
 // Feature curves of a point cloud (seed chapter 3). Writes
 //   OUT_PREFIX.polylines.txt  sampled curves, CGAL polylines format (n x1 y1 z1 ... per line)
 //   OUT_PREFIX.curves.json    degree, knots, control points of every B-spline, corners
@@ -34,7 +37,7 @@ namespace qmp_cmd_features {
 
 const char* const synopsis =
   "features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S] [--spline-tol T] "
-  "[--seg-radius R] [--denoise N] [--stride K] [--sequential] [--json]";
+  "[--seg-radius R] [--denoise N] [--stride K] [--fold-gain G] [--sequential] [--json]";
 
 void read_points(const std::string& path, std::vector<qmp::Point_3>& points)
 {
@@ -60,7 +63,7 @@ std::ofstream open_out(const std::string& path)
 template <class Tag>
 QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3>& points, double R, double smax,
                                                   double tau, unsigned seed, double tol, int denoise,
-                                                  unsigned stride, qmp::Progress& bar)
+                                                  unsigned stride, double fold_gain, qmp::Progress& bar)
 {
   auto cb = [&bar](double f) { bar.update(f); return true; };
   // The options the user did not give are left to the library, whose
@@ -76,14 +79,16 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
   auto with_denoise = [&](const auto& np) {
     return denoise >= 0 ? with_radius(QMP::parameters::denoising_iterations(unsigned(denoise), np)) : with_radius(np);
   };
-  // stride 0: the library's automatic choice
+  // stride 0: the library's automatic choice; a negative fold gain: the library's default
   return with_denoise(QMP::parameters::candidate_stride(
-      stride, QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb)));
+      stride, QMP::parameters::fold_gain(fold_gain >= 0 ? fold_gain : Extractor::default_fold_gain,
+                                         QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb))));
 }
 
 int run(int argc, char** argv)
 {
-  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius", "--denoise", "--stride"},
+  qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius", "--denoise", "--stride",
+                                "--fold-gain"},
                  {"--json", "--sequential"});
   args.require_positional(2, 2, synopsis);
   const std::string in = args.positional()[0], prefix = args.positional()[1];
@@ -103,6 +108,9 @@ int run(int argc, char** argv)
   if(args.has("--denoise") && (denoise < 0 || denoise > 16)) throw qmp::Usage_error("--denoise must be between 0 and 16");
   const long stride = args.get_long("--stride", 0);   // 0: the library's automatic choice
   if(args.has("--stride") && (stride < 1 || stride > 1000)) throw qmp::Usage_error("--stride must be between 1 and 1000");
+  const double fold_gain = args.get_double("--fold-gain", -1.);   // negative: the library's default
+  if(args.has("--fold-gain") && !(fold_gain >= 0. && fold_gain < 1.))
+    throw qmp::Usage_error("--fold-gain must be in [0, 1)");
 
   std::vector<qmp::Point_3> points;
   read_points(in, points);
@@ -110,8 +118,10 @@ int run(int argc, char** argv)
   qmp::Progress bar("features");
   QMP::Feature_curves_3<qmp::Kernel> r =
     args.flag("--sequential")
-      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), unsigned(stride), bar)
-      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), unsigned(stride), bar);
+      ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), unsigned(stride),
+                                               fold_gain, bar)
+      : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise),
+                                                        unsigned(stride), fold_gain, bar);
   bar.done();
   const double t_extract = timer.seconds();
 

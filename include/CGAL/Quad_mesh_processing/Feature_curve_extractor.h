@@ -152,6 +152,12 @@ public:
    *   \cgalParamNBegin{feature_angle} smallest normal angle (degrees) between two RMLS surfaces of a feature;
    *                    on noisy input, also no edge point where the two surfaces refit by side are less than
    *                    2/3 of it apart \cgalParamDefault{30} \cgalParamNEnd
+   *   \cgalParamNBegin{fold_gain} on noisy input, a neighbourhood where the robust search finds a single
+   *                    surface is tested for a shallow edge that this surface holds both sides of: the
+   *                    two planes on either side of the fold of a quadric, refit by side, make an edge
+   *                    when they are at least `feature_angle` apart and their residual sum of squares is
+   *                    below that of the quadric by this share; 0 turns the test off
+   *                    \cgalParamDefault{0.1} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_iterations} passes of the feature-preserving bilateral denoising run on noisy
    *                    input (estimated noise above 0.1 spacings) before stage 1; 0 turns it off
    *                    \cgalParamDefault{automatic: 1 when the filter's balls hold at least 100 points (median), else 0} \cgalParamNEnd
@@ -312,6 +318,15 @@ public:
     // feature angle keep the shallow edges whose first fits are more than it apart (two planes
     // at 90 degrees, 80000 points, noise 0.02 d_B: 10 spurious curves without this test)
     if(noisy_) o.min_refit_angle_deg = 2. * o.min_angle_deg / 3.;
+    // on noisy input, a ball where the robust search finds one surface is tested for a shallow
+    // edge that this surface holds both sides of (Rmls_engine::fold(); fandisk, 100000 points,
+    // F1@0.01 and coverage@0.01 at 0.02 d_B over three samples: 0.944 / 0.945 / 0.943 ->
+    // 0.947 / 0.951 / 0.947, 0.910 / 0.925 / 0.913 -> 0.922 / 0.938 / 0.936; see the manual,
+    // "Shallow Edges")
+    const double fold_gain = choose_parameter(get_parameter(np, internal_np::fold_gain), default_fold_gain);
+    if(!(fold_gain >= 0. && fold_gain < 1.))
+      throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: fold_gain must be in [0, 1)");
+    if(noisy_) o.fold_gain = fold_gain;
     o.seed = seed_;
     rmls_->set_options(o);
     // the stride of stages 1 and 2 (candidate_stride): every k-th point. The sparse search
@@ -380,6 +395,9 @@ public:
     result_.candidates = candidates_.size();
     return candidates_;
   }
+
+  /// the default of the named parameter `fold_gain`
+  static constexpr double default_fold_gain = 0.1;
 
   /// the residuals r(p), after `select_candidates()` (0 for the points that the stride skipped).
   const std::vector<double>& residuals() const { return residuals_; }
@@ -477,7 +495,14 @@ public:
     // s_max of the ends bend away (fandisk, 100000 points: F1@0.01 at 0.01 d_B 0.969 -> 0.974;
     // at 0.02 d_B 0.928 -> 0.944, coverage@0.01 within R/2 of a true corner 0.67 -> 0.80)
     if(noisy_)
+    {
       internal::Feature_curves::refine_corners(polys_, corners_, 1.5 * smax_, 4. * smax_, range_ * smax_);
+      // the refinement can bring two corners of one junction together, joined by a tiny
+      // polyline, or make two polylines between the same corners duplicates (noisy cube with
+      // the fold test of fold_gain: corners 0.016 d_B apart, 13 curves)
+      if(internal::Feature_curves::merge_tiny_and_duplicate_polylines(polys_, corners_, smax_, st, 2. * smax_) > 0)
+        internal::Feature_curves::finish_corners(polys_, corners_, smax_, growth_angle_, st);
+    }
     result_.gaps_bridged = st.gaps;
     result_.corners_created = st.corners;
     result_.edges_split = st.splits;

@@ -42,6 +42,7 @@ CGAL_QMP_FC_TAG(feature_angle)
 CGAL_QMP_FC_TAG(denoising_iterations)
 CGAL_QMP_FC_TAG(denoising_radius)
 CGAL_QMP_FC_TAG(candidate_stride)
+CGAL_QMP_FC_TAG(fold_gain)
 #undef CGAL_QMP_FC_TAG
 } // namespace internal_np
 
@@ -124,6 +125,13 @@ CGAL_QMP_FC_PARAM(denoising_radius, double)
 /// 250000 points the larger of it and `round(sqrt(p / 150))`, `p` the median number of points in
 /// a ball of radius `R`; 1 on noise-free input.
 CGAL_QMP_FC_PARAM(candidate_stride, unsigned int)
+/// \ingroup PkgQuadMeshProcessingRef
+/// on noisy input, the test for shallow edges in neighbourhoods where the robust search found a
+/// single surface (see the manual, "Shallow Edges"): the planes on either side of the fold of a
+/// quadric fitted there, refit by side, are an edge when they are at least `feature_angle` apart
+/// and their capped residual sum of squares is at most `1 - g` times the quadric's. 0 turns the
+/// test off; values in [0, 1). Default: 0.1. Unused on noise-free input.
+CGAL_QMP_FC_PARAM(fold_gain, double)
 
 #undef CGAL_QMP_FC_PARAM
 } // namespace parameters

@@ -427,6 +427,77 @@ inline void finish_corners(std::vector<Feature_polyline>& polys, std::vector<Vec
         if(f.node[e] < 0) ++stats.darts;
 }
 
+/// Two corners created for one junction and joined by a polyline shorter than `smax / 2` merge
+/// at their midpoint (the polyline is dropped, the ends of the others follow); of two polylines
+/// between the same two corners, one within `duplicate_distance` (default `smax`) of the other
+/// everywhere, the one with fewer
+/// vertices is dropped. Run at the end of the completion, and on noisy input again after the
+/// corner refinement, which can bring two corners together (then followed by finish_corners()).
+/// Returns the number of polylines dropped.
+inline std::size_t merge_tiny_and_duplicate_polylines(std::vector<Feature_polyline>& polys, std::vector<Vec3>& corners,
+                                                      double smax, Completion_stats& stats, double duplicate_distance = -1.)
+{
+  if(duplicate_distance < 0.) duplicate_distance = smax;
+  const std::size_t before = polys.size();
+  // two corners created for one junction are joined by a tiny polyline:
+  // merge them (at their midpoint) and drop the polyline
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
+    {
+      const Feature_polyline& f = polys[i];
+      const int a = f.node[0], b = f.node[1];
+      if(f.closed || a < 0 || b < 0 || a == b || !(f.length() < 0.5 * smax)) continue;
+      const Vec3 m = 0.5 * (corners[std::size_t(a)] + corners[std::size_t(b)]);
+      corners[std::size_t(a)] = m;
+      polys.erase(polys.begin() + std::ptrdiff_t(i));
+      for(Feature_polyline& g : polys)
+        for(int e = 0; e < 2; ++e)
+          if(g.node[e] == a || g.node[e] == b)
+          {
+            g.node[e] = a;
+            (e == 0 ? g.pts.front() : g.pts.back()) = m;
+          }
+      ++stats.merged_corners;
+      changed = true;
+    }
+  }
+  // two polylines between the same two corners, one within s_max of the other everywhere,
+  // are one curve: two ends that each split the other polyline across a gap (noisy two
+  // planes at 135 degrees: a double link of two corners cut the crease into 4 curves).
+  // Keep the one with more vertices
+  auto distance_to = [](const Vec3& x, const std::vector<Vec3>& pl) {
+    double best = std::numeric_limits<double>::infinity(), t;
+    for(std::size_t k = 0; k + 1 < pl.size(); ++k)
+      best = (std::min)(best, segment_distance(x, pl[k], pl[k + 1] - pl[k], t));
+    return best;
+  };
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
+      for(std::size_t j = 0; j < polys.size() && !changed; ++j)
+      {
+        const Feature_polyline& A = polys[i];
+        const Feature_polyline& B = polys[j];
+        if(i == j || A.closed || B.closed || A.node[0] < 0 || A.node[1] < 0 || A.node[0] == A.node[1]) continue;
+        const bool same = (B.node[0] == A.node[0] && B.node[1] == A.node[1]) ||
+                          (B.node[0] == A.node[1] && B.node[1] == A.node[0]);
+        // drop B, the one with fewer vertices (the later one on a tie)
+        if(!same || B.pts.size() > A.pts.size() || (B.pts.size() == A.pts.size() && j < i)) continue;
+        bool close = true;
+        for(const Vec3& x : B.pts)
+          if(!(distance_to(x, A.pts) <= duplicate_distance)) { close = false; break; }
+        if(!close) continue;
+        polys.erase(polys.begin() + std::ptrdiff_t(j));
+        ++stats.duplicates;
+        changed = true;
+      }
+  }
+  return before - polys.size();
+}
+
 /// Completion of seed 3.2.4. `corner_of(x, c)` projects x onto the
 /// intersection of three RMLS surfaces and returns false when it cannot.
 template <class CornerFunction>
@@ -619,62 +690,7 @@ Completion_stats complete_polylines(std::vector<Feature_polyline>& polys, std::v
         }
       }
     }
-  // two corners created for one junction are joined by a tiny polyline:
-  // merge them (at their midpoint) and drop the polyline
-  for(bool changed = true; changed;)
-  {
-    changed = false;
-    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
-    {
-      const Feature_polyline& f = polys[i];
-      const int a = f.node[0], b = f.node[1];
-      if(f.closed || a < 0 || b < 0 || a == b || !(f.length() < 0.5 * smax)) continue;
-      const Vec3 m = 0.5 * (corners[std::size_t(a)] + corners[std::size_t(b)]);
-      corners[std::size_t(a)] = m;
-      polys.erase(polys.begin() + std::ptrdiff_t(i));
-      for(Feature_polyline& g : polys)
-        for(int e = 0; e < 2; ++e)
-          if(g.node[e] == a || g.node[e] == b)
-          {
-            g.node[e] = a;
-            (e == 0 ? g.pts.front() : g.pts.back()) = m;
-          }
-      ++stats.merged_corners;
-      changed = true;
-    }
-  }
-  // two polylines between the same two corners, one within s_max of the other everywhere,
-  // are one curve: two ends that each split the other polyline across a gap (noisy two
-  // planes at 135 degrees: a double link of two corners cut the crease into 4 curves).
-  // Keep the one with more vertices
-  auto distance_to = [](const Vec3& x, const std::vector<Vec3>& pl) {
-    double best = std::numeric_limits<double>::infinity(), t;
-    for(std::size_t k = 0; k + 1 < pl.size(); ++k)
-      best = (std::min)(best, segment_distance(x, pl[k], pl[k + 1] - pl[k], t));
-    return best;
-  };
-  for(bool changed = true; changed;)
-  {
-    changed = false;
-    for(std::size_t i = 0; i < polys.size() && !changed; ++i)
-      for(std::size_t j = 0; j < polys.size() && !changed; ++j)
-      {
-        const Feature_polyline& A = polys[i];
-        const Feature_polyline& B = polys[j];
-        if(i == j || A.closed || B.closed || A.node[0] < 0 || A.node[1] < 0 || A.node[0] == A.node[1]) continue;
-        const bool same = (B.node[0] == A.node[0] && B.node[1] == A.node[1]) ||
-                          (B.node[0] == A.node[1] && B.node[1] == A.node[0]);
-        // drop B, the one with fewer vertices (the later one on a tie)
-        if(!same || B.pts.size() > A.pts.size() || (B.pts.size() == A.pts.size() && j < i)) continue;
-        bool close = true;
-        for(const Vec3& x : B.pts)
-          if(!(distance_to(x, A.pts) <= smax)) { close = false; break; }
-        if(!close) continue;
-        polys.erase(polys.begin() + std::ptrdiff_t(j));
-        ++stats.duplicates;
-        changed = true;
-      }
-  }
+  merge_tiny_and_duplicate_polylines(polys, corners, smax, stats);
   finish_corners(polys, corners, smax, growth_angle_deg, stats);
   return stats;
 }

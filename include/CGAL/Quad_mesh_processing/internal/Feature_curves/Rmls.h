@@ -55,6 +55,8 @@ struct Rmls_options
   std::size_t refine_neighbors = 0; // with refine: the refits use up to this many points of the ball (0: `max_neighbors`)
   double refine_gap = 0.;          // with refine: the points nearer the line than refine_gap * noise are left out
   double min_refit_angle_deg = 0.; // with refine: no edge where the refit surfaces differ by less (0: no test)
+  double fold_gain = 0.;           // with refine and noise: a single surface is tested for a shallow edge (fold()),
+                                   // kept when its two sides fit better than a quadric by this share (0: no test)
   bool skip_parallel = false;      // a surface parallel to an earlier one is skipped (else the search stops)
   bool wedges = true;              // two surfaces forming an acute wedge are distinct whatever their normal angle
   double noise = 0.;               // noise scale of the data (robust sigma along the normal), 0 if none:
@@ -290,6 +292,13 @@ public:
   bool project_to_edge(const Vec3& p, const std::vector<Local_surface>& sf, Vec3& e,
                        const std::vector<std::size_t>* ball = nullptr) const
   {
+    if(sf.size() == 1 && opt_.refine && opt_.fold_gain > 0. && opt_.noise > 0.)
+    {
+      Local_surface a, b;
+      if(!fold(p, sf[0], a, b)) return false;
+      std::vector<const Local_surface*> two = {&a, &b};
+      return newton(two, p, e);
+    }
     if(sf.size() < 2) return false;
     const std::vector<std::size_t> order = by_distance(sf, p);
     Local_surface a = sf[order[0]], b = sf[order[1]];
@@ -323,17 +332,9 @@ public:
   bool refine_pair(const Vec3& p, Local_surface& a, Local_surface& b, const std::vector<std::size_t>* ball = nullptr) const
   {
     std::vector<std::size_t> own;
-    const std::size_t cap = opt_.refine_neighbors > 0 ? opt_.refine_neighbors : opt_.max_neighbors;
+    const std::size_t cap = refine_cap();
     if(!ball || cap != opt_.max_neighbors) neighbors(p, opt_.radius, cap, own);
-    const std::vector<std::size_t>& nb = (ball && cap == opt_.max_neighbors) ? *ball : own;
-    const double noise_band = 2.5 * opt_.noise;
-    for(int it = 0; it < (std::max)(1, opt_.refine_iterations); ++it)
-    {
-      // the first band also holds the forward search's bands; the refits have none of their own
-      const double band = it == 0 ? (std::max)((std::max)(a.band, b.band), noise_band) : noise_band;
-      if(!(band > 0) || !refit_sides(p, nb, band, a, b)) return it > 0;
-    }
-    return true;
+    return refine_pair_in(p, a, b, (ball && cap == opt_.max_neighbors) ? *ball : own);
   }
 
   /// Projection of x onto the intersection of three RMLS surfaces (a
@@ -357,6 +358,112 @@ public:
   }
 
 private:
+  // the number of points of the refits by side (refine_neighbors, or max_neighbors)
+  std::size_t refine_cap() const { return opt_.refine_neighbors > 0 ? opt_.refine_neighbors : opt_.max_neighbors; }
+
+  // refine_pair() on the neighbourhood nb of p
+  bool refine_pair_in(const Vec3& p, Local_surface& a, Local_surface& b, const std::vector<std::size_t>& nb) const
+  {
+    const double noise_band = 2.5 * opt_.noise;
+    for(int it = 0; it < (std::max)(1, opt_.refine_iterations); ++it)
+    {
+      // the first band also holds the forward search's bands; the refits have none of their own
+      const double band = it == 0 ? (std::max)((std::max)(a.band, b.band), noise_band) : noise_band;
+      if(!(band > 0) || !refit_sides(p, nb, band, a, b)) return it > 0;
+    }
+    return true;
+  }
+
+  // A shallow edge in a neighbourhood where the robust search found a single surface s (noisy
+  // input; see the manual, "Shallow Edges"). Near an edge of 35 to 65 degrees the band of the
+  // first plane holds most of the other side, whose offset grows only as the sine of the
+  // dihedral angle. The quadric fitted to the points within twice that band (then twice to its
+  // own band) bends along the edge: its fold line is where its slope along the direction of its
+  // strongest curvature vanishes. The tangent planes of the quadric half a radius to either side
+  // of that line start the refit by side (refine_pair()). The pair is an edge when its planes
+  // are at least the feature angle apart and fit the ball better than the quadric: the sum of
+  // the squared offsets of every point from the plane of its side, each capped at the band, is
+  // at most (1 - fold_gain) times that of the quadric (both models have six parameters; the
+  // refit's own quadrics are not used in this comparison, only their reference planes).
+  bool fold(const Vec3& p, const Local_surface& s0, Local_surface& a, Local_surface& b) const
+  {
+    std::vector<std::size_t> nb;
+    neighbors(p, opt_.radius, refine_cap(), nb);
+    const double band = (std::max)(s0.band, 2.5 * opt_.noise);
+    Local_surface s;
+    {
+      std::vector<std::size_t> in;
+      for(std::size_t j : nb)
+        if(std::abs(s0.value(pts_[j])) < 2. * band) in.push_back(j);
+      if(in.size() < 2 * opt_.min_points || !fit_local_surface(pts_, in, opt_.radius, 2, s) || s.degree < 2)
+        return false;
+      for(int it = 0; it < 2; ++it)
+      {
+        in.clear();
+        for(std::size_t j : nb)
+          if(std::abs(s.value(pts_[j])) < band) in.push_back(j);
+        Local_surface refit;
+        if(in.size() < 2 * opt_.min_points || !fit_local_surface(pts_, in, opt_.radius, 2, refit) || refit.degree < 2)
+          break;
+        s = refit;
+      }
+    }
+    // the fold line of the height field g(u, v) (scaled coordinates): d1 . grad g = 0, d1 the
+    // eigenvector of the Hessian with the eigenvalue of largest magnitude
+    Eigen::Matrix2d H;
+    H << 2. * s.c[3], s.c[4], s.c[4], 2. * s.c[5];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(H);
+    const int k = std::abs(es.eigenvalues()(1)) >= std::abs(es.eigenvalues()(0)) ? 1 : 0;
+    const Eigen::Vector2d d1 = es.eigenvectors().col(k);
+    const double kappa = es.eigenvalues()(k);
+    if(!(std::abs(kappa) > 0.)) return false;
+    const Vec3 dp = (p - s.origin) / s.scale;
+    const Eigen::Vector2d xp(dp.dot(s.e1), dp.dot(s.e2)), g0(s.c[1], s.c[2]);
+    const double t = -d1.dot(g0 + H * xp) / kappa;
+    if(!(std::abs(t) * s.scale < 0.75 * opt_.radius)) return false;
+    const Eigen::Vector2d apex = xp + t * d1;
+    const double h = 0.5 * opt_.radius / s.scale;
+    Local_surface* side[2] = {&a, &b};
+    for(int j = 0; j < 2; ++j)
+    {
+      const Eigen::Vector2d x2 = apex + (j == 0 ? -h : h) * d1;
+      const Vec3 q = s.origin + s.scale * (x2(0) * s.e1 + x2(1) * s.e2 + s.height(x2(0), x2(1)) * s.n);
+      Local_surface& pl = *side[j];
+      pl = Local_surface();
+      pl.degree = 1;
+      pl.origin = q;
+      pl.n = s.gradient(q);
+      if(!(pl.n.norm() > 0.)) return false;
+      pl.n.normalize();
+      pl.e1 = (std::abs(pl.n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(pl.n).normalized();
+      pl.e2 = pl.n.cross(pl.e1);
+      pl.scale = s.scale;
+      pl.band = s0.band;
+    }
+    // a fold of less than half the feature angle is a smooth bend or noise (flat sides: most
+    // single-surface balls), and the refit rarely opens it that far: skip the refit
+    if(std::abs(a.n.dot(b.n)) > std::cos(0.5 * opt_.min_angle_deg * 3.14159265358979323846 / 180.)) return false;
+    if(!refine_pair_in(p, a, b, nb)) return false;
+    if(std::abs(a.n.dot(b.n)) > std::cos(opt_.min_angle_deg * 3.14159265358979323846 / 180.)) return false;
+    Vec3 d, y;
+    if(!plane_line(a, b, p, d, y)) return false;
+    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
+    if((a.origin - y).dot(ua) < 0.) ua = -ua;
+    if((b.origin - y).dot(ub) < 0.) ub = -ub;
+    double quadric = 0., pair = 0.;
+    for(std::size_t j : nb)
+    {
+      const Vec3& q = pts_[j];
+      Vec3 w = q - y;
+      w -= w.dot(d) * d;
+      const double vq = (std::min)(std::abs(s.value(q)), band);
+      const double vp = (std::min)(std::abs(w.dot(ua) > w.dot(ub) ? (q - a.origin).dot(a.n) : (q - b.origin).dot(b.n)), band);
+      quadric += vq * vq;
+      pair += vp * vp;
+    }
+    return quadric > 0. && pair <= (1. - opt_.fold_gain) * quadric;
+  }
+
   // the indices of sf by increasing distance of x to the surface (ties keep their order)
   static std::vector<std::size_t> by_distance(const std::vector<Local_surface>& sf, const Vec3& x)
   {
