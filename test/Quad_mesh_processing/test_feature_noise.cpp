@@ -465,9 +465,9 @@ static void test_denoising()
 // the plane of the robust search holds most of both sides (the far side's offset grows as
 // sin 40 deg of the distance to the edge), so few balls give two surfaces. The fold test of
 // single-surface balls (fold_gain, Rmls_engine::fold()) finds the edge there. Measured on seeds
-// 21 / 24 / 25, coverage@0.01 without -> with the test: 0.17 / 0.67 / 0.36 -> 0.97 / 0.99 / 1.00,
-// edge points 40 / 60 / 39 -> 1069 / 1211 / 1045, max 0.015 / 0.005 / 0.006 -> 0.013 / 0.005 /
-// 0.007 d_B. A fold gain outside [0, 1) is refused.
+// 21 / 24 / 25, coverage@0.01 without -> with the test: 0.17 / 0.67 / 0.36 -> 0.99 / 0.98 / 1.00,
+// edge points 40 / 60 / 39 -> 1191 / 1316 / 1111, max 0.015 / 0.005 / 0.006 -> 0.011 / 0.005 /
+// 0.004 d_B. A fold gain outside [0, 1) is refused.
 static void test_shallow_edge()
 {
   const double dB = std::sqrt(3.), l = 0.02 * dB;

@@ -440,9 +440,6 @@ private:
       pl.scale = s.scale;
       pl.band = s0.band;
     }
-    // a fold of less than half the feature angle is a smooth bend or noise (flat sides: most
-    // single-surface balls), and the refit rarely opens it that far: skip the refit
-    if(std::abs(a.n.dot(b.n)) > std::cos(0.5 * opt_.min_angle_deg * 3.14159265358979323846 / 180.)) return false;
     if(!refine_pair_in(p, a, b, nb)) return false;
     if(std::abs(a.n.dot(b.n)) > std::cos(opt_.min_angle_deg * 3.14159265358979323846 / 180.)) return false;
     Vec3 d, y;
