@@ -390,24 +390,24 @@ private:
     std::vector<std::size_t> nb;
     neighbors(p, opt_.radius, refine_cap(), nb);
     const double band = (std::max)(s0.band, 2.5 * opt_.noise);
+    // the quadric: fitted within twice the band of s0, then twice within its own band (a refit
+    // that fails keeps the fit before it)
     Local_surface s;
+    bool fitted = false;
+    std::vector<std::size_t> in;
+    for(int it = 0; it < 3; ++it)
     {
-      std::vector<std::size_t> in;
+      const Local_surface& ref = fitted ? s : s0;
+      const double limit = fitted ? band : 2. * band;
+      in.clear();
       for(std::size_t j : nb)
-        if(std::abs(s0.value(pts_[j])) < 2. * band) in.push_back(j);
-      if(in.size() < 2 * opt_.min_points || !fit_local_surface(pts_, in, opt_.radius, 2, s) || s.degree < 2)
-        return false;
-      for(int it = 0; it < 2; ++it)
-      {
-        in.clear();
-        for(std::size_t j : nb)
-          if(std::abs(s.value(pts_[j])) < band) in.push_back(j);
-        Local_surface refit;
-        if(in.size() < 2 * opt_.min_points || !fit_local_surface(pts_, in, opt_.radius, 2, refit) || refit.degree < 2)
-          break;
-        s = refit;
-      }
+        if(std::abs(ref.value(pts_[j])) < limit) in.push_back(j);
+      Local_surface q;
+      if(in.size() < 2 * opt_.min_points || !fit_local_surface(pts_, in, opt_.radius, 2, q) || q.degree < 2) break;
+      s = q;
+      fitted = true;
     }
+    if(!fitted) return false;
     // the fold line of the height field g(u, v) (scaled coordinates): d1 . grad g = 0, d1 the
     // eigenvector of the Hessian with the eigenvalue of largest magnitude
     Eigen::Matrix2d H;
