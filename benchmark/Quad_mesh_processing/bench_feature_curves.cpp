@@ -16,6 +16,8 @@
 //                      [--write-points PREFIX] [--diagnose] [--breakdown] [--denoise N]
 //                      [--stride K]   (candidate_stride(K); without it the library's automatic choice)
 //                      [--fold-gain G] (fold_gain(G); without it the library's default, 0 turns the test off)
+//                      [--fold-bend B] (fold_bend(B); 0 turns the bending candidates off)
+//                      [--max-rounding M] (max_rounding(M); inf turns the rounding filter off)
 //
 // --diagnose runs the stages one at a time and
 // prints, for every radius factor, per stage the counts and the precision of the intermediate results
@@ -370,6 +372,8 @@ int main(int argc, char** argv)
   bool vcm = true, diagnose = false, breakdown = false;
   int stride = 0;    // --stride K: candidate_stride(K); without it the library's automatic choice
   double fold_gain = -1.;   // --fold-gain G: fold_gain(G); negative: the library's default
+  double fold_bend = -1.;   // --fold-bend B: fold_bend(B); negative: the library's default
+  double max_rounding = QMP::Feature_curve_extractor<K>::default_max_rounding;   // --max-rounding M
   int denoise = -1;   // --denoise N: denoising_iterations(N); without it the library's automatic choice
   std::string write_points;
   std::vector<double> vcm_offset = {5., 10.}, vcm_convolution = {3., 6.};
@@ -391,6 +395,8 @@ int main(int argc, char** argv)
     else if(a == "--denoise") denoise = int(std::atol(next().c_str()));
     else if(a == "--stride") stride = int(std::atol(next().c_str()));
     else if(a == "--fold-gain") fold_gain = std::atof(next().c_str());
+    else if(a == "--fold-bend") fold_bend = std::atof(next().c_str());
+    else if(a == "--max-rounding") max_rounding = std::atof(next().c_str());   // strtod reads "inf"
     else if(a == "--diagnose") diagnose = true;
     else if(a == "--breakdown") breakdown = true;
     else if(a == "--vcm-threshold") vcm_threshold = std::atof(next().c_str());
@@ -485,7 +491,9 @@ int main(int argc, char** argv)
         const unsigned int automatic_passes = (std::numeric_limits<unsigned int>::max)();
         QMP::Feature_curves_3<K> res = extract(QMP::parameters::denoising_iterations(
             denoise < 0 ? automatic_passes : unsigned(denoise), QMP::parameters::candidate_stride(unsigned(stride),
-            QMP::parameters::fold_gain(fold_gain >= 0. ? fold_gain : QMP::Feature_curve_extractor<K>::default_fold_gain))));
+            QMP::parameters::fold_gain(fold_gain >= 0. ? fold_gain : QMP::Feature_curve_extractor<K>::default_fold_gain,
+              QMP::parameters::fold_bend(fold_bend >= 0. ? fold_bend : QMP::Feature_curve_extractor<K>::default_fold_bend,
+              QMP::parameters::max_rounding(max_rounding))))));
         row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::vector<Point> samples;
         std::vector<std::size_t> owner;

@@ -125,6 +125,29 @@ inline std::vector<Point> two_planes_points(std::size_t n, double angle_deg, dou
   return pts;
 }
 
+/// n points on two unit half-planes at 90 degrees (y = 0 and z = 0, x in [0, 1]) joined by a
+/// fillet of radius r along the x axis (the arc of centre (y, z) = (r, r)), uniformly by area,
+/// with noise; r = 0 is the sharp edge along the x axis
+inline std::vector<Point> fillet_points(std::size_t n, double r, double noise, unsigned seed)
+{
+  Sampler s(seed, noise);
+  std::vector<Point> pts;
+  pts.reserve(n);
+  const double flat = 1. - r, L = 2. * flat + 1.5707963267948966 * r;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double x = s(), u = s() * L;
+    if(u < flat) pts.push_back(s.jitter(x, r + u, 0.));
+    else if(u < 2. * flat) pts.push_back(s.jitter(x, 0., r + u - flat));
+    else
+    {
+      const double phi = (u - 2. * flat) / r;
+      pts.push_back(s.jitter(x, r - r * std::sin(phi), r - r * std::cos(phi)));
+    }
+  }
+  return pts;
+}
+
 /// all curves of `r` sampled at most `step` apart, as one point set
 inline std::vector<Point> all_samples(const CGAL::Quad_mesh_processing::Feature_curves_3<K>& r, double step)
 {

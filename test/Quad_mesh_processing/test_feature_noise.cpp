@@ -6,7 +6,8 @@
 // of the bounding box). The noise is estimated from the data and the
 // defaults adapt to it; exact curve counts and distance bounds keep the
 // noisy path from silently regressing. Parallel and sequential runs agree.
-// A shallow edge of 40 degrees is found by the fold test of single-surface neighbourhoods.
+// A shallow edge of 40 degrees is found by the fold test of single-surface neighbourhoods, also
+// below the residual threshold (bending candidates); a rounded edge gives no curve.
 // A clean but coarse sample (a cube of 6000 points, where most
 // neighbourhoods hold an edge) is not mistaken for a noisy one.
 
@@ -21,6 +22,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -494,6 +496,80 @@ static void test_shallow_edge()
   expect(thrown, tag + "fold_gain(1): Bad_input_error");
 }
 
+// Bending candidates (fold_bend): on fandisk the mean residual (tau) is raised by the many
+// steep edges, and the balls of its shallow curves stay below it. Simulated here with tau set
+// to twice the automatic one on two planes at 140 degrees, noise 0.02 d_B: the residual
+// selects no candidate, the bend of the MLS quadric about 1000-1200 (measured on seeds 21 / 24 /
+// 25: coverage@0.01 0.98 / 1.00 / 1.00, max 0.012 / 0.013 / 0.007 d_B; without them no curve).
+static void test_bending_candidates(const std::vector<unsigned>& seeds)
+{
+  const double dB = std::sqrt(3.), l = 0.02 * dB;
+  const std::string tag = "two planes at 140 degrees, noise 0.02 d_B, twice the automatic tau: ";
+  for(unsigned seed : seeds)
+  {
+    const std::vector<Point> pts = two_planes_points(16000, 140., l, seed);
+    double tau = 0.;
+    {
+      QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag> x(pts);
+      x.select_candidates();
+      tau = 2. * x.result().tau;
+    }
+    const std::string t = tag + "seed " + std::to_string(seed) + ": ";
+    QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+      pts, QMP::parameters::residual_threshold(tau));
+    expect(r.bend_candidates > 500 && r.bend_candidates == r.candidates,
+           t + "every candidate is a bending one (more than 500), got " + std::to_string(r.bend_candidates) + " of " +
+           std::to_string(r.candidates));
+    expect(r.curves.size() == 1, t + "1 curve, got " + std::to_string(r.curves.size()));
+    expect_crease(crease_accuracy(r, dB), t, 0.006, 0.02, 0.95);
+    QMP::Feature_curves_3<K> off = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+      pts, QMP::parameters::fold_bend(0., QMP::parameters::residual_threshold(tau)));
+    expect(off.bend_candidates == 0 && off.curves.empty(),
+           t + "fold_bend(0): no bending candidate and no curve, got " + std::to_string(off.bend_candidates) + " and " +
+           std::to_string(off.curves.size()));
+  }
+}
+
+// The rounding filter (max_rounding): two half-planes at 90 degrees joined by a fillet of radius
+// 0.05 (0.58 R), noise 0.01 d_B. The noisy path takes the fillet for an edge (one curve on each
+// seed without the filter), the rounding of its projections is positive and the filter drops
+// it; the sharp edge keeps its curve. Measured (seeds 1-3): fillets of radius 0.03-0.08 give no
+// curve, radius 0 gives one.
+static void test_rounded_edge(const std::vector<unsigned>& seeds)
+{
+  const double dB = std::sqrt(3.), l = 0.01 * dB;
+  const std::string tag = "two planes at 90 degrees, noise 0.01 d_B, ";
+  for(unsigned seed : seeds)
+  {
+    const std::string t = tag + "seed " + std::to_string(seed) + ": ";
+    const std::vector<Point> round = fillet_points(16000, 0.05, l, seed);
+    QMP::Feature_curves_3<K> r = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(round);
+    expect(r.curves.empty() && r.rounded >= 1, t + "fillet of radius 0.05: no curve, at least one polyline dropped as "
+           "rounded, got " + std::to_string(r.curves.size()) + " curves and " + std::to_string(r.rounded));
+    QMP::Feature_curves_3<K> off = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(
+      round, QMP::parameters::max_rounding(std::numeric_limits<double>::infinity()));
+    expect(!off.curves.empty() && off.rounded == 0,
+           t + "fillet, max_rounding(inf): at least one curve, got " + std::to_string(off.curves.size()));
+    QMP::Feature_curves_3<K> sharp = QMP::extract_feature_curves<CGAL::Parallel_if_available_tag>(fillet_points(16000, 0., l, seed));
+    expect(sharp.curves.size() == 1 && sharp.rounded == 0,
+           t + "sharp edge: 1 curve, none dropped as rounded, got " + std::to_string(sharp.curves.size()) + " and " +
+           std::to_string(sharp.rounded));
+    expect_crease(crease_accuracy(sharp, dB), t + "sharp edge: ", 0.004, 0.015, 0.95);
+  }
+  const std::vector<Point> small = two_planes_points(2000, 90., l, 1);
+  for(double bad : { -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  {
+    bool thrown = false;
+    try { QMP::extract_feature_curves(small, QMP::parameters::fold_bend(bad)); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    expect(thrown, "fold_bend(" + str(bad) + "): Bad_input_error");
+  }
+  bool thrown = false;
+  try { QMP::extract_feature_curves(small, QMP::parameters::max_rounding(std::numeric_limits<double>::quiet_NaN())); }
+  catch(const QMP::Bad_input_error&) { thrown = true; }
+  expect(thrown, "max_rounding(NaN): Bad_input_error");
+}
+
 int main()
 {
   test_two_planes_noisy();
@@ -505,6 +581,11 @@ int main()
   test_two_planes_refit();
   test_two_planes_dense();
   test_candidate_stride();
+  test_bending_candidates({ 21u, 24u, 25u });
+  test_rounded_edge({ 1u, 2u, 3u });
+#else
+  test_bending_candidates({ 21u });
+  test_rounded_edge({ 1u });
 #endif
   test_refit_by_side();
   test_sparse_search();

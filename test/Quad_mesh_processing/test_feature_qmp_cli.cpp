@@ -118,6 +118,16 @@ int main()
   // --fold-gain: the fold test applies to noisy input only, a clean cube gives its 12 curves
   rc = run(qmp + " features " + xyz + " " + prefix + " --fold-gain 0 --json", out);
   expect(rc == 0 && out.find("\"curves\": 12") != std::string::npos, "--fold-gain 0, clean cube: exit 0, 12 curves");
+  rc = run(qmp + " features " + xyz + " " + prefix + " --fold-bend -1", out);
+  expect(rc == 2, "--fold-bend -1 -> exit 2, got " + std::to_string(rc));
+  rc = run(qmp + " features " + xyz + " " + prefix + " --max-rounding nan", out);
+  expect(rc == 2, "--max-rounding nan -> exit 2, got " + std::to_string(rc));
+  // bending candidates and the rounding filter apply to noisy input only: on the clean cube
+  // none, and its 12 curves whatever the options
+  rc = run(qmp + " features " + xyz + " " + prefix + " --fold-bend 0.2 --max-rounding inf --json", out);
+  expect(rc == 0 && out.find("\"curves\": 12") != std::string::npos && out.find("\"bend_candidates\": 0") != std::string::npos &&
+           out.find("\"rounded_polylines\": 0") != std::string::npos,
+         "--fold-bend 0.2 --max-rounding inf, clean cube: exit 0, 12 curves, no bending candidate, none rounded");
   rc = run(qmp + " features " + g_dir + "/does_not_exist.xyz " + prefix, out);
   expect(rc == 1, "missing input -> exit 1, got " + std::to_string(rc));
   {

@@ -4,11 +4,15 @@
 //
 // qmp features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S]
 //              [--spline-tol T] [--seg-radius R] [--denoise N] [--stride K] [--fold-gain G]
-//              [--sequential] [--json]
+//              [--fold-bend B] [--max-rounding M] [--sequential] [--json]
 // --denoise N: N passes of the feature-preserving denoising of noisy input (default: automatic)
 // --stride K: on noisy input, stages 1 and 2 visit every K-th point (candidate_stride; default: automatic)
 // --fold-gain G: on noisy input, the shallow-edge test of single-surface neighbourhoods (fold_gain;
 //                default 0.1, 0 turns it off)
+// --fold-bend B: on noisy input, stage 1 also selects the points whose MLS quadric bends by more
+//                than B / R (fold_bend; default 0.4, 0 turns it off)
+// --max-rounding M: on noisy input, polylines along edges rounded by more than M noise units are
+//                dropped (max_rounding; default 0, 'inf' turns the filter off)
 // Feature curves of a point cloud (seed chapter 3). Writes
 //   OUT_PREFIX.polylines.txt  sampled curves, CGAL polylines format (n x1 y1 z1 ... per line)
 //   OUT_PREFIX.curves.json    degree, knots, control points of every B-spline, corners
@@ -37,7 +41,8 @@ namespace qmp_cmd_features {
 
 const char* const synopsis =
   "features IN_POINTS OUT_PREFIX [--smax R] [--tau T|auto] [--radius R] [--seed S] [--spline-tol T] "
-  "[--seg-radius R] [--denoise N] [--stride K] [--fold-gain G] [--sequential] [--json]";
+  "[--seg-radius R] [--denoise N] [--stride K] [--fold-gain G] [--fold-bend B] [--max-rounding M] [--sequential] "
+  "[--json]";
 
 void read_points(const std::string& path, std::vector<qmp::Point_3>& points)
 {
@@ -63,7 +68,8 @@ std::ofstream open_out(const std::string& path)
 template <class Tag>
 QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3>& points, double R, double smax,
                                                   double tau, unsigned seed, double tol, int denoise,
-                                                  unsigned stride, double fold_gain, qmp::Progress& bar)
+                                                  unsigned stride, double fold_gain, double bend, double rounding,
+                                                  qmp::Progress& bar)
 {
   auto cb = [&bar](double f) { bar.update(f); return true; };
   // The options the user did not give are left to the library, whose
@@ -79,16 +85,19 @@ QMP::Feature_curves_3<qmp::Kernel> run_extraction(const std::vector<qmp::Point_3
   auto with_denoise = [&](const auto& np) {
     return denoise >= 0 ? with_radius(QMP::parameters::denoising_iterations(unsigned(denoise), np)) : with_radius(np);
   };
-  // stride 0: the library's automatic choice; a negative fold gain: the library's default
+  // stride 0: the library's automatic choice; a negative fold gain or bend, a NaN rounding: the
+  // library's default
   return with_denoise(QMP::parameters::candidate_stride(
       stride, QMP::parameters::fold_gain(fold_gain >= 0 ? fold_gain : Extractor::default_fold_gain,
-                                         QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb))));
+      QMP::parameters::fold_bend(bend >= 0 ? bend : Extractor::default_fold_bend,
+      QMP::parameters::max_rounding(std::isnan(rounding) ? Extractor::default_max_rounding : rounding,
+                                    QMP::parameters::residual_threshold(tau).random_seed(seed).callback(cb))))));
 }
 
 int run(int argc, char** argv)
 {
   qmp::Args args(argc, argv, {"--smax", "--tau", "--radius", "--seed", "--spline-tol", "--seg-radius", "--denoise", "--stride",
-                                "--fold-gain"},
+                                "--fold-gain", "--fold-bend", "--max-rounding"},
                  {"--json", "--sequential"});
   args.require_positional(2, 2, synopsis);
   const std::string in = args.positional()[0], prefix = args.positional()[1];
@@ -111,6 +120,13 @@ int run(int argc, char** argv)
   const double fold_gain = args.get_double("--fold-gain", -1.);   // negative: the library's default
   if(args.has("--fold-gain") && !(fold_gain >= 0. && fold_gain < 1.))
     throw qmp::Usage_error("--fold-gain must be in [0, 1)");
+  const double bend = args.get_double("--fold-bend", -1.);   // negative: the library's default
+  if(args.has("--fold-bend") && !(bend >= 0. && std::isfinite(bend)))
+    throw qmp::Usage_error("--fold-bend must be finite and non-negative");
+  // NaN: the library's default; 'inf' turns the filter off
+  const double rounding = args.has("--max-rounding") && args.get("--max-rounding") == "inf"
+                            ? std::numeric_limits<double>::infinity()
+                            : args.get_double("--max-rounding", std::numeric_limits<double>::quiet_NaN());
 
   std::vector<qmp::Point_3> points;
   read_points(in, points);
@@ -119,9 +135,9 @@ int run(int argc, char** argv)
   QMP::Feature_curves_3<qmp::Kernel> r =
     args.flag("--sequential")
       ? run_extraction<CGAL::Sequential_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise), unsigned(stride),
-                                               fold_gain, bar)
+                                               fold_gain, bend, rounding, bar)
       : run_extraction<CGAL::Parallel_if_available_tag>(points, R, smax, tau, unsigned(seed), tol, int(denoise),
-                                                        unsigned(stride), fold_gain, bar);
+                                                        unsigned(stride), fold_gain, bend, rounding, bar);
   bar.done();
   const double t_extract = timer.seconds();
 
@@ -198,9 +214,11 @@ int run(int argc, char** argv)
               << ",\n  \"rmls_radius\": " << json_number(r.rmls_radius)
               << ",\n  \"max_segment_length\": " << json_number(r.max_segment_length)
               << ",\n  \"tau\": " << json_number(r.tau) << ",\n  \"candidates\": " << r.candidates
+              << ",\n  \"bend_candidates\": " << r.bend_candidates
               << ",\n  \"candidate_stride\": " << r.candidate_stride
               << ",\n  \"edge_points\": " << r.edge_points << ",\n  \"upsampled\": " << r.upsampled
-              << ",\n  \"grown_polylines\": " << r.grown_polylines << ",\n  \"gaps_bridged\": " << r.gaps_bridged
+              << ",\n  \"grown_polylines\": " << r.grown_polylines << ",\n  \"unsupported_polylines\": " << r.unsupported
+              << ",\n  \"rounded_polylines\": " << r.rounded << ",\n  \"gaps_bridged\": " << r.gaps_bridged
               << ",\n  \"corners_created\": " << r.corners_created << ",\n  \"edges_split\": " << r.edges_split
               << ",\n  \"darts\": " << r.darts << ",\n  \"curves\": " << r.curves.size()
               << ",\n  \"corners\": " << r.corners.size() << ",\n  \"regions\": " << nregions

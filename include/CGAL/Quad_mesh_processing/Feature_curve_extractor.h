@@ -82,6 +82,10 @@ struct Feature_curves_3
   std::size_t upsampled = 0;    ///< points added by upsampling
   std::size_t grown_polylines = 0;
   std::size_t unsupported = 0;  ///< grown polylines dropped on noisy input for a low support (see the manual)
+  /// candidates of stage 1 selected for the bend of their quadric (named parameter `fold_bend`)
+  std::size_t bend_candidates = 0;
+  /// grown polylines dropped on noisy input for their rounding (named parameter `max_rounding`)
+  std::size_t rounded = 0;
   std::size_t gaps_bridged = 0, corners_created = 0, edges_split = 0, darts = 0;
   /// wall-clock seconds of the stages: identification, projection (incl. upsampling),
   /// polyline growing, completion, spline fitting.
@@ -158,6 +162,12 @@ public:
    *                    when they are at least `feature_angle` apart and their residual sum of squares is
    *                    below that of the quadric by this share; 0 turns the test off
    *                    \cgalParamDefault{0.1} \cgalParamNEnd
+   *   \cgalParamNBegin{fold_bend} on noisy input with the fold test on, stage 1 also selects the points below
+   *                    `tau` whose MLS quadric has a principal curvature above this value divided by R;
+   *                    they go to the fold test directly; 0 turns this off \cgalParamDefault{0.4} \cgalParamNEnd
+   *   \cgalParamNBegin{max_rounding} on noisy input, grown polylines whose edge points have a mean rounding
+   *                    above this value (noise units; see `parameters::max_rounding()`) are dropped;
+   *                    `+infinity` turns the filter off \cgalParamDefault{0} \cgalParamNEnd
    *   \cgalParamNBegin{denoising_iterations} passes of the feature-preserving bilateral denoising run on noisy
    *                    input (estimated noise above 0.1 spacings) before stage 1; 0 turns it off
    *                    \cgalParamDefault{automatic: 1 when the filter's balls hold at least 100 points (median), else 0} \cgalParamNEnd
@@ -229,7 +239,11 @@ public:
       // -> 0.90; fandisk 0.01 d_B 68, 0.969 -> 0.977; anchor 0.01 d_B 59, 0.950 -> 0.977; two
       // squares at 135 degrees, 16000 points, 0.02 d_B: 56, less accurate denoised (mean distance
       // 0.0076 against 0.0045 d_B). See the manual, "Feature-Preserving Denoising"
-      if(passes == automatic) passes = median_ball_size(r_denoise) >= 100 ? 1u : 0u;
+      const bool dense = median_ball_size(r_denoise) >= 100;
+      if(passes == automatic) passes = dense ? 1u : 0u;
+      // denoised although its balls are sparse (asked for): no bending candidates and no
+      // rounding filter (see below)
+      sparse_denoised_ = passes > 0 && !dense;
     }
     else
       passes = 0;
@@ -327,6 +341,24 @@ public:
     if(!(fold_gain >= 0. && fold_gain < 1.))
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: fold_gain must be in [0, 1)");
     if(noisy_) o.fold_gain = fold_gain;
+    // stage 1's bending candidates and the rounding filter of the grown polylines (noisy input;
+    // see the manual, "Bending Candidates")
+    bend_ = choose_parameter(get_parameter(np, internal_np::fold_bend), default_fold_bend);
+    if(!(bend_ >= 0. && std::isfinite(bend_)))
+      throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: fold_bend must be finite and non-negative");
+    max_rounding_ = choose_parameter(get_parameter(np, internal_np::max_rounding), default_max_rounding);
+    if(std::isnan(max_rounding_))
+      throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: max_rounding must not be NaN");
+    // neither on a cloud denoised with sparse filter balls (fewer than 100 points, median; only
+    // when denoising_iterations asks for it): the filter rounds its edges and leaves waves of
+    // correlated noise (two squares at 135 degrees, 16000 points, 0.02 d_B, one pass: coverage@0.01
+    // 0.95 -> 0.61 and 0.70 -> 0.35 on two of six seeds, a spurious curve 0.39 d_B off on another)
+    if(!(noisy_ && fold_gain > 0.) || sparse_denoised_) bend_ = 0.;
+    // The rounding is measured in units of the noise: where the noise is small against the
+    // spacing (below s / 2), the error of the fits dominates it and the filter is off (a cube of
+    // 15000 points, noise 0.15 s: 2 of its 12 edges dropped; the fillet of test_feature_noise,
+    // 0.61 s, is dropped as it should)
+    if(sparse_denoised_ || noise_ < 0.5 * spacing_) max_rounding_ = std::numeric_limits<double>::infinity();
     o.seed = seed_;
     rmls_->set_options(o);
     // the stride of stages 1 and 2 (candidate_stride): every k-th point. The sparse search
@@ -373,8 +405,9 @@ public:
     // on noisy input every stride_-th point only (candidate_stride); the others keep residual 0
     residuals_.assign(points_.size(), 0.);
     const std::size_t visited = (points_.size() + stride_ - 1) / stride_;
+    std::vector<double> bend(bend_ > 0. ? visited : 0, 0.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(visited, [&](std::size_t k) {
-      residuals_[k * stride_] = rmls_->residual(k * stride_);
+      residuals_[k * stride_] = rmls_->residual(k * stride_, bend.empty() ? nullptr : &bend[k]);
     });
     double tau = tau_;
     if(!(tau > 0))
@@ -385,12 +418,20 @@ public:
     }
     result_.tau = tau;
     candidates_.clear();
+    bending_.assign(bend.empty() ? 0 : points_.size(), 0);
+    result_.bend_candidates = 0;
     // a residual at rounding level is no feature (flat or empty input)
     const double floor = 1e-9 * R_;
     for(std::size_t k = 0; k < visited; ++k)
     {
       const std::size_t i = k * stride_;
       if(residuals_[i] > tau && residuals_[i] > floor) candidates_.push_back(i);
+      else if(!bend.empty() && bend[k] > bend_ && residuals_[i] > floor)
+      {
+        candidates_.push_back(i);
+        bending_[i] = 1;
+        ++result_.bend_candidates;
+      }
     }
     result_.candidates = candidates_.size();
     return candidates_;
@@ -398,6 +439,10 @@ public:
 
   /// the default of the named parameter `fold_gain`
   static constexpr double default_fold_gain = 0.1;
+  /// the default of the named parameter `fold_bend`
+  static constexpr double default_fold_bend = 0.4;
+  /// the default of the named parameter `max_rounding`
+  static constexpr double default_max_rounding = 0.;
 
   /// the residuals r(p), after `select_candidates()` (0 for the points that the stride skipped).
   const std::vector<double>& residuals() const { return residuals_; }
@@ -412,17 +457,36 @@ public:
     const std::vector<Vec3>& P = rmls_->points();
     std::vector<Vec3> e(candidates_.size());
     std::vector<unsigned char> ok(candidates_.size(), 0);
-    // the candidates are the points of stage 1's stride (see the constructor)
+    std::vector<double> rounding(noisy_ ? candidates_.size() : 0);
+    // the candidates are the points of stage 1's stride (see the constructor); a bending
+    // candidate goes to the fold test with its MLS quadric as its single surface
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
       const std::size_t i = candidates_[k];
       std::vector<std::size_t> ball;
-      std::vector<internal::Feature_curves::Local_surface> sf = rmls_->surfaces(P[i], i, 1., &ball);
+      std::vector<internal::Feature_curves::Local_surface> sf;
+      if(!bending_.empty() && bending_[i])
+      {
+        sf.resize(1);
+        if(!rmls_->smooth_fit(i, sf[0])) return;
+      }
+      else
+        sf = rmls_->surfaces(P[i], i, 1., &ball);
       Vec3 x;
-      if(rmls_->project_to_edge(P[i], sf, x, &ball) && (x - P[i]).norm() < R_) { e[k] = x; ok[k] = 1; }
+      if(rmls_->project_to_edge(P[i], sf, x, ball.empty() ? nullptr : &ball, rounding.empty() ? nullptr : &rounding[k]) &&
+         (x - P[i]).norm() < R_)
+      {
+        e[k] = x;
+        ok[k] = 1;
+      }
     });
     E_.clear();
+    rounding_.clear();
     for(std::size_t k = 0; k < e.size(); ++k)
-      if(ok[k]) E_.push_back(e[k]);
+      if(ok[k])
+      {
+        E_.push_back(e[k]);
+        if(!rounding.empty()) rounding_.push_back(rounding[k]);
+      }
     result_.edge_points = E_.size();
     postprocess_edge_cloud();
     return internal::Feature_curves::to_points<GeomTraits>(E_);
@@ -442,6 +506,10 @@ public:
     // edge cloud gather few of its points: trim and drop them
     if(noisy_)
       result_.unsupported = internal::Feature_curves::filter_by_support<GeomTraits>(grown, E_, smax_, 0.25, min_vertices_);
+    // on noisy input, polylines along rounded edges (the projections' rounding; E_ starts
+    // with the projected points, in the order of rounding_)
+    result_.rounded = noisy_ && max_rounding_ < std::numeric_limits<double>::infinity() ?
+      internal::Feature_curves::filter_rounded<GeomTraits>(grown, E_, rounding_, smax_, max_rounding_) : 0;
     for(auto& pl : grown)
     {
       internal::Feature_curves::Feature_polyline f;
@@ -751,6 +819,10 @@ private:
   std::size_t min_vertices_ = 3;
   std::uint64_t seed_ = 0;
   std::function<bool(double)> callback_;
+  double bend_ = 0., max_rounding_ = 0.;
+  bool sparse_denoised_ = false;         // denoised (asked for) with fewer than 100 points per filter ball
+  std::vector<unsigned char> bending_;   // per point: a bending candidate of stage 1
+  std::vector<double> rounding_;         // per projected edge point: Rmls_engine::rounding()
   std::unique_ptr<Engine> rmls_;
   std::unique_ptr<internal::Feature_curves::Point_search<GeomTraits>> border_search_;
   std::vector<double> residuals_;

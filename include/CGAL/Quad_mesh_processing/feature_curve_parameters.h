@@ -43,6 +43,8 @@ CGAL_QMP_FC_TAG(denoising_iterations)
 CGAL_QMP_FC_TAG(denoising_radius)
 CGAL_QMP_FC_TAG(candidate_stride)
 CGAL_QMP_FC_TAG(fold_gain)
+CGAL_QMP_FC_TAG(fold_bend)
+CGAL_QMP_FC_TAG(max_rounding)
 #undef CGAL_QMP_FC_TAG
 } // namespace internal_np
 
@@ -132,6 +134,23 @@ CGAL_QMP_FC_PARAM(candidate_stride, unsigned int)
 /// and their capped residual sum of squares is at most `1 - g` times the quadric's. 0 turns the
 /// test off; values in [0, 1). Default: 0.1. Unused on noise-free input.
 CGAL_QMP_FC_PARAM(fold_gain, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// on noisy input, with the fold test on (`fold_gain` > 0), stage 1 also selects the points whose
+/// residual is below `tau` but whose MLS quadric (the fit of the residual) bends strongly: the
+/// larger of its principal curvatures times `R` is above this value. They go to the fold test
+/// directly, with that quadric as their single surface (see the manual, "Bending Candidates").
+/// A shallow edge bends the quadric of a ball without raising its largest residual above the
+/// noise's. 0 turns this off; must be finite and non-negative. Default: 0.4. Unused on
+/// noise-free input.
+CGAL_QMP_FC_PARAM(fold_bend, double)
+/// \ingroup PkgQuadMeshProcessingRef
+/// on noisy input, a grown polyline is dropped when the mean rounding of the edge points near
+/// it exceeds this value (see the manual, "Bending Candidates"): the mean offset, in units of
+/// the estimated noise, of the points near each projection's line from the planes of their
+/// sides, towards the inside of the wedge. Sharp edges give small negative values, edges rounded
+/// with a radius close to `R` positive ones. Must not be NaN; `+infinity` turns the filter off.
+/// Default: 0. Unused on noise-free input.
+CGAL_QMP_FC_PARAM(max_rounding, double)
 
 #undef CGAL_QMP_FC_PARAM
 } // namespace parameters

@@ -201,6 +201,49 @@ std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double
   return result;
 }
 
+/// Rounding filter of grown polylines (not in the seed; used on noisy input): `rounding[j]` is
+/// the rounding of the edge measured where the edge point E[j] was projected
+/// (`Rmls_engine::rounding()`, NaN when not measured). A polyline is dropped when the mean
+/// rounding of the distinct edge points within s_max of its vertices exceeds `max_rounding`,
+/// over at least `min_samples` of them: along a rounded edge (a fillet whose radius is close to
+/// R) the arc cuts the corner of the two planes fitted to it. Returns the number dropped.
+template <class GeomTraits>
+std::size_t filter_rounded(std::vector<std::vector<Vec3>>& polys, const std::vector<Vec3>& E,
+                           const std::vector<double>& rounding, double smax, double max_rounding,
+                           std::size_t min_samples = 10)
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  const std::size_t n = (std::min)(E.size(), rounding.size());
+  if(polys.empty() || n == 0) return 0;
+  const Point_search<GeomTraits> search(to_points<GeomTraits>(std::vector<Vec3>(E.begin(), E.begin() + std::ptrdiff_t(n))));
+  std::vector<std::vector<Vec3>> kept;
+  std::vector<std::size_t> nb, touched;
+  std::vector<unsigned char> seen(n, 0);
+  for(std::vector<Vec3>& pl : polys)
+  {
+    double sum = 0.;
+    std::size_t count = 0;
+    touched.clear();
+    for(const Vec3& v : pl)
+    {
+      search.in_ball(Point_3(v.x(), v.y(), v.z()), smax, nb);
+      for(std::size_t j : nb)
+        if(!seen[j])
+        {
+          seen[j] = 1;
+          touched.push_back(j);
+          if(std::isfinite(rounding[j])) { sum += rounding[j]; ++count; }
+        }
+    }
+    for(std::size_t j : touched) seen[j] = 0;
+    if(count >= min_samples && sum / double(count) > max_rounding) continue;
+    kept.push_back(std::move(pl));
+  }
+  const std::size_t dropped = polys.size() - kept.size();
+  polys.swap(kept);
+  return dropped;
+}
+
 /// Support filter of grown polylines (not in the seed; used on noisy input):
 /// the support of a vertex is the number of points of E within s_max / 2 of
 /// it. With `ref` the median support over all vertices, end vertices whose

@@ -129,19 +129,40 @@ public:
 
   /// r(p) of seed 3.2.1: maximal offset of the neighbourhood from the MLS
   /// polynomial fit around p (Gaussian weights centred at p).
-  double residual(std::size_t i) const
+  double residual(std::size_t i, double* bend = nullptr) const
   {
-    std::vector<std::size_t> nb;
-    neighbors(pts_[i], opt_.radius, nb);
-    if(nb.size() < 6) return 0.;
-    const double h = opt_.gaussian_scale * opt_.radius;
-    const Vec3& p = pts_[i];
+    if(bend) *bend = 0.;
     Local_surface s;
-    auto w = [&](std::size_t j) { return std::exp(-(pts_[j] - p).squaredNorm() / (h * h)); };
-    if(!fit_local_surface(pts_, nb, w, opt_.radius, 2, s)) return 0.;
+    std::vector<std::size_t> nb;
+    if(!smooth_fit(i, s, &nb)) return 0.;
     double r = 0;
     for(std::size_t j : nb) r = (std::max)(r, std::abs(s.value(pts_[j])));
+    if(bend && s.degree == 2)
+    {
+      // the largest principal curvature of the height field, times R
+      Eigen::Matrix2d H;
+      H << 2. * s.c[3], s.c[4], s.c[4], 2. * s.c[5];
+      const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(H, Eigen::EigenvaluesOnly).eigenvalues();
+      *bend = (std::max)(std::abs(ev(0)), std::abs(ev(1))) * opt_.radius / s.scale;
+    }
     return r;
+  }
+
+  /// the weighted MLS quadric of the radius-R neighbourhood of point i (the fit of
+  /// residual()), with band 0; `nb`, if given, receives the neighbourhood. False when the
+  /// neighbourhood has fewer than 6 points or the fit fails.
+  bool smooth_fit(std::size_t i, Local_surface& s, std::vector<std::size_t>* nb = nullptr) const
+  {
+    std::vector<std::size_t> own;
+    std::vector<std::size_t>& ball = nb ? *nb : own;
+    neighbors(pts_[i], opt_.radius, ball);
+    if(ball.size() < 6) return false;
+    const double h = opt_.gaussian_scale * opt_.radius;
+    const Vec3& p = pts_[i];
+    auto w = [&](std::size_t j) { return std::exp(-(pts_[j] - p).squaredNorm() / (h * h)); };
+    if(!fit_local_surface(pts_, ball, w, opt_.radius, 2, s)) return false;
+    s.band = 0.;
+    return true;
   }
 
   /// median of the absolute offsets of the radius-`radius` neighbourhood of
@@ -290,12 +311,15 @@ public:
   /// to p (seed 3.2.2). Fails when fewer than two surfaces are found. `ball`, if
   /// given, is the neighbourhood of radius R of p (as returned by surfaces()).
   bool project_to_edge(const Vec3& p, const std::vector<Local_surface>& sf, Vec3& e,
-                       const std::vector<std::size_t>* ball = nullptr) const
+                       const std::vector<std::size_t>* ball = nullptr, double* rounding = nullptr) const
   {
+    if(rounding) *rounding = std::numeric_limits<double>::quiet_NaN();
     if(sf.size() == 1 && opt_.refine && opt_.fold_gain > 0. && opt_.noise > 0.)
     {
       Local_surface a, b;
-      if(!fold(p, sf[0], a, b)) return false;
+      std::vector<std::size_t> nb;
+      if(!fold(p, sf[0], a, b, nb)) return false;
+      if(rounding) *rounding = this->rounding(p, a, b, nb, (std::max)(sf[0].band, 2.5 * opt_.noise));
       std::vector<const Local_surface*> two = {&a, &b};
       return newton(two, p, e);
     }
@@ -306,8 +330,48 @@ public:
     if(opt_.refine && refine_pair(p, a, b, ball) && opt_.min_refit_angle_deg > 0. &&
        std::abs(a.n.dot(b.n)) > std::cos(opt_.min_refit_angle_deg * 3.14159265358979323846 / 180.))
       return false;
+    if(rounding && opt_.noise > 0.)
+    {
+      std::vector<std::size_t> own;
+      if(!ball) neighbors(p, opt_.radius, own);
+      *rounding = this->rounding(p, a, b, ball ? *ball : own, 2.5 * opt_.noise);
+    }
     std::vector<const Local_surface*> two = {&a, &b};
     return newton(two, p, e);
+  }
+
+  /// The rounding of the edge where the planes of a and b meet, seen from the points nb near p:
+  /// the mean offset of the points within `band` of the plane of their side and within R/4 of
+  /// the line along it, towards the inside of the wedge of the two half-planes, in units of the
+  /// noise. A sharp edge gives a small negative value (the noise carries points across the
+  /// line, where the closer plane takes them), a rounded one a positive value (its arc cuts the
+  /// wedge's corner). NaN when the planes are parallel, no point qualifies or there is no noise
+  /// scale.
+  double rounding(const Vec3& p, const Local_surface& a, const Local_surface& b, const std::vector<std::size_t>& nb,
+                  double band) const
+  {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Vec3 d, y;
+    if(!(opt_.noise > 0.) || !plane_line(a, b, p, d, y)) return nan;
+    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
+    if((a.origin - y).dot(ua) < 0.) ua = -ua;
+    if((b.origin - y).dot(ub) < 0.) ub = -ub;
+    const Vec3 m = ua + ub;
+    const Vec3 na = a.n.dot(m) > 0. ? a.n : Vec3(-a.n), nbn = b.n.dot(m) > 0. ? b.n : Vec3(-b.n);
+    double sum = 0.;
+    std::size_t n = 0;
+    for(std::size_t j : nb)
+    {
+      Vec3 w = pts_[j] - y;
+      w -= w.dot(d) * d;
+      const bool on_a = w.dot(ua) > w.dot(ub);
+      if(w.dot(on_a ? ua : ub) > 0.25 * opt_.radius) continue;
+      const double off = (pts_[j] - (on_a ? a.origin : b.origin)).dot(on_a ? na : nbn);
+      if(std::abs(off) > band) continue;
+      sum += off;
+      ++n;
+    }
+    return n ? sum / double(n) / opt_.noise : nan;
   }
 
   /// Refits two surfaces of the neighbourhood of p on the points of their
@@ -385,9 +449,8 @@ private:
   // the squared offsets of every point from the plane of its side, each capped at the band, is
   // at most (1 - fold_gain) times that of the quadric (both models have six parameters; the
   // refit's own quadrics are not used in this comparison, only their reference planes).
-  bool fold(const Vec3& p, const Local_surface& s0, Local_surface& a, Local_surface& b) const
+  bool fold(const Vec3& p, const Local_surface& s0, Local_surface& a, Local_surface& b, std::vector<std::size_t>& nb) const
   {
-    std::vector<std::size_t> nb;
     neighbors(p, opt_.radius, refine_cap(), nb);
     const double band = (std::max)(s0.band, 2.5 * opt_.noise);
     // the quadric: fitted within twice the band of s0, then twice within its own band (a refit
