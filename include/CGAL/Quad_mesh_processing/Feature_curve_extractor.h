@@ -457,7 +457,8 @@ public:
     const std::vector<Vec3>& P = rmls_->points();
     std::vector<Vec3> e(candidates_.size());
     std::vector<unsigned char> ok(candidates_.size(), 0);
-    std::vector<double> rounding(noisy_ ? candidates_.size() : 0);
+    // the rounding of each projection, for the rounding filter of grow_polylines() (when it is on)
+    std::vector<double> rounding(rounding_filter() ? candidates_.size() : 0);
     // the candidates are the points of stage 1's stride (see the constructor); a bending
     // candidate goes to the fold test with its MLS quadric as its single surface
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
@@ -508,7 +509,7 @@ public:
       result_.unsupported = internal::Feature_curves::filter_by_support<GeomTraits>(grown, E_, smax_, 0.25, min_vertices_);
     // on noisy input, polylines along rounded edges (the projections' rounding; E_ starts
     // with the projected points, in the order of rounding_)
-    result_.rounded = noisy_ && max_rounding_ < std::numeric_limits<double>::infinity() ?
+    result_.rounded = rounding_filter() ?
       internal::Feature_curves::filter_rounded<GeomTraits>(grown, E_, rounding_, smax_, max_rounding_) : 0;
     for(auto& pl : grown)
     {
@@ -697,6 +698,9 @@ private:
     explicit Timer(double& o) : out(o), start(std::chrono::steady_clock::now()) {}
     ~Timer() { out = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
   };
+
+  // the rounding filter of the grown polylines is on (noisy input, max_rounding finite; see the constructor)
+  bool rounding_filter() const { return noisy_ && max_rounding_ < std::numeric_limits<double>::infinity(); }
 
   // the end of stage 2 on the projected points E_: noise reduction (noisy
   // input only) and upsampling

@@ -137,14 +137,8 @@ public:
     if(!smooth_fit(i, s, &nb)) return 0.;
     double r = 0;
     for(std::size_t j : nb) r = (std::max)(r, std::abs(s.value(pts_[j])));
-    if(bend && s.degree == 2)
-    {
-      // the largest principal curvature of the height field, times R
-      Eigen::Matrix2d H;
-      H << 2. * s.c[3], s.c[4], s.c[4], 2. * s.c[5];
-      const Eigen::Vector2d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(H, Eigen::EigenvaluesOnly).eigenvalues();
-      *bend = (std::max)(std::abs(ev(0)), std::abs(ev(1))) * opt_.radius / s.scale;
-    }
+    // the largest principal curvature of the height field, times R
+    if(bend && s.degree == 2) *bend = std::abs(strongest_curvature(s)) * opt_.radius / s.scale;
     return r;
   }
 
@@ -351,21 +345,18 @@ public:
                   double band) const
   {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    Vec3 d, y;
-    if(!(opt_.noise > 0.) || !plane_line(a, b, p, d, y)) return nan;
-    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
-    if((a.origin - y).dot(ua) < 0.) ua = -ua;
-    if((b.origin - y).dot(ub) < 0.) ub = -ub;
-    const Vec3 m = ua + ub;
+    Wedge wg;
+    if(!(opt_.noise > 0.) || !wg.build(a, b, p)) return nan;
+    // the normals towards the inside of the wedge
+    const Vec3 m = wg.ua + wg.ub;
     const Vec3 na = a.n.dot(m) > 0. ? a.n : Vec3(-a.n), nbn = b.n.dot(m) > 0. ? b.n : Vec3(-b.n);
     double sum = 0.;
     std::size_t n = 0;
     for(std::size_t j : nb)
     {
-      Vec3 w = pts_[j] - y;
-      w -= w.dot(d) * d;
-      const bool on_a = w.dot(ua) > w.dot(ub);
-      if(w.dot(on_a ? ua : ub) > 0.25 * opt_.radius) continue;
+      double along;
+      const bool on_a = wg.on_a(pts_[j], &along);
+      if(along > 0.25 * opt_.radius) continue;
       const double off = (pts_[j] - (on_a ? a.origin : b.origin)).dot(on_a ? na : nbn);
       if(std::abs(off) > band) continue;
       sum += off;
@@ -473,13 +464,10 @@ private:
     if(!fitted) return false;
     // the fold line of the height field g(u, v) (scaled coordinates): d1 . grad g = 0, d1 the
     // eigenvector of the Hessian with the eigenvalue of largest magnitude
-    Eigen::Matrix2d H;
-    H << 2. * s.c[3], s.c[4], s.c[4], 2. * s.c[5];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(H);
-    const int k = std::abs(es.eigenvalues()(1)) >= std::abs(es.eigenvalues()(0)) ? 1 : 0;
-    const Eigen::Vector2d d1 = es.eigenvectors().col(k);
-    const double kappa = es.eigenvalues()(k);
+    Eigen::Vector2d d1;
+    const double kappa = strongest_curvature(s, &d1);
     if(!(std::abs(kappa) > 0.)) return false;
+    const Eigen::Matrix2d H = hessian(s);
     const Vec3 dp = (p - s.origin) / s.scale;
     const Eigen::Vector2d xp(dp.dot(s.e1), dp.dot(s.e2)), g0(s.c[1], s.c[2]);
     const double t = -d1.dot(g0 + H * xp) / kappa;
@@ -505,19 +493,14 @@ private:
     }
     if(!refine_pair_in(p, a, b, nb)) return false;
     if(std::abs(a.n.dot(b.n)) > std::cos(opt_.min_angle_deg * 3.14159265358979323846 / 180.)) return false;
-    Vec3 d, y;
-    if(!plane_line(a, b, p, d, y)) return false;
-    Vec3 ua = d.cross(a.n), ub = d.cross(b.n);
-    if((a.origin - y).dot(ua) < 0.) ua = -ua;
-    if((b.origin - y).dot(ub) < 0.) ub = -ub;
+    Wedge wg;
+    if(!wg.build(a, b, p)) return false;
     double quadric = 0., pair = 0.;
     for(std::size_t j : nb)
     {
       const Vec3& q = pts_[j];
-      Vec3 w = q - y;
-      w -= w.dot(d) * d;
       const double vq = (std::min)(std::abs(s.value(q)), band);
-      const double vp = (std::min)(std::abs(w.dot(ua) > w.dot(ub) ? (q - a.origin).dot(a.n) : (q - b.origin).dot(b.n)), band);
+      const double vp = (std::min)(std::abs(wg.on_a(q) ? (q - a.origin).dot(a.n) : (q - b.origin).dot(b.n)), band);
       quadric += vq * vq;
       pair += vp * vp;
     }
@@ -621,6 +604,52 @@ private:
     M.row(2) = d.transpose();
     y = M.fullPivLu().solve(Vec3(a.n.dot(a.origin), b.n.dot(b.origin), d.dot(x)));
     return y.allFinite();
+  }
+
+  // The two half-planes of the reference planes of a and b from the line where they meet,
+  // each towards its plane's origin (the fold's tangent points, the refit's centroids): the
+  // line (d, y) and the in-plane directions ua, ub away from it. on_a(q) tells the half-plane
+  // a point q belongs to (the one its direction from the line is closer to), and `along` its
+  // distance from the line along that half-plane.
+  struct Wedge
+  {
+    Vec3 d, y, ua, ub;
+    bool build(const Local_surface& a, const Local_surface& b, const Vec3& x)
+    {
+      if(!plane_line(a, b, x, d, y)) return false;
+      ua = d.cross(a.n);
+      ub = d.cross(b.n);
+      if((a.origin - y).dot(ua) < 0.) ua = -ua;
+      if((b.origin - y).dot(ub) < 0.) ub = -ub;
+      return true;
+    }
+    bool on_a(const Vec3& q, double* along = nullptr) const
+    {
+      Vec3 w = q - y;
+      w -= w.dot(d) * d;
+      const double da = w.dot(ua), db = w.dot(ub);
+      if(along) *along = da > db ? da : db;
+      return da > db;
+    }
+  };
+
+  // the Hessian of the height field of a quadric (scaled coordinates)
+  static Eigen::Matrix2d hessian(const Local_surface& s)
+  {
+    Eigen::Matrix2d H;
+    H << 2. * s.c[3], s.c[4], s.c[4], 2. * s.c[5];
+    return H;
+  }
+
+  // the eigenvalue of the Hessian of largest magnitude (scaled coordinates), and if asked its
+  // eigenvector: the strongest principal curvature of the height field and its direction
+  static double strongest_curvature(const Local_surface& s, Eigen::Vector2d* direction = nullptr)
+  {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(hessian(s), direction ? Eigen::ComputeEigenvectors
+                                                                                  : Eigen::EigenvaluesOnly);
+    const int k = std::abs(es.eigenvalues()(1)) >= std::abs(es.eigenvalues()(0)) ? 1 : 0;
+    if(direction) *direction = es.eigenvectors().col(k);
+    return es.eigenvalues()(k);
   }
 
   // Two surfaces whose unoriented normals are closer than the feature angle
