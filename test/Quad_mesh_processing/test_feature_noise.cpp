@@ -19,6 +19,7 @@
 #include "feature_test_util.h"
 
 #include <algorithm>
+#include <random>
 
 #include <cmath>
 #include <cstdlib>
@@ -217,6 +218,80 @@ static void test_sparse_search()
   o.radius = 0.02;   // about 80 points per ball
   engine.set_options(o);
   expect(engine.sparse_search_size() == 0, tag + "no sparse search for small balls");
+}
+
+// The extractor stores the points along a Hilbert curve and gives the engine their input
+// indices as identifiers: an engine on a permuted copy with identifiers must list, thin and
+// subsample every neighbourhood as the engine on the input order does, and so give bitwise the
+// same residuals and RMLS surfaces (the sparse search, the radix sort by identifier of balls
+// of 256 points and more, and the std::sort of smaller ones all run here).
+static void test_identifiers()
+{
+  namespace FC = QMP::internal::Feature_curves;
+  const std::string tag = "engine with identifiers: ";
+  const std::vector<Point> pts = two_planes_points(40000, 90., 0.01, 7);
+  const std::size_t n = pts.size();
+  // a permutation: position p holds input point ids[p]
+  std::vector<std::size_t> ids(n), pos(n);
+  for(std::size_t i = 0; i < n; ++i) ids[i] = i;
+  std::mt19937 g(11);
+  std::shuffle(ids.begin(), ids.end(), g);
+  std::vector<Point> permuted(n);
+  for(std::size_t p = 0; p < n; ++p) { permuted[p] = pts[ids[p]]; pos[ids[p]] = p; }
+  FC::Rmls_options o;
+  o.radius = 0.1;          // about 630 points per ball
+  o.max_neighbors = 64;    // thinned, with a sparse search of every second point
+  o.noise = 0.004;
+  FC::Rmls_engine<K> a(pts, o), b(permuted, o, ids, pos);
+  expect(a.sparse_search_size() > 0 && a.sparse_search_size() == b.sparse_search_size(),
+         tag + "the same sparse search, got " + std::to_string(a.sparse_search_size()) + " and " +
+         std::to_string(b.sparse_search_size()));
+  std::size_t differ = 0, checked = 0, sized = 0;
+  for(std::size_t q = 0; q < n; q += 199)
+  {
+    const FC::Vec3 x(pts[q].x(), pts[q].y(), pts[q].z());
+    for(double f : {0.25, 0.6, 1., 1.5})
+    {
+      std::vector<std::size_t> na, nb;
+      a.neighbors(x, f * o.radius, na);
+      b.neighbors(x, f * o.radius, nb);
+      for(std::size_t& k : nb) k = b.id(k);
+      if(na != nb) ++differ;
+      if(na.size() > 1) ++sized;
+      ++checked;
+    }
+    double bend_a = 0, bend_b = 0;
+    if(a.residual(q, &bend_a) != b.residual(b.position(q), &bend_b) || bend_a != bend_b) ++differ;
+    std::vector<std::size_t> ball_a, ball_b;
+    const std::vector<FC::Local_surface> sa = a.surfaces(x, q, 1., &ball_a), sb = b.surfaces(x, q, 1., &ball_b);
+    for(std::size_t& k : ball_b) k = b.id(k);
+    bool same = sa.size() == sb.size() && ball_a == ball_b;
+    for(std::size_t k = 0; same && k < sa.size(); ++k) same = sa[k].n == sb[k].n && std::equal(sa[k].c, sa[k].c + 6, sb[k].c);
+    if(!same) ++differ;
+  }
+  expect(sized > checked / 2, tag + "non-trivial balls");
+  expect(differ == 0, tag + "same neighbourhoods, residuals and surfaces, " + std::to_string(differ) + " differ");
+  expect(b.id(b.position(123)) == 123 && a.id(5) == 5 && a.position(5) == 5, tag + "id() and position()");
+
+  // the extractor's stage 1 reports input indices and residuals in the input order
+  const std::vector<Point> small = two_planes_points(16000, 90., 0.01 * std::sqrt(3.), 21);
+  QMP::Feature_curve_extractor<K, CGAL::Sequential_tag> x(small, QMP::parameters::denoising_iterations(0u));
+  const std::vector<std::size_t> F = x.select_candidates();
+  const double tau = x.result().tau;
+  bool increasing = true, above = true;
+  std::size_t high = 0;
+  for(std::size_t k = 0; k < F.size(); ++k)
+  {
+    if(k > 0 && !(F[k - 1] < F[k])) increasing = false;
+    if(!(x.residuals()[F[k]] > 0.)) above = false;
+    if(x.residuals()[F[k]] > tau) ++high;
+  }
+  std::size_t over = 0;
+  for(double r : x.residuals()) if(r > tau) ++over;
+  expect(!F.empty() && increasing && above, tag + "stage 1: increasing input indices with a residual");
+  expect(high == over && F.size() == over + x.result().bend_candidates,
+         tag + "stage 1: the candidates are the input points above tau and the bending ones, got " +
+         std::to_string(F.size()) + " for " + std::to_string(over) + " + " + std::to_string(x.result().bend_candidates));
 }
 
 // The noisy path on a cloud dense enough for the sparse search (two planes at 90 degrees,
@@ -589,6 +664,7 @@ int main()
 #endif
   test_refit_by_side();
   test_sparse_search();
+  test_identifiers();
   test_cube_coarse_clean();
   test_denoising();
   test_shallow_edge();

@@ -15,7 +15,9 @@
 #include <CGAL/Quad_mesh_processing/internal/Feature_curves/Rmls.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
@@ -28,7 +30,9 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -205,7 +209,8 @@ public:
     if(points_.size() < 10)
       throw Bad_input_error(Bad_input_error::EMPTY, "feature curves: need at least 10 points, got " +
                                                       std::to_string(points_.size()));
-    spacing_ = estimate_average_spacing(points_);
+    sort_spatially();
+    spacing_ = average_spacing(points_, pos_);
     if(!(spacing_ > 0))
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: all points coincide (average spacing 0)");
 
@@ -260,7 +265,7 @@ public:
           P, [&](std::size_t i, std::vector<std::size_t>& out) { engine.neighbors(engine.points()[i], d.radius, cap, out); }, d);
       for(std::size_t i = 0; i < P.size(); ++i) points_[i] = Point_3(P[i].x(), P[i].y(), P[i].z());
       result_.denoising_radius = d.radius;
-      spacing_ = estimate_average_spacing(points_);
+      spacing_ = average_spacing(points_, pos_);
       result_.average_spacing = spacing_;
       measure_noise(o, full);
       result_.residual_noise_scale = noise_;
@@ -397,23 +402,31 @@ public:
   double average_spacing() const { return spacing_; }
 
   /// Stage 1 (seed 3.2.1): computes the residual r(p) of every point (on noisy input of
-  /// every `candidate_stride`-th point) and returns the indices of the potential feature
-  /// points F = {p | r(p) > tau}, tau the mean of the computed residuals by default.
+  /// every `candidate_stride`-th point) and returns the indices (into the input range,
+  /// increasing) of the potential feature points F = {p | r(p) > tau}, tau the mean of the
+  /// computed residuals by default.
   const std::vector<std::size_t>& select_candidates()
   {
     Timer t(result_.stage_seconds[0]);
-    // on noisy input every stride_-th point only (candidate_stride); the others keep residual 0
+    // on noisy input every stride_-th point only (candidate_stride, by input index); the others
+    // keep residual 0. They are computed in the order of points_ (neighbourhoods close in
+    // memory), everything else in the input order.
     residuals_.assign(points_.size(), 0.);
     const std::size_t visited = (points_.size() + stride_ - 1) / stride_;
-    std::vector<double> bend(bend_ > 0. ? visited : 0, 0.);
-    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(visited, [&](std::size_t k) {
-      residuals_[k * stride_] = rmls_->residual(k * stride_, bend.empty() ? nullptr : &bend[k]);
+    std::vector<std::size_t> visit;
+    visit.reserve(visited);
+    for(std::size_t i = 0; i < points_.size(); ++i)
+      if(order_[i] % stride_ == 0) visit.push_back(i);
+    std::vector<double> bend(bend_ > 0. ? points_.size() : 0, 0.);
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(visit.size(), [&](std::size_t k) {
+      const std::size_t i = visit[k];
+      residuals_[i] = rmls_->residual(i, bend.empty() ? nullptr : &bend[i]);
     });
     double tau = tau_;
     if(!(tau > 0))
     {
       double s = 0;
-      for(std::size_t k = 0; k < visited; ++k) s += residuals_[k * stride_];
+      for(std::size_t k = 0; k < visited; ++k) s += residuals_[pos_[k * stride_]];
       tau = s / double(visited);
     }
     result_.tau = tau;
@@ -424,9 +437,9 @@ public:
     const double floor = 1e-9 * R_;
     for(std::size_t k = 0; k < visited; ++k)
     {
-      const std::size_t i = k * stride_;
+      const std::size_t i = pos_[k * stride_];
       if(residuals_[i] > tau && residuals_[i] > floor) candidates_.push_back(i);
-      else if(!bend.empty() && bend[k] > bend_ && residuals_[i] > floor)
+      else if(!bend.empty() && bend[i] > bend_ && residuals_[i] > floor)
       {
         candidates_.push_back(i);
         bending_[i] = 1;
@@ -434,7 +447,11 @@ public:
       }
     }
     result_.candidates = candidates_.size();
-    return candidates_;
+    input_candidates_.clear();
+    for(std::size_t i : candidates_) input_candidates_.push_back(order_[i]);   // increasing
+    input_residuals_.assign(points_.size(), 0.);
+    for(std::size_t i = 0; i < points_.size(); ++i) input_residuals_[order_[i]] = residuals_[i];
+    return input_candidates_;
   }
 
   /// the default of the named parameter `fold_gain`
@@ -444,8 +461,9 @@ public:
   /// the default of the named parameter `max_rounding`
   static constexpr double default_max_rounding = 0.;
 
-  /// the residuals r(p), after `select_candidates()` (0 for the points that the stride skipped).
-  const std::vector<double>& residuals() const { return residuals_; }
+  /// the residuals r(p) in the order of the input range, after `select_candidates()` (0 for
+  /// the points that the stride skipped).
+  const std::vector<double>& residuals() const { return input_residuals_; }
 
   /// Stage 2 (seed 3.2.2): projects every candidate onto the intersection of
   /// the two RMLS surfaces closest to it and keeps the projection e when
@@ -461,7 +479,12 @@ public:
     std::vector<double> rounding(rounding_filter() ? candidates_.size() : 0);
     // the candidates are the points of stage 1's stride (see the constructor); a bending
     // candidate goes to the fold test with its MLS quadric as its single surface
-    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(candidates_.size(), [&](std::size_t k) {
+    // in the order of points_ (neighbourhoods close in memory), each result in its place
+    std::vector<std::size_t> visit(candidates_.size());
+    std::iota(visit.begin(), visit.end(), std::size_t(0));
+    std::sort(visit.begin(), visit.end(), [&](std::size_t a, std::size_t b) { return candidates_[a] < candidates_[b]; });
+    internal::Feature_curves::parallel_for_index<ConcurrencyTag>(visit.size(), [&](std::size_t v) {
+      const std::size_t k = visit[v];
       const std::size_t i = candidates_[k];
       std::vector<std::size_t> ball;
       std::vector<internal::Feature_curves::Local_surface> sf;
@@ -471,7 +494,7 @@ public:
         if(!rmls_->smooth_fit(i, sf[0])) return;
       }
       else
-        sf = rmls_->surfaces(P[i], i, 1., &ball);
+        sf = rmls_->surfaces(P[i], order_[i], 1., &ball);
       Vec3 x;
       if(rmls_->project_to_edge(P[i], sf, x, ball.empty() ? nullptr : &ball, rounding.empty() ? nullptr : &rounding[k]) &&
          (x - P[i]).norm() < R_)
@@ -730,7 +753,7 @@ private:
   bool measure_noise(internal::Feature_curves::Rmls_options& o, double& full)
   {
     o.radius = 6. * spacing_;
-    rmls_.reset(new Engine(points_, o));
+    rmls_.reset(new Engine(points_, o, order_, pos_));
     double half = 0;
     estimate_noise(*rmls_, o.radius, full, half);
     const bool geometry = half >= 0 && half < 0.25 * full;
@@ -748,7 +771,7 @@ private:
     const internal::Feature_curves::Point_search<GeomTraits>& search = rmls_->search();
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
       std::vector<std::size_t> nb;
-      search.in_ball(points_[k * stride], r, nb);
+      search.in_ball(points_[pos_[k * stride]], r, nb);
       count[k] = nb.size();
     });
     std::nth_element(count.begin(), count.begin() + std::ptrdiff_t(m / 2), count.end());
@@ -758,11 +781,45 @@ private:
   bool progress(double f) { return !callback_ || callback_(f); }
   const Result& cancel() { result_.cancelled = true; return result_; }
 
+  // Puts points_ in the order of a Hilbert curve (order_[k]: the input index of its k-th point;
+  // pos_ the inverse). Every stage queries the neighbourhoods of all (or every stride-th)
+  // points; in the input order of a sampling or of merged scans, the points of a
+  // neighbourhood are scattered over the whole array, and much of the time went to cache
+  // misses. The input indices stay the identifiers of the points: neighbourhoods are listed
+  // and thinned in their order, the strides and the random streams use them, so the results
+  // are those of the input order. See the manual, "Memory Order of the Points".
+  void sort_spatially()
+  {
+    typedef std::pair<Point_3, std::size_t> Item;
+    typedef CGAL::First_of_pair_property_map<Item> Item_point;
+    std::vector<Item> items;
+    items.reserve(points_.size());
+    for(std::size_t i = 0; i < points_.size(); ++i) items.emplace_back(points_[i], i);
+    CGAL::hilbert_sort(items.begin(), items.end(), CGAL::Spatial_sort_traits_adapter_3<GeomTraits, Item_point>(Item_point()));
+    order_.clear();
+    order_.reserve(items.size());
+    pos_.assign(items.size(), 0);
+    for(std::size_t k = 0; k < items.size(); ++k)
+    {
+      points_[k] = items[k].first;
+      order_.push_back(items[k].second);
+      pos_[items[k].second] = k;
+    }
+  }
+
 public:
   /// the average spacing as used for the defaults: the mean distance to the
   /// 6 nearest neighbours, averaged over at most 20000 points (every
   /// `n / 20000`-th point).
   static double estimate_average_spacing(const std::vector<Point_3>& pts)
+  {
+    return average_spacing(pts, std::vector<std::size_t>());
+  }
+
+private:
+  // estimate_average_spacing() with the points given by their identifiers: point k of the
+  // stride is pts[position[k]] (pts[k] when `position` is empty)
+  static double average_spacing(const std::vector<Point_3>& pts, const std::vector<std::size_t>& position)
   {
     internal::Feature_curves::Point_search<GeomTraits> search(pts);
     const std::size_t stride = (std::max)(std::size_t(1), pts.size() / 20000);
@@ -770,8 +827,9 @@ public:
     std::size_t count = 0;
     std::vector<std::size_t> nb;
     std::vector<typename GeomTraits::FT> d2;
-    for(std::size_t i = 0; i < pts.size(); i += stride)
+    for(std::size_t k = 0; k < pts.size(); k += stride)
     {
+      const std::size_t i = position.empty() ? k : position[k];
       search.k_nearest(pts[i], 7, nb, &d2);
       double s = 0;
       std::size_t c = 0;
@@ -781,8 +839,6 @@ public:
     }
     return count > 0 ? sum / double(count) : 0.;
   }
-
-private:
   // robust sigma of the noise along the normal: 1.4826 x the median over
   // (at most 4000, evenly strided) points of the median offset of their
   // neighbourhood from its weighted MLS quadric, at the radius `radius`
@@ -800,8 +856,8 @@ private:
     const std::size_t m = (n + stride - 1) / stride;
     std::vector<double> med(m, -1.), small(m, -1.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
-      med[k] = engine.residual_median(k * stride, radius);
-      small[k] = engine.residual_median(k * stride, 0.5 * radius);
+      med[k] = engine.residual_median(pos_[k * stride], radius);
+      small[k] = engine.residual_median(pos_[k * stride], 0.5 * radius);
     });
     // for a normal distribution, sigma = 1.4826 x median absolute deviation
     auto robust_sigma = [](const std::vector<double>& x) {
@@ -815,7 +871,9 @@ private:
     half = robust_sigma(small);
   }
 
-  std::vector<Point_3> points_;
+  std::vector<Point_3> points_;          // in the spatial order
+  std::vector<std::size_t> order_;       // order_[k]: the input index of points_[k]
+  std::vector<std::size_t> pos_;         // pos_[i]: the index in points_ of input point i
   double noise_ = 0;
   bool noisy_ = false, coarse_ = false;
   double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,
@@ -829,8 +887,10 @@ private:
   std::vector<double> rounding_;         // per projected edge point: Rmls_engine::rounding()
   std::unique_ptr<Engine> rmls_;
   std::unique_ptr<internal::Feature_curves::Point_search<GeomTraits>> border_search_;
-  std::vector<double> residuals_;
-  std::vector<std::size_t> candidates_;
+  std::vector<double> residuals_;            // per point of points_
+  std::vector<std::size_t> candidates_;      // indices into points_
+  std::vector<double> input_residuals_;      // residuals_ in the input order
+  std::vector<std::size_t> input_candidates_;// candidates_ as input indices, increasing
   std::size_t stride_ = 1; // stages 1 and 2 visit every stride_-th point
   std::vector<Vec3> E_;
   std::vector<internal::Feature_curves::Feature_polyline> polys_;

@@ -92,27 +92,33 @@ public:
   void sort_indices(std::vector<std::size_t>& v) const
   {
     if(v.size() < 256) { std::sort(v.begin(), v.end()); return; }
-    constexpr int bits = 11;
-    constexpr std::size_t radix = std::size_t(1) << bits, mask = radix - 1;
-    int passes = 0;
-    for(std::size_t n = entries_.size(); n > 0; n >>= bits) ++passes;
-    std::vector<std::size_t> tmp(v.size());
-    std::array<std::size_t, radix> count;   // on the stack: this runs once per ball query
-    for(int pass = 0; pass < passes; ++pass)
-    {
-      const int shift = pass * bits;
-      std::fill(count.begin(), count.end(), std::size_t(0));
-      for(std::size_t x : v) ++count[(x >> shift) & mask];
-      std::size_t sum = 0;
-      for(std::size_t& c : count) { const std::size_t t = c; c = sum; sum += t; }
-      for(std::size_t x : v) tmp[count[(x >> shift) & mask]++] = x;
-      v.swap(tmp);
-    }
+    radix_sort(v, 0);
   }
 
-  /// indices of all points within distance r of q, in increasing index order
-  /// (deterministic, independent of the tree traversal).
-  void in_ball(const Point_3& q, FT r, std::vector<std::size_t>& out) const
+  /// sorts indices below `size()` by increasing `key[i]`, `key` a permutation of
+  /// 0 .. `size()` - 1: the radix sort of sort_indices() on the keys, each carrying its index
+  /// in the low 32 bits (std::sort by key for small sets and beyond 2^32 points)
+  void sort_indices_by_key(std::vector<std::size_t>& v, const std::vector<std::size_t>& key) const
+  {
+    if constexpr(sizeof(std::size_t) >= 8)
+    {
+      constexpr std::size_t low = 0xFFFFFFFFu;
+      if(v.size() >= 256 && entries_.size() <= low)
+      {
+        for(std::size_t& x : v) x = (key[x] << 32) | x;
+        radix_sort(v, 32);
+        for(std::size_t& x : v) x &= low;
+        return;
+      }
+    }
+    std::sort(v.begin(), v.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  }
+
+  /// indices of all points within distance r of q, in increasing index order, or in increasing
+  /// order of `(*key)[i]` when `key` is given (a permutation of 0 .. `size()` - 1); either way
+  /// deterministic, independent of the tree traversal.
+  void in_ball(const Point_3& q, FT r, std::vector<std::size_t>& out,
+               const std::vector<std::size_t>* key = nullptr) const
   {
     out.clear();
     if(entries_.empty()) return;
@@ -122,7 +128,8 @@ public:
     out.reserve(found.size());
     for(const Entry& e : found)
       out.push_back(boost::get<1>(e));
-    sort_indices(out);
+    if(key) sort_indices_by_key(out, *key);
+    else sort_indices(out);
   }
 
   /// index of the nearest point of q, or `no_index` when the set is empty.
@@ -134,6 +141,27 @@ public:
   }
 
 private:
+  // LSD radix sort of v by the bits from `shift` on that can hold an index below `size()`
+  void radix_sort(std::vector<std::size_t>& v, int shift) const
+  {
+    constexpr int bits = 11;
+    constexpr std::size_t radix = std::size_t(1) << bits, mask = radix - 1;
+    int passes = 0;
+    for(std::size_t n = entries_.size(); n > 0; n >>= bits) ++passes;
+    std::vector<std::size_t> tmp(v.size());
+    std::array<std::size_t, radix> count;   // on the stack: this runs once per ball query
+    for(int pass = 0; pass < passes; ++pass)
+    {
+      const int at = shift + pass * bits;
+      std::fill(count.begin(), count.end(), std::size_t(0));
+      for(std::size_t x : v) ++count[(x >> at) & mask];
+      std::size_t sum = 0;
+      for(std::size_t& c : count) { const std::size_t t = c; c = sum; sum += t; }
+      for(std::size_t x : v) tmp[count[(x >> at) & mask]++] = x;
+      v.swap(tmp);
+    }
+  }
+
   std::vector<Entry> entries_;
   std::unique_ptr<Tree> tree_;
 };

@@ -69,14 +69,31 @@ class Rmls_engine
 public:
   typedef typename GeomTraits::Point_3 Point_3;
 
-  Rmls_engine(const std::vector<Point_3>& points, const Rmls_options& opt)
-    : opt_(opt), search_(points)
+  /// `ids`, if not empty, gives each point an identifier, a permutation of 0 .. n - 1, and
+  /// `positions` its inverse (both copied). The neighbourhoods are then listed,
+  /// thinned and subsampled in the order of the identifiers, not of the positions in `points`.
+  /// The extractor stores the points along a Hilbert curve (for the memory locality of the
+  /// neighbourhoods) with their input indices as identifiers, and so gets the results of the
+  /// input order.
+  Rmls_engine(const std::vector<Point_3>& points, const Rmls_options& opt,
+              const std::vector<std::size_t>& ids = std::vector<std::size_t>(),
+              const std::vector<std::size_t>& positions = std::vector<std::size_t>())
+    : opt_(opt), search_(points), id_(ids), pos_(positions)
   {
+    CGAL_precondition(ids.size() == positions.size());
+    CGAL_precondition(ids.empty() || ids.size() == points.size());
     pts_.reserve(points.size());
     for(const Point_3& p : points)
       pts_.push_back(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
     prepare_sparse_search();
   }
+
+  /// the identifier of point i (i itself without identifiers)
+  std::size_t id(std::size_t i) const { return id_.empty() ? i : id_[i]; }
+  /// the point of identifier k
+  std::size_t position(std::size_t k) const { return pos_.empty() ? k : pos_[k]; }
+  /// `a` before `b` in the order of the identifiers
+  bool before(std::size_t a, std::size_t b) const { return id_.empty() ? a < b : id_[a] < id_[b]; }
 
   const Rmls_options& options() const { return opt_; }
   const std::vector<Vec3>& points() const { return pts_; }
@@ -84,7 +101,7 @@ public:
 
   static Point_3 to_point(const Vec3& v) { return Point_3(v.x(), v.y(), v.z()); }
 
-  /// the points within distance r of x, in increasing index order, thinned to at most
+  /// the points within distance r of x, in increasing order of identifiers, thinned to at most
   /// `max_neighbors` of them (every k-th). Balls of radius R and more use the sparse search
   /// when it was prepared (see prepare_sparse_search()) and holds enough of their points.
   void neighbors(const Vec3& x, double r, std::vector<std::size_t>& out) const
@@ -97,22 +114,22 @@ public:
   {
     if(sparse_ && r >= sparse_radius_)
     {
-      sparse_->in_ball(to_point(x), r, out);
+      sparse_->in_ball(to_point(x), r, out, id_.empty() ? nullptr : &sparse_rank_);
       if(out.size() >= cap)
       {
-        for(std::size_t& k : out) k = sparse_ids_[k];   // increasing, as the subset is
         thin(out, cap);
+        for(std::size_t& k : out) k = sparse_ids_[k];
         return;
       }
     }
-    search_.in_ball(to_point(x), r, out);
+    search_.in_ball(to_point(x), r, out, id_.empty() ? nullptr : &id_);
     thin(out, cap);
   }
 
   /// keeps every k-th of the sorted indices `out` so that at most `max_neighbors` are left.
   void thin(std::vector<std::size_t>& out) const { thin(out, opt_.max_neighbors); }
 
-  /// keeps every k-th of the sorted indices `out` so that at most `cap` are left.
+  /// keeps every k-th of the indices `out` (sorted by identifier) so that at most `cap` are left.
   static void thin(std::vector<std::size_t>& out, std::size_t cap)
   {
     if(out.size() > cap)
@@ -199,6 +216,7 @@ public:
   {
     sparse_.reset();
     sparse_ids_.clear();
+    sparse_rank_.clear();
     sparse_stride_ = 1;
     sparse_radius_ = opt_.radius;
     const std::size_t n = pts_.size(), probes = 64;
@@ -206,18 +224,22 @@ public:
     std::vector<std::size_t> counts, nb;
     for(std::size_t k = 0; k < probes; ++k)
     {
-      search_.in_ball(to_point(pts_[k * (n / probes)]), opt_.radius, nb);
+      search_.in_ball(to_point(pts_[position(k * (n / probes))]), opt_.radius, nb);
       counts.push_back(nb.size());
     }
     std::nth_element(counts.begin(), counts.begin() + std::ptrdiff_t(probes / 2), counts.end());
     const std::size_t m = counts[probes / 2] / (4 * opt_.max_neighbors);
     if(m < 2) return;
     sparse_stride_ = m;
+    // the points of identifier 0, m, 2m, ..., in the order of the positions (close in memory);
+    // sparse_rank_ orders them by identifier
     std::vector<Point_3> subset;
+    sparse_rank_.clear();
     for(std::size_t i = 0; i < n; ++i)
-      if(i % m == 0)
+      if(id(i) % m == 0)
       {
         sparse_ids_.push_back(i);
+        sparse_rank_.push_back(id(i) / m);
         subset.push_back(to_point(pts_[i]));
       }
     sparse_.reset(new Point_search<GeomTraits>(subset));
@@ -261,11 +283,11 @@ public:
       // go on looking for a distinct surface among the others
       if(distinct) { result.push_back(s); support.push_back(inliers); }
       else if(!opt_.skip_parallel || ++duplicates > 2) break;
-      // remove inliers (both sorted)
+      // remove inliers (both sorted by identifier)
       std::vector<std::size_t> rest;
       rest.reserve(remaining.size());
       std::set_difference(remaining.begin(), remaining.end(), inliers.begin(), inliers.end(),
-                          std::back_inserter(rest));
+                          std::back_inserter(rest), [&](std::size_t a, std::size_t b) { return before(a, b); });
       remaining.swap(rest);
     }
     return result;
@@ -730,8 +752,9 @@ private:
     // the q + 1 smallest (residual, index) pairs: a total order, so the same set as after a sort
     std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(q), r.end());
     std::vector<std::size_t> in;
-    for(std::size_t j = 0; j <= q; ++j) in.push_back(cand[r[j].second]);
-    std::sort(in.begin(), in.end());
+    for(std::size_t j = 0; j <= q; ++j) in.push_back(r[j].second);
+    std::sort(in.begin(), in.end());   // by position in cand: by identifier
+    for(std::size_t& j : in) j = cand[j];
     Local_surface s = best;
     std::vector<double> inres;
     double thr = floor;
@@ -756,7 +779,7 @@ private:
       for(std::size_t j = 0; j < n; ++j)
       {
         const double v = std::abs(s.value(pts_[cand[j]]));
-        if(v <= thr) r[m++] = std::make_pair(v, cand[j]);
+        if(v <= thr) r[m++] = std::make_pair(v, j);   // ties by position in cand: by identifier
       }
       const std::size_t cap = in.size() + in.size() / 2 + 4;  // limited growth per step
       if(m > cap)
@@ -768,6 +791,7 @@ private:
       next.reserve(m);
       for(std::size_t j = 0; j < m; ++j) next.push_back(r[j].second);
       std::sort(next.begin(), next.end());
+      for(std::size_t& j : next) j = cand[j];
       if(next.size() < 3) break;
       if(next == in) break;
       in.swap(next);
@@ -784,6 +808,8 @@ private:
   std::vector<Vec3> pts_;
   std::unique_ptr<Point_search<GeomTraits>> sparse_;  // see prepare_sparse_search()
   std::vector<std::size_t> sparse_ids_;               // point index of each subset entry
+  std::vector<std::size_t> sparse_rank_;              // its rank by identifier (with identifiers)
+  std::vector<std::size_t> id_, pos_;                 // identifiers (empty: the indices) and their inverse
   double sparse_radius_ = 0;
   std::size_t sparse_stride_ = 1;
 };
