@@ -19,6 +19,7 @@
 #include "feature_test_util.h"
 
 #include <algorithm>
+#include <memory>
 #include <random>
 
 #include <cmath>
@@ -242,7 +243,8 @@ static void test_identifiers()
   o.radius = 0.1;          // about 630 points per ball
   o.max_neighbors = 64;    // thinned, with a sparse search of every second point
   o.noise = 0.004;
-  FC::Rmls_engine<K> a(pts, o), b(permuted, o, ids, pos);
+  FC::Rmls_engine<K> a(pts, o),
+      b(permuted, o, std::make_shared<const std::vector<std::size_t>>(ids), std::make_shared<const std::vector<std::size_t>>(pos));
   expect(a.sparse_search_size() > 0 && a.sparse_search_size() == b.sparse_search_size(),
          tag + "the same sparse search, got " + std::to_string(a.sparse_search_size()) + " and " +
          std::to_string(b.sparse_search_size()));

@@ -210,7 +210,7 @@ public:
       throw Bad_input_error(Bad_input_error::EMPTY, "feature curves: need at least 10 points, got " +
                                                       std::to_string(points_.size()));
     sort_spatially();
-    spacing_ = average_spacing(points_, pos_);
+    spacing_ = average_spacing(points_, *pos_);
     if(!(spacing_ > 0))
       throw Bad_input_error(Bad_input_error::DEGENERATE, "feature curves: all points coincide (average spacing 0)");
 
@@ -265,7 +265,7 @@ public:
           P, [&](std::size_t i, std::vector<std::size_t>& out) { engine.neighbors(engine.points()[i], d.radius, cap, out); }, d);
       for(std::size_t i = 0; i < P.size(); ++i) points_[i] = Point_3(P[i].x(), P[i].y(), P[i].z());
       result_.denoising_radius = d.radius;
-      spacing_ = average_spacing(points_, pos_);
+      spacing_ = average_spacing(points_, *pos_);
       result_.average_spacing = spacing_;
       measure_noise(o, full);
       result_.residual_noise_scale = noise_;
@@ -416,7 +416,7 @@ public:
     std::vector<std::size_t> visit;
     visit.reserve(visited);
     for(std::size_t i = 0; i < points_.size(); ++i)
-      if(order_[i] % stride_ == 0) visit.push_back(i);
+      if((*order_)[i] % stride_ == 0) visit.push_back(i);
     std::vector<double> bend(bend_ > 0. ? points_.size() : 0, 0.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(visit.size(), [&](std::size_t k) {
       const std::size_t i = visit[k];
@@ -426,7 +426,7 @@ public:
     if(!(tau > 0))
     {
       double s = 0;
-      for(std::size_t k = 0; k < visited; ++k) s += residuals_[pos_[k * stride_]];
+      for(std::size_t k = 0; k < visited; ++k) s += residuals_[(*pos_)[k * stride_]];
       tau = s / double(visited);
     }
     result_.tau = tau;
@@ -437,7 +437,7 @@ public:
     const double floor = 1e-9 * R_;
     for(std::size_t k = 0; k < visited; ++k)
     {
-      const std::size_t i = pos_[k * stride_];
+      const std::size_t i = (*pos_)[k * stride_];
       if(residuals_[i] > tau && residuals_[i] > floor) candidates_.push_back(i);
       else if(!bend.empty() && bend[i] > bend_ && residuals_[i] > floor)
       {
@@ -448,9 +448,9 @@ public:
     }
     result_.candidates = candidates_.size();
     input_candidates_.clear();
-    for(std::size_t i : candidates_) input_candidates_.push_back(order_[i]);   // increasing
+    for(std::size_t i : candidates_) input_candidates_.push_back((*order_)[i]);   // increasing
     input_residuals_.assign(points_.size(), 0.);
-    for(std::size_t i = 0; i < points_.size(); ++i) input_residuals_[order_[i]] = residuals_[i];
+    for(std::size_t i = 0; i < points_.size(); ++i) input_residuals_[(*order_)[i]] = residuals_[i];
     return input_candidates_;
   }
 
@@ -494,7 +494,7 @@ public:
         if(!rmls_->smooth_fit(i, sf[0])) return;
       }
       else
-        sf = rmls_->surfaces(P[i], order_[i], 1., &ball);
+        sf = rmls_->surfaces(P[i], (*order_)[i], 1., &ball);
       Vec3 x;
       if(rmls_->project_to_edge(P[i], sf, x, ball.empty() ? nullptr : &ball, rounding.empty() ? nullptr : &rounding[k]) &&
          (x - P[i]).norm() < R_)
@@ -771,7 +771,7 @@ private:
     const internal::Feature_curves::Point_search<GeomTraits>& search = rmls_->search();
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
       std::vector<std::size_t> nb;
-      search.in_ball(points_[pos_[k * stride]], r, nb);
+      search.in_ball(points_[(*pos_)[k * stride]], r, nb);
       count[k] = nb.size();
     });
     std::nth_element(count.begin(), count.begin() + std::ptrdiff_t(m / 2), count.end());
@@ -796,15 +796,16 @@ private:
     items.reserve(points_.size());
     for(std::size_t i = 0; i < points_.size(); ++i) items.emplace_back(points_[i], i);
     CGAL::hilbert_sort(items.begin(), items.end(), CGAL::Spatial_sort_traits_adapter_3<GeomTraits, Item_point>(Item_point()));
-    order_.clear();
-    order_.reserve(items.size());
-    pos_.assign(items.size(), 0);
+    std::shared_ptr<std::vector<std::size_t>> order(new std::vector<std::size_t>(items.size())),
+                                              pos(new std::vector<std::size_t>(items.size()));
     for(std::size_t k = 0; k < items.size(); ++k)
     {
       points_[k] = items[k].first;
-      order_.push_back(items[k].second);
-      pos_[items[k].second] = k;
+      (*order)[k] = items[k].second;
+      (*pos)[items[k].second] = k;
     }
+    order_ = order;
+    pos_ = pos;
   }
 
 public:
@@ -856,8 +857,8 @@ private:
     const std::size_t m = (n + stride - 1) / stride;
     std::vector<double> med(m, -1.), small(m, -1.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
-      med[k] = engine.residual_median(pos_[k * stride], radius);
-      small[k] = engine.residual_median(pos_[k * stride], 0.5 * radius);
+      med[k] = engine.residual_median((*pos_)[k * stride], radius);
+      small[k] = engine.residual_median((*pos_)[k * stride], 0.5 * radius);
     });
     // for a normal distribution, sigma = 1.4826 x median absolute deviation
     auto robust_sigma = [](const std::vector<double>& x) {
@@ -872,8 +873,9 @@ private:
   }
 
   std::vector<Point_3> points_;          // in the spatial order
-  std::vector<std::size_t> order_;       // order_[k]: the input index of points_[k]
-  std::vector<std::size_t> pos_;         // pos_[i]: the index in points_ of input point i
+  // (*order_)[k]: the input index of points_[k]; (*pos_)[i]: the index in points_ of input
+  // point i (shared with the engine)
+  std::shared_ptr<const std::vector<std::size_t>> order_, pos_;
   double noise_ = 0;
   bool noisy_ = false, coarse_ = false;
   double spacing_ = 0, R_ = 0, tau_ = 0, smax_ = 0, alpha_ = 0, beta_ = 0, growth_angle_ = 0, aperture_ = 0,

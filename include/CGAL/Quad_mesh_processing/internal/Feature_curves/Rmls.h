@@ -69,19 +69,19 @@ class Rmls_engine
 public:
   typedef typename GeomTraits::Point_3 Point_3;
 
-  /// `ids`, if not empty, gives each point an identifier, a permutation of 0 .. n - 1, and
-  /// `positions` its inverse (both copied). The neighbourhoods are then listed,
+  /// `ids`, if given, gives each point an identifier, a permutation of 0 .. n - 1, and
+  /// `positions` its inverse (shared, not copied). The neighbourhoods are then listed,
   /// thinned and subsampled in the order of the identifiers, not of the positions in `points`.
   /// The extractor stores the points along a Hilbert curve (for the memory locality of the
   /// neighbourhoods) with their input indices as identifiers, and so gets the results of the
   /// input order.
   Rmls_engine(const std::vector<Point_3>& points, const Rmls_options& opt,
-              const std::vector<std::size_t>& ids = std::vector<std::size_t>(),
-              const std::vector<std::size_t>& positions = std::vector<std::size_t>())
-    : opt_(opt), search_(points), id_(ids), pos_(positions)
+              std::shared_ptr<const std::vector<std::size_t>> ids = nullptr,
+              std::shared_ptr<const std::vector<std::size_t>> positions = nullptr)
+    : opt_(opt), search_(points), id_(std::move(ids)), pos_(std::move(positions))
   {
-    CGAL_precondition(ids.size() == positions.size());
-    CGAL_precondition(ids.empty() || ids.size() == points.size());
+    CGAL_precondition((id_ == nullptr) == (pos_ == nullptr));
+    CGAL_precondition(id_ == nullptr || (id_->size() == points.size() && pos_->size() == points.size()));
     pts_.reserve(points.size());
     for(const Point_3& p : points)
       pts_.push_back(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
@@ -89,11 +89,11 @@ public:
   }
 
   /// the identifier of point i (i itself without identifiers)
-  std::size_t id(std::size_t i) const { return id_.empty() ? i : id_[i]; }
+  std::size_t id(std::size_t i) const { return id_ ? (*id_)[i] : i; }
   /// the point of identifier k
-  std::size_t position(std::size_t k) const { return pos_.empty() ? k : pos_[k]; }
+  std::size_t position(std::size_t k) const { return pos_ ? (*pos_)[k] : k; }
   /// `a` before `b` in the order of the identifiers
-  bool before(std::size_t a, std::size_t b) const { return id_.empty() ? a < b : id_[a] < id_[b]; }
+  bool before(std::size_t a, std::size_t b) const { return id_ ? (*id_)[a] < (*id_)[b] : a < b; }
 
   const Rmls_options& options() const { return opt_; }
   const std::vector<Vec3>& points() const { return pts_; }
@@ -114,7 +114,7 @@ public:
   {
     if(sparse_ && r >= sparse_radius_)
     {
-      sparse_->in_ball(to_point(x), r, out, id_.empty() ? nullptr : &sparse_rank_);
+      sparse_->in_ball(to_point(x), r, out, id_ ? &sparse_rank_ : nullptr);
       if(out.size() >= cap)
       {
         thin(out, cap);
@@ -122,7 +122,7 @@ public:
         return;
       }
     }
-    search_.in_ball(to_point(x), r, out, id_.empty() ? nullptr : &id_);
+    search_.in_ball(to_point(x), r, out, id_.get());
     thin(out, cap);
   }
 
@@ -809,7 +809,7 @@ private:
   std::unique_ptr<Point_search<GeomTraits>> sparse_;  // see prepare_sparse_search()
   std::vector<std::size_t> sparse_ids_;               // point index of each subset entry
   std::vector<std::size_t> sparse_rank_;              // its rank by identifier (with identifiers)
-  std::vector<std::size_t> id_, pos_;                 // identifiers (empty: the indices) and their inverse
+  std::shared_ptr<const std::vector<std::size_t>> id_, pos_;   // identifiers (none: the indices), inverse
   double sparse_radius_ = 0;
   std::size_t sparse_stride_ = 1;
 };
