@@ -526,14 +526,18 @@ public:
     std::vector<std::vector<Vec3>> grown =
       internal::Feature_curves::grow_polylines<ConcurrencyTag, GeomTraits>(E_, smax_, growth_angle_, min_vertices_,
                                                                            noisy_ ? 0. : 0.5);
-    // on noisy input, polylines grown through the scattered noise of the
-    // edge cloud gather few of its points: trim and drop them
+    result_.unsupported = result_.rounded = 0;
     if(noisy_)
-      result_.unsupported = internal::Feature_curves::filter_by_support<GeomTraits>(grown, E_, smax_, 0.25, min_vertices_);
-    // on noisy input, polylines along rounded edges (the projections' rounding; E_ starts
-    // with the projected points, in the order of rounding_)
-    result_.rounded = rounding_filter() ?
-      internal::Feature_curves::filter_rounded<GeomTraits>(grown, E_, rounding_, smax_, max_rounding_) : 0;
+    {
+      const internal::Feature_curves::Point_search<GeomTraits> search(internal::Feature_curves::to_points<GeomTraits>(E_));
+      // polylines grown through the scattered noise of the edge cloud gather few of its
+      // points: trim and drop them
+      result_.unsupported = internal::Feature_curves::filter_by_support(grown, search, smax_, 0.25, min_vertices_);
+      // polylines along rounded edges (the projections' rounding; E_ starts with the projected
+      // points, in the order of rounding_)
+      if(rounding_filter())
+        result_.rounded = internal::Feature_curves::filter_rounded(grown, search, rounding_, smax_, max_rounding_);
+    }
     for(auto& pl : grown)
     {
       internal::Feature_curves::Feature_polyline f;

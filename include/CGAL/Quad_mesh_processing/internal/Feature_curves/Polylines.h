@@ -201,21 +201,21 @@ std::vector<std::vector<Vec3>> grow_polylines(const std::vector<Vec3>& E, double
   return result;
 }
 
-/// Rounding filter of grown polylines (not in the seed; used on noisy input): `rounding[j]` is
-/// the rounding of the edge measured where the edge point E[j] was projected
-/// (`Rmls_engine::rounding()`, NaN when not measured). A polyline is dropped when the mean
-/// rounding of the distinct edge points within s_max of its vertices exceeds `max_rounding`,
-/// over at least `min_samples` of them: along a rounded edge (a fillet whose radius is close to
-/// R) the arc cuts the corner of the two planes fitted to it. Returns the number dropped.
+/// Rounding filter of grown polylines (not in the seed; used on noisy input): `search` holds the
+/// edge cloud E, and `rounding[j]` is the rounding of the edge measured where the edge point
+/// E[j] was projected (`Rmls_engine::rounding()`, NaN when not measured; E's points beyond
+/// `rounding`, the upsampled ones, have none). A polyline is dropped when the mean rounding of
+/// the distinct edge points within s_max of its vertices exceeds `max_rounding`, over at least
+/// `min_samples` of them: along a rounded edge (a fillet whose radius is close to R) the arc
+/// cuts the corner of the two planes fitted to it. Returns the number dropped.
 template <class GeomTraits>
-std::size_t filter_rounded(std::vector<std::vector<Vec3>>& polys, const std::vector<Vec3>& E,
+std::size_t filter_rounded(std::vector<std::vector<Vec3>>& polys, const Point_search<GeomTraits>& search,
                            const std::vector<double>& rounding, double smax, double max_rounding,
                            std::size_t min_samples = 10)
 {
   typedef typename GeomTraits::Point_3 Point_3;
-  const std::size_t n = (std::min)(E.size(), rounding.size());
+  const std::size_t n = (std::min)(search.size(), rounding.size());
   if(polys.empty() || n == 0) return 0;
-  const Point_search<GeomTraits> search(to_points<GeomTraits>(std::vector<Vec3>(E.begin(), E.begin() + std::ptrdiff_t(n))));
   std::vector<std::vector<Vec3>> kept;
   std::vector<std::size_t> nb, touched;
   std::vector<unsigned char> seen(n, 0);
@@ -228,7 +228,7 @@ std::size_t filter_rounded(std::vector<std::vector<Vec3>>& polys, const std::vec
     {
       search.in_ball(Point_3(v.x(), v.y(), v.z()), smax, nb);
       for(std::size_t j : nb)
-        if(!seen[j])
+        if(j < n && !seen[j])
         {
           seen[j] = 1;
           touched.push_back(j);
@@ -251,14 +251,13 @@ std::size_t filter_rounded(std::vector<std::vector<Vec3>>& polys, const std::vec
 /// fewer than `min_vertices` vertices or a mean support below `fraction *
 /// ref` are dropped: a polyline grown through the scattered noise of the
 /// edge cloud is as densely sampled as one along a feature, but it gathers
-/// far fewer points. Returns the number of polylines dropped.
+/// far fewer points. `search` holds E. Returns the number of polylines dropped.
 template <class GeomTraits>
-std::size_t filter_by_support(std::vector<std::vector<Vec3>>& polys, const std::vector<Vec3>& E, double smax,
-                              double fraction, std::size_t min_vertices)
+std::size_t filter_by_support(std::vector<std::vector<Vec3>>& polys, const Point_search<GeomTraits>& search,
+                              double smax, double fraction, std::size_t min_vertices)
 {
   typedef typename GeomTraits::Point_3 Point_3;
-  if(polys.empty() || E.empty() || !(fraction > 0)) return 0;
-  Point_search<GeomTraits> search(to_points<GeomTraits>(E));
+  if(polys.empty() || search.size() == 0 || !(fraction > 0)) return 0;
   std::vector<std::vector<double>> support(polys.size());
   std::vector<double> all;
   std::vector<std::size_t> nb;
