@@ -390,6 +390,42 @@ static void test_cube_coarse_clean()
   expect(acc.coverage[1] > 0.95, tag + "coverage at 0.01 d_B > 0.95, got " + str(acc.coverage[1]));
 }
 
+// The noise estimate does not depend on the density. Two planes at 90 degrees with noise uniform
+// in a ball of radius l = 0.1 (the robust sigma of its normal component, 1.4826 times the median
+// of |z|, is 0.5149 l): at 160000 points the balls of 6 spacings are too small for the noise
+// (estimate over 6 spacings 0.43 of the radius) and the estimate there was 0.589 of the truth,
+// against 0.799 at 40000 points. Raised radii bring both to 0.82 (measured). With the default
+// denoising, the filter's balls hold about 4000 points at 160000 points and go through the sparse
+// search (every 4th point): the residual noise still drops below 0.7 of the input's (0.56 measured).
+static void test_noise_estimate()
+{
+  const double l = 0.1, truth = 0.5149 * l;
+  double estimate[2] = {0., 0.};
+  const std::size_t sizes[2] = {40000, 160000};
+  for(int k = 0; k < 2; ++k)
+  {
+    const std::string tag = "two planes, noise 0.1, " + std::to_string(sizes[k]) + " points: ";
+    const std::vector<Point> pts = two_planes_points(sizes[k], 90., l, 7);
+    QMP::Feature_curve_extractor<K> ex(pts, QMP::parameters::denoising_iterations(0));
+    estimate[k] = ex.noise_scale();
+    expect(estimate[k] > 0.75 * truth && estimate[k] < 1.05 * truth,
+           tag + "estimated noise within (0.75, 1.05) of the robust sigma, got " + str(estimate[k] / truth));
+#ifndef QMP_TEST_SANITIZED
+    if(k == 1)
+    {
+      QMP::Feature_curve_extractor<K, CGAL::Parallel_if_available_tag> denoised(pts);
+      const auto& r = denoised.result();
+      expect(r.denoising_radius > 0. && r.residual_noise_scale < 0.7 * r.noise_scale,
+             tag + "denoised by default, residual noise below 0.7 of the input's, got " +
+                 str(r.residual_noise_scale / r.noise_scale));
+    }
+#endif
+  }
+  expect(std::abs(estimate[1] / estimate[0] - 1.) < 0.1,
+         "two planes, noise 0.1: the estimates at 40000 and 160000 points within 10 %, got " +
+             str(estimate[1] / estimate[0]));
+}
+
 // The feature-preserving denoising (denoising_iterations; automatic by default: one pass when the
 // filter's balls hold at least 100 points). The filter alone: one pass lowers the offsets from the
 // true planes (0.6 of them, measured), at the crease of two planes the points stay on their own
@@ -668,6 +704,7 @@ int main()
   test_sparse_search();
   test_identifiers();
   test_cube_coarse_clean();
+  test_noise_estimate();
   test_denoising();
   test_shallow_edge();
   return report();

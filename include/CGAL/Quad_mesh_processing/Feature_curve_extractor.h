@@ -259,6 +259,17 @@ public:
       d.radius = r_denoise;
       d.iterations = passes;
       const std::size_t cap = o.max_neighbors;
+      // the filter's balls through the engine's sparse search where they hold many times `cap`
+      // points (a median of at least 8 cap: every m-th point, m = median / (4 cap)), as the RMLS
+      // balls of stage 2. Fandisk, 500000 points, 0.04 d_B: 4328 points, m = 4; the filter took
+      // 41 s with the full ball and 17 s with the sparse search (F1@0.01 0.553 and 0.530: the
+      // variation of the other strides, 0.535 with m = 2, 0.556 with m = 3). The filter's
+      // balls of the other clouds of the benchmark hold fewer points (no sparse search).
+      {
+        internal::Feature_curves::Rmls_options filter = o;
+        filter.radius = d.radius;
+        rmls_->set_options(filter);
+      }
       std::vector<Vec3> P = rmls_->points();
       const Engine& engine = *rmls_;
       internal::Feature_curves::bilateral_denoise<ConcurrencyTag>(
@@ -754,14 +765,37 @@ private:
   // Builds the RMLS engine of points_ for balls of 6 spacings and sets noise_ from the residuals
   // (estimate_noise()): residuals that shrink quickly with the radius are geometry, not noise, and
   // then the estimate at half the radius is used. Returns whether they did; `full` is the 6 s one.
+  //
+  // A ball much smaller than the noise holds only the points of a thin slice of the noisy sheet:
+  // the estimate saturates at about a third of the radius. Fandisk, uniform noise in a ball of
+  // 0.04 d_B (robust sigma of its normal component 0.0206 d_B): 0.0175 d_B at 100000 points
+  // (ratio to the radius of 6 s 0.37), 0.0119 at 500000 points (0.43); noise 0.02 d_B (0.0103):
+  // 0.0102 at 100000 points (0.27), 0.0082 at 500000 points (0.37). Above a ratio of 0.35 the
+  // radius is therefore raised to 1 / 0.35 times the estimate, and the estimate taken again there,
+  // until it stops growing (at most six times): 0.0190 / 0.0186 d_B at 0.04 d_B, 0.0087 d_B at
+  // 500000 points and 0.02 d_B; the other clouds of the benchmark are below the ratio. See the
+  // manual, "The Noisy Path Without Denoising" (raised radius).
   bool measure_noise(internal::Feature_curves::Rmls_options& o, double& full)
   {
     o.radius = 6. * spacing_;
     rmls_.reset(new Engine(points_, o, order_, pos_));
     double half = 0;
-    estimate_noise(*rmls_, o.radius, full, half);
+    estimate_noise(*rmls_, o.radius, full, &half);
     const bool geometry = half >= 0 && half < 0.25 * full;
     noise_ = geometry ? half : full;
+    const double ratio = 0.35;
+    if(!geometry)
+    {
+      double r = o.radius;
+      for(int step = 0; step < 6 && noise_ > ratio * r; ++step)
+      {
+        r = noise_ / ratio;
+        double larger = 0;
+        estimate_noise(*rmls_, r, larger, nullptr);
+        if(!(larger > noise_)) break;
+        noise_ = larger;
+      }
+    }
     return geometry;
   }
 
@@ -847,14 +881,14 @@ private:
   // robust sigma of the noise along the normal: 1.4826 x the median over
   // (at most 4000, evenly strided) points of the median offset of their
   // neighbourhood from its weighted MLS quadric, at the radius `radius`
-  // (`full`) and at half of it (`half`, -1 when no neighbourhood is large
-  // enough). Noise does not depend on the scale: `half` is then close to
+  // (`full`) and at half of it (`*half`, -1 when no neighbourhood is large
+  // enough; not measured when `half` is null). Noise does not depend on the scale: `half` is then close to
   // `full` (0.8 of it at 3 spacings of noise, 0.55 at 12). Offsets from the
   // geometry do: a thin part, a feature or a strong curvature within the
   // neighbourhood give residuals that shrink quickly with the radius (a clean
   // turbine blade, thinner than 6 spacings, gives 1.17 s at 6 s but 0.007 s
   // at 3 s).
-  void estimate_noise(const Engine& engine, double radius, double& full, double& half) const
+  void estimate_noise(const Engine& engine, double radius, double& full, double* half) const
   {
     const std::size_t n = points_.size();
     const std::size_t stride = (std::max)(std::size_t(1), n / 4000);
@@ -862,7 +896,7 @@ private:
     std::vector<double> med(m, -1.), small(m, -1.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
       med[k] = engine.residual_median((*pos_)[k * stride], radius);
-      small[k] = engine.residual_median((*pos_)[k * stride], 0.5 * radius);
+      if(half) small[k] = engine.residual_median((*pos_)[k * stride], 0.5 * radius);
     });
     // for a normal distribution, sigma = 1.4826 x median absolute deviation
     auto robust_sigma = [](const std::vector<double>& x) {
@@ -873,7 +907,7 @@ private:
       return 1.4826 * v[v.size() / 2];
     };
     full = (std::max)(0., robust_sigma(med));
-    half = robust_sigma(small);
+    if(half) *half = robust_sigma(small);
   }
 
   std::vector<Point_3> points_;          // in the spatial order
