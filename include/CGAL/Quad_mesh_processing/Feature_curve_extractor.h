@@ -772,7 +772,7 @@ private:
   // (ratio to the radius of 6 s 0.37), 0.0119 at 500000 points (0.43); noise 0.02 d_B (0.0103):
   // 0.0102 at 100000 points (0.27), 0.0082 at 500000 points (0.37). Above a ratio of 0.35 the
   // radius is therefore raised to 1 / 0.35 times the estimate, and the estimate taken again there,
-  // until it stops growing (at most six times): 0.0190 / 0.0186 d_B at 0.04 d_B, 0.0087 d_B at
+  // until it stops growing (at most six times, up to 18 s): 0.0190 / 0.0186 d_B at 0.04 d_B, 0.0087 d_B at
   // 500000 points and 0.02 d_B; the other clouds of the benchmark are below the ratio. See the
   // manual, "The Noisy Path Without Denoising" (raised radius).
   bool measure_noise(internal::Feature_curves::Rmls_options& o, double& full)
@@ -783,13 +783,15 @@ private:
     estimate_noise(*rmls_, o.radius, full, &half);
     const bool geometry = half >= 0 && half < 0.25 * full;
     noise_ = geometry ? half : full;
-    const double ratio = 0.35;
+    // at most three times the first radius (the benchmark's clouds stop below twice it), so that
+    // residuals of the geometry, which grow with the radius too, cannot take it much further
+    const double ratio = 0.35, largest = 3. * o.radius;
     if(!geometry)
     {
       double r = o.radius;
-      for(int step = 0; step < 6 && noise_ > ratio * r; ++step)
+      for(int step = 0; step < 6 && noise_ > ratio * r && r < largest; ++step)
       {
-        r = noise_ / ratio;
+        r = (std::min)(noise_ / ratio, largest);
         double larger = 0;
         estimate_noise(*rmls_, r, larger, nullptr);
         if(!(larger > noise_)) break;
