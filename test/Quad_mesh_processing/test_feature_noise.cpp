@@ -396,7 +396,7 @@ static void test_cube_coarse_clean()
 // (estimate over 6 spacings 0.43 of the radius) and the estimate there was 0.589 of the truth,
 // against 0.799 at 40000 points. Raised radii bring both to 0.82 (measured). With the default
 // denoising, the filter's balls hold about 4000 points at 160000 points and go through the sparse
-// search (every 4th point): the residual noise still drops below 0.7 of the input's (0.56 measured).
+// search (every 3rd point): the residual noise still drops below 0.7 of the input's (0.56 measured).
 static void test_noise_estimate()
 {
   const double l = 0.1, truth = 0.5149 * l;

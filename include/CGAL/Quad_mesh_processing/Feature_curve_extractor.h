@@ -884,8 +884,9 @@ private:
   // (at most 4000, evenly strided) points of the median offset of their
   // neighbourhood from its weighted MLS quadric, at the radius `radius`
   // (`full`) and at half of it (`*half`, -1 when no neighbourhood is large
-  // enough; not measured when `half` is null). Noise does not depend on the scale: `half` is then close to
-  // `full` (0.8 of it at 3 spacings of noise, 0.55 at 12). Offsets from the
+  // enough; not measured when `half` is null). Noise does not depend on the
+  // scale: `half` is then close to `full` (0.8 of it at 3 spacings of noise,
+  // 0.55 at 12). Offsets from the
   // geometry do: a thin part, a feature or a strong curvature within the
   // neighbourhood give residuals that shrink quickly with the radius (a clean
   // turbine blade, thinner than 6 spacings, gives 1.17 s at 6 s but 0.007 s
@@ -895,7 +896,7 @@ private:
     const std::size_t n = points_.size();
     const std::size_t stride = (std::max)(std::size_t(1), n / 4000);
     const std::size_t m = (n + stride - 1) / stride;
-    std::vector<double> med(m, -1.), small(m, -1.);
+    std::vector<double> med(m, -1.), small(half ? m : 0, -1.);
     internal::Feature_curves::parallel_for_index<ConcurrencyTag>(m, [&](std::size_t k) {
       med[k] = engine.residual_median((*pos_)[k * stride], radius);
       if(half) small[k] = engine.residual_median((*pos_)[k * stride], 0.5 * radius);
