@@ -749,6 +749,24 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
     report.edge_rotations += late_rotations;
     if(late_rotations > 0) report.smoothing_moves += smooth(1u);
     report.shape_moves = improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+    // One more run on the shaped mesh, whose quads let more chains pass the guard, with wide
+    // detours of at most 6 rotations (gargoyle at 1/4: 56 -> 54 extraordinary vertices, 10
+    // gave 52 but took 6 s instead of 1.6 s more on the split of fandisk at 1/4), then one
+    // smoothing pass and the shape passes again if it rotated anything.
+    if(rotations && !report.cancelled)
+    {
+      const auto last_np = parameters::max_wide_detour_chain_length(
+          (std::min)(6u, choose_parameter(get_parameter(np, internal_np::max_wide_detour_chain_length), 10u)),
+          parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
+              choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits))));
+      const std::size_t last_rotations = improve_valences_by_edge_rotations_if(pmesh, last_np, rotation_guard);
+      report.edge_rotations += last_rotations;
+      if(last_rotations > 0)
+      {
+        report.smoothing_moves += smooth(1u);
+        report.shape_moves += improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+      }
+    }
   }
   report.final_faces = face_count(pmesh);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -842,8 +860,11 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  * `improve_valences_by_edge_rotations()` cancels pairs of extraordinary vertices of opposite
  * signs with its chains of rotations; a rotation is refused when the centroid of one of its
  * new quads is farther from the input than 0.01 `d_B` and than the quads it replaces. One
- * more smoothing pass follows the second run. With `feature_quality_guard`, a rotation that
- * changes a quad at a feature or border vertex is refused.
+ * more smoothing pass follows the second run, then the shape passes of
+ * `improve_quad_shapes()`, and a third run, whose wide detours are at most 6 rotations long,
+ * on the shaped mesh; if it rotates anything, one smoothing pass and the shape passes follow
+ * it. With `feature_quality_guard`, a rotation that changes a quad at a feature or border
+ * vertex is refused.
  *
  * <b>Quad state.</b> The quad vertex merges (both diagonals of every quad)
  * form one mutable priority queue; after each merge the candidates of the
