@@ -24,6 +24,9 @@
 // against the ground truth (candidates: share whose noise-free point lies
 // within R/2 of the truth, recall of the points within R/4; edge cloud and
 // polylines: distance quantiles to the truth in d_B).
+// --breakdown prints coverage and precision at 0.01 d_B by the distance to the nearest truth
+// corner and by the separation of the truth from another feature (both in units of R), the
+// uncovered runs of the truth and the worst extracted places.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -50,6 +53,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <queue>
 #include <algorithm>
 #include <random>
 #include <sstream>
@@ -257,6 +261,124 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
     std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
                 ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
   for(const std::string& line : lines) std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+}
+
+// coverage and precision at 0.01 d_B by the separation of the truth: for each truth sample,
+// the distance to the nearest truth sample that the truth graph does not connect to it closely
+// (along the truth curves, through their shared corners, more than 3 times farther away than in
+// space). Features closer than R to another one share the RMLS neighbourhoods with it (the
+// fandisk's staircase, the two faces of a thin plate).
+static void print_separation_breakdown(const std::vector<Point>& samples, const std::vector<std::vector<Point>>& truth,
+                                       double dB, double R)
+{
+  if(samples.empty() || truth.empty() || !(R > 0)) return;
+  // the truth graph: samples every 0.001 d_B, consecutive ones linked, the ends of the
+  // polylines merged where they coincide (their shared corners)
+  std::vector<Point> node;
+  std::vector<std::vector<std::pair<std::size_t, double>>> adj;
+  std::vector<double> weight;   // truth length of each node
+  std::vector<std::pair<Point, std::size_t>> ends;
+  auto end_node = [&](const Point& p) {
+    for(const auto& e : ends) if(e.first == p) return e.second;
+    node.push_back(p);
+    adj.emplace_back();
+    weight.push_back(0.);
+    ends.emplace_back(p, node.size() - 1);
+    return node.size() - 1;
+  };
+  auto link = [&](std::size_t a, std::size_t b) {
+    const double l = std::sqrt(CGAL::squared_distance(node[a], node[b]));
+    adj[a].emplace_back(b, l);
+    adj[b].emplace_back(a, l);
+    weight[a] += 0.5 * l;
+    weight[b] += 0.5 * l;
+  };
+  for(const auto& pl : truth)
+  {
+    if(pl.size() < 2) continue;
+    std::size_t prev = end_node(pl.front());
+    for(std::size_t i = 1; i < pl.size(); ++i)
+    {
+      const double l = std::sqrt(CGAL::squared_distance(pl[i - 1], pl[i]));
+      const std::size_t m = (std::max)(std::size_t(1), std::size_t(std::ceil(l / (0.001 * dB))));
+      for(std::size_t k = 1; k <= m; ++k)
+      {
+        std::size_t cur;
+        if(i + 1 == pl.size() && k == m) cur = end_node(pl.back());
+        else
+        {
+          node.push_back(pl[i - 1] + (pl[i] - pl[i - 1]) * (double(k) / double(m)));
+          adj.emplace_back();
+          weight.push_back(0.);
+          cur = node.size() - 1;
+        }
+        link(prev, cur);
+        prev = cur;
+      }
+    }
+  }
+  const QMP::internal::Feature_curves::Point_search<K> ns(node);
+  const double reach = 0.12 * dB;
+  const double limit = 3. * reach;
+  std::vector<double> sep(node.size(), 1e30), dist(node.size(), 1e30);
+  std::vector<std::size_t> touched, nb;
+  for(std::size_t i = 0; i < node.size(); ++i)
+  {
+    // distances along the truth graph from node i, up to 3 times the search radius
+    typedef std::pair<double, std::size_t> Item;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    dist[i] = 0.;
+    touched.assign(1, i);
+    pq.emplace(0., i);
+    while(!pq.empty())
+    {
+      const Item it = pq.top();
+      pq.pop();
+      if(it.first > dist[it.second]) continue;
+      for(const auto& e : adj[it.second])
+      {
+        const double d = it.first + e.second;
+        if(d < limit && d < dist[e.first])
+        {
+          if(dist[e.first] >= 1e30) touched.push_back(e.first);
+          dist[e.first] = d;
+          pq.emplace(d, e.first);
+        }
+      }
+    }
+    ns.in_ball(node[i], reach, nb);
+    for(std::size_t j : nb)
+    {
+      const double d = std::sqrt(CGAL::squared_distance(node[i], node[j]));
+      if(d < sep[i] && dist[j] > 3. * d) sep[i] = d;
+    }
+    for(std::size_t j : touched) dist[j] = 1e30;
+  }
+  const double edges[3] = { 1., 2., 1e30 };
+  auto bin = [&](double d) { int b = 0; while(d / R >= edges[b]) ++b; return b; };
+  double len[3] = { 0, 0, 0 }, cov[3] = { 0, 0, 0 }, ne[3] = { 0, 0, 0 }, pre[3] = { 0, 0, 0 };
+  const QMP::internal::Feature_curves::Point_search<K> ext(samples);
+  for(std::size_t i = 0; i < node.size(); ++i)
+  {
+    const int b = bin(sep[i]);
+    len[b] += weight[i];
+    if(std::sqrt(CGAL::squared_distance(node[i], samples[ext.nearest(node[i])])) <= 0.01 * dB) cov[b] += weight[i];
+  }
+  for(const Point& p : samples)
+  {
+    const std::size_t j = ns.nearest(p);
+    const int b = bin(sep[j]);
+    ne[b] += 1;
+    if(std::sqrt(CGAL::squared_distance(p, node[j])) <= 0.01 * dB) pre[b] += 1;
+  }
+  double lt = 0, nt = 0;
+  for(int b = 0; b < 3; ++b) { lt += len[b]; nt += ne[b]; }
+  std::printf("# by separation from another feature (R = %.4f d_B): bin | truth length share, coverage@0.01 | extracted share, precision@0.01\n", R / dB);
+  const char* names[3] = { "< R", "R..2R", ">= 2R" };
+  for(int b = 0; b < 3; ++b)
+    std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
+                ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
   std::fflush(stdout);
 }
 
@@ -505,6 +627,7 @@ int main(int argc, char** argv)
         }
         row.acc = QMP::feature_accuracy<K>(samples, res.corners, truth, truth_corners, dB);
         if(breakdown) print_corner_breakdown(samples, owner, res, truth, truth_corners, dB, res.rmls_radius);
+        if(breakdown) print_separation_breakdown(samples, truth, dB, res.rmls_radius);
         row.outputs = double(res.curves.size());
         row.corners = double(res.corners.size());
         for(int s = 0; s < 5; ++s) row.stage[s] = res.stage_seconds[std::size_t(s)];
