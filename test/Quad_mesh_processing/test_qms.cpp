@@ -163,6 +163,26 @@ void test_rotations()
             << s_off.scaled_jacobian.min << " -> " << s_on.scaled_jacobian.min << std::endl;
 }
 
+// The third run of rotations, on the shaped mesh (after the smoothing and the shape passes):
+// on the split triangulated 24 x 16 torus to a quarter, QMS left 52 extraordinary vertices
+// without it (measured on Surface_mesh at commit a45d99e~1) and 48 with it.
+template <class Mesh>
+void test_shaped_rotations()
+{
+  const std::string what = std::string("QMS rotations on the shaped mesh, split triangulated torus 2304 -> 576, ") + mesh_name<Mesh>();
+  Mesh m;
+  QMP::make_quad_torus(24, 16, m);
+  CGAL::Polygon_mesh_processing::triangulate_faces(m);
+  QMP::linear_quad_split(m);
+  const auto r = QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(std::size_t(576)));
+  QMP_EXPECT_EQ(count_faces(m), std::size_t(576), what);
+  expect_valid(m, 0, 0, what);
+  const auto s = QMP::compute_statistics(m);
+  QMP_EXPECT(s.valence.extraordinary <= std::size_t(50), what << ": " << s.valence.extraordinary << " extraordinary vertices");
+  std::cout << what << ": " << r.edge_rotations << " rotations, " << s.valence.extraordinary << " extraordinary vertices, SJ min "
+            << s.scaled_jacobian.min << std::endl;
+}
+
 template <class Mesh>
 void test_features()
 {
@@ -313,6 +333,7 @@ int main()
   test_grid_and_genus2<SM>(); QMP_ALSO_ON_POLYHEDRON(test_grid_and_genus2<Polyhedron>());
   test_irregular<SM>(); QMP_ALSO_ON_POLYHEDRON(test_irregular<Polyhedron>());
   test_rotations<SM>(); QMP_ALSO_ON_POLYHEDRON(test_rotations<Polyhedron>());
+  test_shaped_rotations<SM>(); QMP_ALSO_ON_POLYHEDRON(test_shaped_rotations<Polyhedron>());
   test_features<SM>(); QMP_ALSO_ON_POLYHEDRON(test_features<Polyhedron>());
   test_feature_guard<SM>(); QMP_ALSO_ON_POLYHEDRON(test_feature_guard<Polyhedron>());
   test_determinism_and_cancel<SM>(); QMP_ALSO_ON_POLYHEDRON(test_determinism_and_cancel<Polyhedron>());
