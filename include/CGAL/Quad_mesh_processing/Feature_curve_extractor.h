@@ -578,9 +578,13 @@ public:
     // 0.01 d_B of the truth, was the max of one sample). Without noise, a spur shorter than
     // s_max is the piece of a grown polyline beyond a corner where a split cut it (fandisk,
     // 100000 points: its spline, fitted to the edge points of the curve beside it, was 0.012
-    // d_B off the truth)
+    // d_B off the truth). A spur comes from the corner's neighbourhoods, whose size is R, not
+    // s_max: on noisy input the bound is also 1.5 R (fandisk, 500000 points, 0.02 d_B, where
+    // 6 s_max is 0.6 R: a spur of 1.45 R on the top fillet, 84 % of it beyond 0.01 d_B, was
+    // the max of one sample)
     internal::Feature_curves::drop_short_polylines(polys_, corners_, noisy_ ? 3. * smax_ : 0.,
-                                                   noisy_ ? 6. * smax_ : smax_, smax_, growth_angle_, st);
+                                                   noisy_ ? (std::max)(6. * smax_, 1.5 * R_) : smax_, smax_,
+                                                   growth_angle_, st);
     if(border_search_)
     {
       std::vector<internal::Feature_curves::Feature_polyline> kept;
