@@ -148,6 +148,19 @@ struct Truth_distance
   double operator()(const Point& p) const { return std::sqrt(CGAL::squared_distance(p, samples[search->nearest(p)])); }
 };
 
+// one table of a breakdown: per bin, the share of the truth length and its coverage@0.01, the
+// share of the extracted samples and their precision@0.01
+static void print_bins(const char* title, double R_dB, const char* const* names, int n, const double* len,
+                       const double* cov, const double* ne, const double* pre)
+{
+  double lt = 0, nt = 0;
+  for(int b = 0; b < n; ++b) { lt += len[b]; nt += ne[b]; }
+  std::printf("# by %s (R = %.4f d_B): bin | truth length share, coverage@0.01 | extracted share, precision@0.01\n", title, R_dB);
+  for(int b = 0; b < n; ++b)
+    std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
+                ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
+}
+
 // coverage and precision at 0.01 d_B by the distance to the nearest truth corner, in units of R:
 // where along the curves the extraction loses (near corners, three surfaces meet in the
 // RMLS neighbourhoods)
@@ -253,13 +266,8 @@ static void print_corner_breakdown(const std::vector<Point>& samples, const std:
                   res.corners[c].x(), res.corners[c].y(), res.corners[c].z(), dc / dB);
     lines.push_back(buf);
   }
-  double lt = 0, nt = 0;
-  for(int b = 0; b < 4; ++b) { lt += len[b]; nt += ne[b]; }
-  std::printf("# by distance to the nearest truth corner (R = %.4f d_B): bin | truth length share, coverage@0.01 | extracted share, precision@0.01\n", R / dB);
   const char* names[4] = { "< R/2", "R/2..R", "R..2R", ">= 2R" };
-  for(int b = 0; b < 4; ++b)
-    std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
-                ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
+  print_bins("distance to the nearest truth corner", R / dB, names, 4, len, cov, ne, pre);
   for(const std::string& line : lines) std::printf("%s\n", line.c_str());
   std::fflush(stdout);
 }
@@ -372,13 +380,8 @@ static void print_separation_breakdown(const std::vector<Point>& samples, const 
     ne[b] += 1;
     if(std::sqrt(CGAL::squared_distance(p, node[j])) <= 0.01 * dB) pre[b] += 1;
   }
-  double lt = 0, nt = 0;
-  for(int b = 0; b < 3; ++b) { lt += len[b]; nt += ne[b]; }
-  std::printf("# by separation from another feature (R = %.4f d_B): bin | truth length share, coverage@0.01 | extracted share, precision@0.01\n", R / dB);
   const char* names[3] = { "< R", "R..2R", ">= 2R" };
-  for(int b = 0; b < 3; ++b)
-    std::printf("#   %-7s | %.3f %.3f | %.3f %.3f\n", names[b], len[b] / lt, len[b] > 0 ? cov[b] / len[b] : 0.,
-                ne[b] / nt, ne[b] > 0 ? pre[b] / ne[b] : 0.);
+  print_bins("separation from another feature", R / dB, names, 3, len, cov, ne, pre);
   std::fflush(stdout);
 }
 

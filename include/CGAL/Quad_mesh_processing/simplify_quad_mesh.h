@@ -732,39 +732,43 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
         }
     return error_guard(plan);
   };
-  const auto rotation_np = parameters::max_wide_detour_chain_length(
-      choose_parameter(get_parameter(np, internal_np::max_wide_detour_chain_length), 10u),
-      parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
-          choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits))));
+  // the runs of rotations, each with its longest wide detour (named parameter of the first two)
+  const unsigned int wide = choose_parameter(get_parameter(np, internal_np::max_wide_detour_chain_length), 10u);
+  const Traits traits = choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits));
+  auto rotate = [&](unsigned int wide_length) {
+    return improve_valences_by_edge_rotations_if(
+        pmesh, parameters::max_wide_detour_chain_length(
+                   wide_length, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(traits)),
+        rotation_guard);
+  };
   if(!report.cancelled && rotations)
-    report.edge_rotations += improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard);
+    report.edge_rotations += rotate(wide);
   if(!report.cancelled && smoothing > 0)
   {
     auto smooth = [&](unsigned int iterations) {
       return smooth_quad_mesh(pmesh, &reference,
                               parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(iterations));
     };
+    auto shape = [&]() {
+      return improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+    };
     report.smoothing_moves = smooth(smoothing);
-    const std::size_t late_rotations = rotations ? improve_valences_by_edge_rotations_if(pmesh, rotation_np, rotation_guard) : 0;
+    const std::size_t late_rotations = rotations ? rotate(wide) : 0;
     report.edge_rotations += late_rotations;
     if(late_rotations > 0) report.smoothing_moves += smooth(1u);
-    report.shape_moves = improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+    report.shape_moves = shape();
     // One more run on the shaped mesh, whose quads let more chains pass the guard, with wide
     // detours of at most 6 rotations (gargoyle at 1/4: 56 -> 54 extraordinary vertices, 10
     // gave 52 but took 6 s instead of 1.6 s more on the split of fandisk at 1/4), then one
     // smoothing pass and the shape passes again if it rotated anything.
     if(rotations && !report.cancelled)
     {
-      const auto last_np = parameters::max_wide_detour_chain_length(
-          (std::min)(6u, choose_parameter(get_parameter(np, internal_np::max_wide_detour_chain_length), 10u)),
-          parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(
-              choose_parameter<Traits>(get_parameter(np, internal_np::geom_traits))));
-      const std::size_t last_rotations = improve_valences_by_edge_rotations_if(pmesh, last_np, rotation_guard);
+      const std::size_t last_rotations = rotate((std::min)(6u, wide));
       report.edge_rotations += last_rotations;
       if(last_rotations > 0)
       {
         report.smoothing_moves += smooth(1u);
-        report.shape_moves += improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
+        report.shape_moves += shape();
       }
     }
   }
