@@ -469,11 +469,35 @@ void test_doublets()
                    T + " valence-4 vertex");
     expect_refusal(m, ft.map, Status::invalid_input, [&] { return QMP::remove_doublet(vertex_at(m, 0., 0., 0.), m); },
                    T + " boundary vertex");
-    // a doublet vertex outside its quad flips one of the doublet faces
+    // a doublet vertex far outside its quad flips one of the doublet faces; neither the
+    // merge nor a diagonal collapse through it (corner at the midpoint or at the doublet
+    // vertex, both outside the grid) is valid
     auto f = face_near(m, 0.5, 0.5, 0.);
-    auto v = insert_doublet(halfedge_from(f, m, t, t, 0.), m, Point_3(1.0, 0.0, 0.));
+    auto v = insert_doublet(halfedge_from(f, m, t, t, 0.), m, Point_3(3.0, -2.0, 0.));
     expect_refusal(m, ft.map, Status::inversion, [&] { return QMP::remove_doublet(v, m); }, T + " flipped doublet");
     QMP_EXPECT_EQ(QMP::remove_doublets(m), 0u, T << ": remove_doublets skips the refused doublet");
+  }
+  // A doublet vertex at the grid corner (1, 0) flips a doublet face, so the merged quad is
+  // refused against its reference normal. The fallback collapses that face along its diagonal
+  // through the doublet vertex: the same connectivity as the merge, with the opposite corner
+  // (2/3, 1/3) moved to the midpoint (5/6, 1/6) of it and the doublet vertex.
+  {
+    Mesh m;
+    QMP::make_quad_grid(3, 3, m);
+    const auto hist = valence_histogram(m);
+    auto f = face_near(m, 0.5, 0.5, 0.);
+    auto v = insert_doublet(halfedge_from(f, m, t, t, 0.), m, Point_3(1.0, 0.0, 0.));
+    const QMP::Operation_result r = QMP::remove_doublet(v, m);
+    QMP_EXPECT(bool(r), T << ": flipped doublet not removed by the fallback: " << r);
+    QMP_EXPECT_EQ(count_faces(m), 9u, T);
+    QMP_EXPECT_EQ(count_vertices(m), 16u, T);
+    QMP_EXPECT_EQ(count_edges(m), 24u, T);
+    QMP_EXPECT_EQ(hist_str(valence_histogram(m)), hist_str(hist), T << ": valences of the grid");
+    QMP_EXPECT(vertex_at(m, 5. / 6., 1. / 6., 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": the moved corner");
+    QMP_EXPECT(vertex_at(m, u, t, 0.) == boost::graph_traits<Mesh>::null_vertex(), T << ": the corner has moved");
+    QMP_EXPECT(vertex_at(m, 1., 0., 0.) != boost::graph_traits<Mesh>::null_vertex(), T << ": the grid corner stays");
+    const QMP::Mesh_validity mv = QMP::check_mesh_validity(m);
+    QMP_EXPECT(mv.is_valid_quad_mesh(), T << ": " << mv.first_problem());
   }
 }
 

@@ -177,7 +177,8 @@ void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doub
   auto h = halfedge(f, w.m);
   for(unsigned k = rng() % 4; k > 0; --k) h = next(h, w.m);
   auto vpm = get(CGAL::vertex_point, w.m);
-  const Point_3 a = get(vpm, source(h, w.m)), b = get(vpm, target(h, w.m)), c = get(vpm, target(next(h, w.m), w.m));
+  const Point_3 a = get(vpm, source(h, w.m)), b = get(vpm, target(h, w.m)), c = get(vpm, target(next(h, w.m), w.m)),
+                d = get(vpm, target(next(next(h, w.m), w.m), w.m));
   std::uniform_real_distribution<double> U(0.05, 0.4);
   const Point_3 mid = CGAL::midpoint(a, c);
   const Point_3 p = mid + U(rng) * (b - mid);
@@ -204,8 +205,28 @@ void attempt_remove_doublet(World<Mesh>& w, std::mt19937& rng, bool feature_doub
   {
     check_applied(w, sig1, what);
     if(!feature_doublet)
-      QMP_CHECK(same_state(full_state(w.m, w.ft), state0) || canonical_equal(w.m, state0.first),
-                what << ": removing the inserted doublet did not restore the quad");
+    {
+      // the merge restores the quad; the fallback (a diagonal collapse through the doublet
+      // vertex) restores its connectivity with the corner b or d of the quad moved to the
+      // midpoint of it and p, or to p
+      bool restored = same_state(full_state(w.m, w.ft), state0) || canonical_equal(w.m, state0.first);
+      const std::pair<Point_3, Point_3> moves[] = { { b, CGAL::midpoint(b, p) }, { b, p }, { d, CGAL::midpoint(d, p) }, { d, p } };
+      for(const auto& mv : moves)
+      {
+        if(restored) break;
+        Soup moved = state0.first;
+        std::size_t hits = 0;
+        for(auto& x : moved.points)
+          if(x == std::array<double, 3>{ mv.first.x(), mv.first.y(), mv.first.z() })
+          {
+            x = { mv.second.x(), mv.second.y(), mv.second.z() };
+            ++hits;
+          }
+        if(hits == 1 && canonical_equal(w.m, moved)) { restored = true; ++stats()["remove_doublet (fallback)"].applied; }
+      }
+      QMP_CHECK(restored, what << ": removing the inserted doublet restored neither the quad nor its connectivity "
+                                  "with one corner moved");
+    }
   }
   else
   {

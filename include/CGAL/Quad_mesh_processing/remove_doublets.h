@@ -20,6 +20,21 @@ namespace Quad_mesh_processing {
 namespace internal {
 namespace Operators {
 
+// the placement of a diagonal collapse at a fixed point (the doublet vertex's)
+template <typename VPM>
+struct Doublet_vertex_placement
+{
+  typedef typename boost::property_traits<VPM>::value_type Point;
+  explicit Doublet_vertex_placement(const Point& p) : point(p) {}
+  template <typename PolygonMesh, typename VertexPointMap>
+  Point operator()(const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>&, const PolygonMesh&,
+                   const VertexPointMap&) const
+  {
+    return point;
+  }
+  Point point;
+};
+
 template <typename PolygonMesh>
 bool is_doublet_vertex(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& pm)
 {
@@ -60,6 +75,24 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
   if(p == q || x1 == y1 || p == v || q == v)
     return refuse(Operation_status::degenerate, "remove_doublet: the merged quad would visit a vertex twice");
 
+  // One of the two quads collapsed along its diagonal through v (v merged with the opposite
+  // corner, placed by `placement`): the connectivity of the merge, with the opposite corner moved.
+  const halfedge_descriptor in_f1 = next(h, pm), in_f2 = next(h2, pm); // v -> y1 in f1, v -> x1 in f2
+  auto collapse_one = [&](const auto& placement, Operation_result& r1, Operation_result& r2) {
+    Diagonal_collapse_plan<PolygonMesh, Point> plan;
+    for(int k = 0; k < 2; ++k)
+    {
+      Operation_result& r = k == 0 ? r1 : r2;
+      r = check_collapse_diagonal(k == 0 ? in_f1 : in_f2, pm, vpm, ecm, gt, placement, plan);
+      if(!r) continue;
+      const vertex_descriptor kept = apply_collapse_diagonal(plan, pm, vpm, ecm);
+      if(removed_vertex) *removed_vertex = (kept == plan.a) ? plan.c : plan.a;
+      if(cores) cores->push_back(kept);
+      return true;
+    }
+    return false;
+  };
+
   const bool feature = get(ecm, edge(h, pm)) || get(ecm, edge(h2, pm));
   if(feature)
   {
@@ -67,25 +100,8 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
     // edges (x1, v) and (v, y1). Collapse one of the two quads onto the feature
     // instead (merge v, which stays, with the opposite corner); this removes the
     // doublet and keeps the feature curve. Try both quads.
-    Diagonal_collapse_plan<PolygonMesh, Point> plan;
-    const Midpoint_placement placement;
-    const halfedge_descriptor in_f1 = next(h, pm), in_f2 = next(h2, pm); // v -> y1 in f1, v -> x1 in f2
-    Operation_result r1 = check_collapse_diagonal(in_f1, pm, vpm, ecm, gt, placement, plan);
-    if(r1)
-    {
-      const vertex_descriptor kept = apply_collapse_diagonal(plan, pm, vpm, ecm);
-      if(removed_vertex) *removed_vertex = (kept == plan.a) ? plan.c : plan.a;
-      if(cores) cores->push_back(kept);
-      return r1;
-    }
-    Operation_result r2 = check_collapse_diagonal(in_f2, pm, vpm, ecm, gt, placement, plan);
-    if(r2)
-    {
-      const vertex_descriptor kept = apply_collapse_diagonal(plan, pm, vpm, ecm);
-      if(removed_vertex) *removed_vertex = (kept == plan.a) ? plan.c : plan.a;
-      if(cores) cores->push_back(kept);
-      return r2;
-    }
+    Operation_result r1, r2;
+    if(collapse_one(Midpoint_placement(), r1, r2)) return Operation_result();
     return Operation_result(r1.status(), "remove_doublet (feature doublet): neither quad can be collapsed onto the feature: " +
                                              r1.message() + "; " + r2.message());
   }
@@ -93,12 +109,23 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
   // The merged quad (y1, p, x1, q) must have positive corners against the
   // reference normals of both replaced quads.
   const std::array<Point, 4> nq = { get(vpm, y1), get(vpm, p), get(vpm, x1), get(vpm, q) };
+  bool merge_valid = true;
   for(face_descriptor g : { f1, f2 })
   {
     std::array<double, 3> n;
-    if(!quad_reference_normal(quad_points<VPM>(g, pm, vpm), n) || !is_valid_new_quad(nq, n, gt))
-      return refuse(Operation_status::inversion,
-                    "remove_doublet: the merged quad would not be positively oriented against the replaced quads");
+    if(!quad_reference_normal(quad_points<VPM>(g, pm, vpm), n) || !is_valid_new_quad(nq, n, gt)) merge_valid = false;
+  }
+  if(!merge_valid)
+  {
+    // The same connectivity with the opposite corner p (or q) moved: a diagonal collapse of
+    // f1 (or f2) through v, the merged vertex at the midpoint of v and p, then at v (libhedra's
+    // dragon: 3 of its 11 doublets, whose merged quad is concave or folded)
+    Operation_result r1, r2;
+    if(collapse_one(Midpoint_placement(), r1, r2) || collapse_one(Doublet_vertex_placement<VPM>(get(vpm, v)), r1, r2))
+      return Operation_result();
+    return refuse(Operation_status::inversion,
+                  "remove_doublet: the merged quad would not be positively oriented against the replaced quads, "
+                  "and neither quad can be collapsed through the doublet vertex instead");
   }
 
   CGAL::Euler::remove_center_vertex(h, pm);
@@ -117,6 +144,15 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
  * valence 2, whose two quads share its two edges. The two quads are merged
  * into one quad (the vertex and its two edges are removed).
  *
+ * When the merged quad would not be valid where its corners are (it is concave or
+ * folded against a replaced quad: a doublet vertex pulled across the diagonal, or a
+ * crumpled region), one of the two quads is collapsed along its diagonal through `v`
+ * instead, as `collapse_diagonal()` would do: the result has the connectivity of the
+ * merge, with the corner opposite `v` in that quad moved to the midpoint of it and `v`,
+ * or else to `v`. The first of these four candidates (first quad, then second, midpoint
+ * before `v`) that passes the exact tests of `collapse_diagonal()` is applied. Not in the
+ * seed; 3 of the 11 doublets of the libhedra dragon need it.
+ *
  * Feature doublet (seed section 4.2.4.6): if one of the two edges of `v` is
  * constrained, merging the quads would delete feature edges. Then one of the
  * two quads is collapsed onto the feature instead, as `collapse_diagonal()`
@@ -130,9 +166,10 @@ Operation_result remove_doublet_impl(typename boost::graph_traits<PolygonMesh>::
  * is refused when `v` is not an interior vertex of valence 2 (`invalid_input`),
  * a face of the doublet is not a quad (`not_quad`), the merged quad would visit
  * a vertex twice (`degenerate`), or the merged quad is not positively oriented
- * against the reference normals of both replaced quads and its own
- * (`inversion`, same exact test as `collapse_diagonal()`). In the feature case, the refusal of
- * `collapse_diagonal()` on the first quad is returned.
+ * against the reference normals of both replaced quads and its own (same exact test
+ * as `collapse_diagonal()`) and none of the four diagonal collapses is valid either
+ * (`inversion`). In the feature case, the refusal of `collapse_diagonal()` on the first
+ * quad is returned.
  *
  * The merged quad may itself form a new doublet with a neighbour (when a
  * corner drops to valence 2); `remove_doublets()` removes those as well.
