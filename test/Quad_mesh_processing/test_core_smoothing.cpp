@@ -14,6 +14,7 @@
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
+#include <CGAL/Quad_mesh_processing/internal/erosion_guard.h>
 
 #include <CGAL/Random.h>
 
@@ -350,8 +351,69 @@ void test_mean_quads()
   }
 }
 
+// The erosion test: a blade (a row of vertices of a grid lifted high) is its own reference.
+// The relaxation pulls the ends of its top edge inwards along it (the centroid of their faces
+// lies inside), every vertex staying on the reference, so the blade's corners are lost. With the
+// test, every vertex of the reference stays within max_relative_erosion d_B of the quads.
+template <class Mesh>
+double farthest_reference_vertex(const Mesh& ref, const Mesh& m)
+{
+  std::vector<QMP::internal::Fan_quad<Kernel>> quads;
+  auto vpm = get(CGAL::vertex_point, m);
+  for(auto f : faces(m))
+  {
+    std::array<Point_3, 4> q;
+    std::size_t i = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) q[i++] = get(vpm, v);
+    quads.emplace_back(q);
+  }
+  double worst = 0.;
+  for(auto v : vertices(ref))
+  {
+    const Point_3 y = get(CGAL::vertex_point, ref, v);
+    double lo = 0., hi = 1.;
+    if(QMP::internal::within_quads<Kernel>(y, quads, 0.)) continue;
+    while(!QMP::internal::within_quads<Kernel>(y, quads, hi)) hi *= 2.;
+    for(int it = 0; it < 40; ++it)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (QMP::internal::within_quads<Kernel>(y, quads, mid) ? hi : lo) = mid;
+    }
+    worst = (std::max)(worst, hi);
+  }
+  return worst;
+}
+
+template <class Mesh>
+void test_erosion()
+{
+  const std::string what = std::string("blade, ") + mesh_name<Mesh>();
+  Mesh ref;
+  QMP::make_quad_grid(12, 12, ref, 12., 12.);
+  auto rpm = get(CGAL::vertex_point, ref);
+  for(auto v : vertices(ref))
+  {
+    const Point_3 p = get(rpm, v);
+    if(p.y() == 6. && p.x() >= 3. && p.x() <= 9.) put(rpm, v, Point_3(p.x(), p.y(), 4.));
+  }
+  const QMP::Reference_surface<Kernel> reference(ref);
+  const double dB = reference.bbox_diagonal();
+  QMP_EXPECT(std::fabs(dB - std::sqrt(12. * 12. * 2. + 16.)) < 1e-12, what << ": d_B " << dB);
+  for(const double e : { 0., QMP::default_max_relative_erosion, 0.02 })
+  {
+    Mesh m = ref;
+    QMP::smooth_quad_mesh(m, &reference, QMP::parameters::max_relative_erosion(e, CGAL::parameters::number_of_iterations(10)));
+    QMP_EXPECT(all_quads_positive(m) && QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": valid");
+    const double worst = farthest_reference_vertex(ref, m) / dB;
+    std::cout << what << ": max_relative_erosion " << e << ", farthest reference vertex " << worst << " d_B" << std::endl;
+    if(e == 0.) QMP_EXPECT(worst > 0.02, what << ": without the test the blade's corners are lost (" << worst << " d_B)");
+    else QMP_EXPECT(worst <= e * (1. + 1e-9), what << ": farthest reference vertex " << worst << " d_B, bound " << e);
+  }
+}
+
 int main()
 {
+  test_erosion<SM>(); QMP_ALSO_ON_POLYHEDRON(test_erosion<Polyhedron>());
   test_worst_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_worst_quads<Polyhedron>());
   test_mean_quads<SM>(); QMP_ALSO_ON_POLYHEDRON(test_mean_quads<Polyhedron>());
   test_plane<SM>(); QMP_ALSO_ON_POLYHEDRON(test_plane<Polyhedron>());

@@ -13,6 +13,10 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Intersections_3/Bbox_3_Sphere_3.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/squared_distance_3.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
@@ -21,6 +25,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -86,6 +91,8 @@ private:
   typedef typename std::vector<Segment_3>::const_iterator Seg_iterator;
   typedef CGAL::AABB_segment_primitive<Kernel, Seg_iterator> Seg_primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Seg_primitive>> Seg_tree;
+  typedef CGAL::Search_traits_3<Kernel> Point_traits;
+  typedef CGAL::Kd_tree<Point_traits> Point_tree;
 
 public:
   /*!
@@ -137,6 +144,12 @@ public:
     if(!CGAL::is_triangle_mesh(*mesh_)) CGAL::Polygon_mesh_processing::triangulate_faces(*mesh_);
     tri_tree_.reset(new Tri_tree(faces(*mesh_).first, faces(*mesh_).second, *mesh_));
     tri_tree_->accelerate_distance_queries();
+    // the vertices, for vertices_within() (built now: queries may come from several threads)
+    point_tree_.reset(new Point_tree(mesh_->points().begin(), mesh_->points().end()));
+    point_tree_->build();
+    const CGAL::Bbox_3 box = CGAL::bbox_3(mesh_->points().begin(), mesh_->points().end());
+    diagonal_ = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                          CGAL::square(box.zmax() - box.zmin()));
     if(!segments_.empty())
     {
       seg_tree_.reset(new Seg_tree(segments_.begin(), segments_.end()));
@@ -172,6 +185,16 @@ public:
     return traits.is_found();
   }
 
+  /// appends to `out` the vertices of the reference within distance `r` of `p`.
+  void vertices_within(const Point_3& p, double r, std::vector<Point_3>& out) const
+  {
+    if(!(r >= 0.)) return;
+    point_tree_->search(std::back_inserter(out), CGAL::Fuzzy_sphere<Point_traits>(p, typename Kernel::FT(r)));
+  }
+
+  /// the length of the diagonal of the bounding box of the reference (`d_B`).
+  double bbox_diagonal() const { return diagonal_; }
+
   /// the triangulated copy.
   const Triangle_mesh& mesh() const { return *mesh_; }
 
@@ -183,6 +206,8 @@ private:
   std::vector<Segment_3> segments_;
   std::unique_ptr<Tri_tree> tri_tree_;
   std::unique_ptr<Seg_tree> seg_tree_;
+  std::unique_ptr<Point_tree> point_tree_;
+  double diagonal_ = 0.;
 };
 
 } // namespace Quad_mesh_processing

@@ -745,9 +745,14 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
     report.edge_rotations += rotate(wide);
   if(!report.cancelled && smoothing > 0)
   {
+    // the erosion test of the smoothing (see smooth_quad_mesh()), at most max_relative_error
+    const double erosion = (std::min)(
+        choose_parameter(get_parameter(np, internal_np::max_relative_erosion), default_max_relative_erosion), max_err);
     auto smooth = [&](unsigned int iterations) {
       return smooth_quad_mesh(pmesh, &reference,
-                              parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).number_of_iterations(iterations));
+                              parameters::max_relative_erosion(erosion, parameters::vertex_point_map(vpm)
+                                                                            .edge_is_constrained_map(ecm)
+                                                                            .number_of_iterations(iterations)));
     };
     auto shape = [&]() {
       return improve_quad_shapes(pmesh, &reference, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
@@ -856,7 +861,13 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  *
  * <b>Smoothing.</b> At the end, `smooth_quad_mesh()` relaxes the vertices
  * (`number_of_iterations` passes, default 5; 0 disables it) on the input
- * surface and its feature curves (seed section 4.2.4.3).
+ * surface and its feature curves (seed section 4.2.4.3), with the erosion test of
+ * `smooth_quad_mesh()` at `max_relative_erosion` (default
+ * `default_max_relative_erosion`, 0.005, and at most `max_relative_error`): a vertex of
+ * the input within that distance of the quads around a moving vertex must stay within it.
+ * Not in the seed; at 1/4 of the faces it lowers the Hausdorff error on blub from 0.0235
+ * to 0.0138 `d_B`, bob 0.0104 -> 0.0061, spot 0.0437 -> 0.0375 and libhedra's dragon
+ * 0.067 -> 0.039, where the relaxation slid the vertices of spine tips down their sides.
  *
  * <b>Rotations</b> (not in the seed; named parameter `edge_rotations`, default `true`).
  * Collapses keep the extraordinary vertices of a semi-regular mesh, and their share grows as
@@ -890,6 +901,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  *   \cgalParamNBegin{alpha_q, alpha_d, alpha_v} \cgalParamDescription{the weights of the priority} \cgalParamDefault{0.05, 0.05, 0.9} \cgalParamNEnd
  *   \cgalParamNBegin{feature_quality_guard} \cgalParamDescription{`Quad_mesh_processing::parameters::feature_quality_guard()`} \cgalParamDefault{`false`} \cgalParamNEnd
  *   \cgalParamNBegin{number_of_iterations} \cgalParamDescription{smoothing passes at the end} \cgalParamDefault{5} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_erosion} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_erosion()`: the erosion bound of the smoothing, relative to `d_B` (0: no test)} \cgalParamDefault{`default_max_relative_erosion` (0.005)} \cgalParamNEnd
  *   \cgalParamNBegin{edge_rotations} \cgalParamDescription{`Quad_mesh_processing::parameters::edge_rotations()`: valence-improving rotations after the collapses (see "Rotations" above)} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()` of those rotations (0 or 1: no wide detours)} \cgalParamDefault{10} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd

@@ -8,6 +8,7 @@
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
+#include <CGAL/Quad_mesh_processing/internal/erosion_guard.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -24,6 +25,7 @@ namespace Quad_mesh_processing {
 namespace internal_np {
 using namespace CGAL::internal_np;
 enum face_weight_map_t { face_weight_map };
+enum max_relative_erosion_t { max_relative_erosion };
 } // namespace internal_np
 
 namespace parameters {
@@ -37,7 +39,23 @@ face_weight_map(const FaceWeightMap& m, const NP& np = CGAL::parameters::default
 {
   return CGAL::Named_function_parameters<FaceWeightMap, internal_np::face_weight_map_t, NP>(m, np);
 }
+/// \ingroup PkgQuadMeshProcessingRef
+/// the erosion bound of `smooth_quad_mesh()` (`double`), relative to the bounding-box diagonal
+/// of its reference surface: a move is refused when a vertex of the reference within this
+/// distance of the quads around the moved vertex would be farther from them after the move.
+/// Default of `smooth_quad_mesh()`: 0 (no test); `simplify_quad_mesh()` passes
+/// `Quad_mesh_processing::default_max_relative_erosion` (0.005) to its smoothing passes by default.
+template <typename NP = CGAL::parameters::Default_named_parameters>
+CGAL::Named_function_parameters<double, internal_np::max_relative_erosion_t, NP>
+max_relative_erosion(double e, const NP& np = CGAL::parameters::default_values())
+{
+  return CGAL::Named_function_parameters<double, internal_np::max_relative_erosion_t, NP>(e, np);
+}
 } // namespace parameters
+
+/// \ingroup PkgQuadMeshProcessingRef
+/// the default of the named parameter `max_relative_erosion` of `simplify_quad_mesh()`.
+constexpr double default_max_relative_erosion = 0.005;
 
 namespace internal {
 
@@ -108,6 +126,16 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  * degrees; fandisk remeshed to 5,000 quads had 11 quads below 0.1, from a base
  * mesh with none); otherwise half the move is tried, then a quarter, then the
  * vertex stays. Hence smoothing never creates an inverted quad.
+ *
+ * Erosion test (not in the seed; with a reference and a positive
+ * `max_relative_erosion` e): a move is also refused when a vertex of the reference
+ * within `e d_B` of the quads around the moved vertex (each as the fan of four
+ * triangles around its centroid) would be farther than that from them after the
+ * move. The relaxation slides the vertices of a thin spine or horn down its sides,
+ * every one of them on the input, and the tip is lost: libhedra's dragon simplified
+ * by QMS to 17,000 quads had one spine 0.0024 `d_B` from the mesh before the
+ * smoothing and 0.033 after it. The test bounds the distance from the reference's
+ * vertices to the mesh, which the projection onto the reference does not see.
  * Vertices are visited in the order of `vertices(pmesh)` (Gauss-Seidel), so
  * the result is deterministic.
  *
@@ -120,6 +148,7 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_is_constrained_map} \cgalParamDescription{vertices that must not move} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{face_weight_map} \cgalParamDescription{`Quad_mesh_processing::parameters::face_weight_map()`} \cgalParamDefault{1} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_erosion} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_erosion()`, relative to the reference's `d_B`} \cgalParamDefault{0 (no erosion test)} \cgalParamNEnd
  * \cgalNamedParamsEnd
  * \returns the number of accepted vertex moves over all iterations.
  */
@@ -156,6 +185,25 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
   double min_quality = 0.; // min(bound, worst scaled Jacobian of the ring before the move)
   auto ring_valid = [&](vertex_descriptor v, const Point& q) {
     return internal::ring_valid_at(v, q, ring, ring_normals, pmesh, vpm, gt, min_quality);
+  };
+
+  // the erosion test: the vertices of the reference within e d_B of the ring before a move must
+  // stay within it after the move
+  const double erosion_fraction = choose_parameter(get_parameter(np, internal_np::max_relative_erosion), 0.);
+  internal::Erosion_guard<Kernel> erosion(reference, reference ? erosion_fraction * reference->bbox_diagonal() : 0.);
+  std::vector<std::array<Point, 4>> ring_quads;
+  auto ring_points = [&]() -> const std::vector<std::array<Point, 4>>& {
+    ring_quads.clear();
+    for(face_descriptor f : ring) ring_quads.push_back(internal::Operators::quad_points(f, pmesh, vpm));
+    return ring_quads;
+  };
+  auto erodes = [&](vertex_descriptor v, const Point& q) {
+    if(!erosion.active()) return false;
+    const Point old = get(vpm, v);
+    put(vpm, v, q);
+    const bool kept = erosion.keeps(ring_points());
+    put(vpm, v, old);
+    return !kept;
   };
 
   std::size_t moves = 0;
@@ -220,13 +268,14 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
       }
       else continue; // corner
 
+      if(erosion.active()) erosion.set_before(ring_points());
       for(double step : { 1., 0.5, 0.25 })
       {
         std::array<double, 3> q;
         for(int k = 0; k < 3; ++k) q[k] = p[k] + step * (target[k] - p[k]);
         if(q == p) break;
         const Point qp = to_p(q);
-        if(ring_valid(v, qp)) { put(vpm, v, qp); ++moves; break; }
+        if(ring_valid(v, qp) && !erodes(v, qp)) { put(vpm, v, qp); ++moves; break; }
       }
     }
   }
