@@ -371,15 +371,7 @@ double farthest_reference_vertex(const Mesh& ref, const Mesh& m)
   for(auto v : vertices(ref))
   {
     const Point_3 y = get(CGAL::vertex_point, ref, v);
-    double lo = 0., hi = 1.;
-    if(QMP::internal::within_quads<Kernel>(y, quads, 0.)) continue;
-    while(!QMP::internal::within_quads<Kernel>(y, quads, hi)) hi *= 2.;
-    for(int it = 0; it < 40; ++it)
-    {
-      const double mid = 0.5 * (lo + hi);
-      (QMP::internal::within_quads<Kernel>(y, quads, mid) ? hi : lo) = mid;
-    }
-    worst = (std::max)(worst, hi);
+    worst = (std::max)(worst, std::sqrt(QMP::internal::squared_distance_to_quads<Kernel>(y, quads)));
   }
   return worst;
 }

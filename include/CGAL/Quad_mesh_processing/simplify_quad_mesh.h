@@ -23,7 +23,6 @@
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/property_map.h>
@@ -303,9 +302,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
 
   // the input, for the error bound and the final smoothing
   const Reference_surface<Traits> reference(pmesh, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm));
-  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(pmesh, parameters::vertex_point_map(vpm));
-  const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                CGAL::square(box.zmax() - box.zmin()));
+  const double diag = reference.bbox_diagonal();
   double mean_edge = 0.;
   {
     std::size_t n = 0;

@@ -197,8 +197,16 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
     for(face_descriptor f : ring) ring_quads.push_back(internal::Operators::quad_points(f, pmesh, vpm));
     return ring_quads;
   };
+  // the vertices of the reference near the ring are gathered once per vertex, at its first move
+  // that passes ring_valid() (most vertices of a relaxed mesh have none)
+  bool gathered = false;
   auto erodes = [&](vertex_descriptor v, const Point& q) {
     if(!erosion.active()) return false;
+    if(!gathered)
+    {
+      erosion.set_before(ring_points());
+      gathered = true;
+    }
     const Point old = get(vpm, v);
     put(vpm, v, q);
     const bool kept = erosion.keeps(ring_points());
@@ -268,7 +276,7 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
       }
       else continue; // corner
 
-      if(erosion.active()) erosion.set_before(ring_points());
+      gathered = false;
       for(double step : { 1., 0.5, 0.25 })
       {
         std::array<double, 3> q;

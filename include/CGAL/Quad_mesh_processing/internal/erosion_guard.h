@@ -48,7 +48,17 @@ struct Fan_quad
   }
 };
 
-// Is x within distance e of one of the quads?
+// The squared distance from x to the nearest of the quads (infinite without quads).
+template <typename Kernel>
+double squared_distance_to_quads(const typename Kernel::Point_3& x, const std::vector<Fan_quad<Kernel>>& quads)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(const Fan_quad<Kernel>& f : quads)
+    for(const auto& t : f.t) best = (std::min)(best, CGAL::to_double(CGAL::squared_distance(x, t)));
+  return best;
+}
+
+// Is x within distance e of one of the quads? (the boxes first, and the first triangle within e)
 template <typename Kernel>
 bool within_quads(const typename Kernel::Point_3& x, const std::vector<Fan_quad<Kernel>>& quads, double e)
 {
