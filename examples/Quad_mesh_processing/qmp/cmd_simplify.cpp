@@ -103,7 +103,8 @@ int run(int argc, char** argv)
                                                max_error, QMP::parameters::max_wide_detour_chain_length(unsigned(wide))))
             .edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)).visitor(Qms_progress(&bar)));
     counts = "\"polychord_collapses\": " + std::to_string(r.polychord_collapses) + ", \"diagonal_collapses\": " +
-             std::to_string(r.diagonal_collapses) + ", \"edge_rotations\": " + std::to_string(r.edge_rotations);
+             std::to_string(r.diagonal_collapses) + ", \"edge_rotations\": " + std::to_string(r.edge_rotations) +
+             ", \"error_bound_refusals\": " + std::to_string(r.error_bound_refusals);
   }
   else
   {

@@ -44,7 +44,10 @@ class Within_distance_traits
   typedef CGAL::AABB_node<AABBTraits> Node;
 
 public:
-  Within_distance_traits(const Sphere& ball, const AABBTraits& traits) : ball_(ball), traits_(traits) {}
+  Within_distance_traits(const Sphere& ball, const AABBTraits& traits)
+    : ball_(ball), traits_(traits), cx_(CGAL::to_double(ball.center().x())), cy_(CGAL::to_double(ball.center().y())),
+      cz_(CGAL::to_double(ball.center().z())), r2_(CGAL::to_double(ball.squared_radius()))
+  {}
   bool go_further() const { return !found_; }
   void intersection(const Point&, const Primitive& pr)
   {
@@ -52,12 +55,21 @@ public:
        ball_.squared_radius())
       found_ = true;
   }
-  bool do_intersect(const Point&, const Node& node) const { return CGAL::do_intersect(ball_, node.bbox()); }
+  // the squared distance from the center to the box, in double precision (a measurement: the
+  // filtered predicate CGAL::do_intersect(Sphere_3, Bbox_3) cost most of the traversal)
+  bool do_intersect(const Point&, const Node& node) const
+  {
+    const CGAL::Bbox_3& b = node.bbox();
+    auto gap = [](double c, double lo, double hi) { return c < lo ? lo - c : (c > hi ? c - hi : 0.); };
+    const double dx = gap(cx_, b.xmin(), b.xmax()), dy = gap(cy_, b.ymin(), b.ymax()), dz = gap(cz_, b.zmin(), b.zmax());
+    return dx * dx + dy * dy + dz * dz <= r2_;
+  }
   bool is_found() const { return found_; }
 
 private:
   Sphere ball_;
   const AABBTraits& traits_;
+  double cx_, cy_, cz_, r2_;
   bool found_ = false;
 };
 

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -82,6 +83,9 @@ CGAL_QMP_NAMED_PARAMETER(shape_objective)
  * elephant at 1/4 of its split, after qCoarsen's smoothing, median 0.931, then
  * 0.955 after two sweeps of this mode, with the same Hausdorff error.
  *
+ * With a reference and a finite `max_relative_error` E (as passed by `simplify_quad_mesh()`), a
+ * move is also refused when it would break the error bound of `smooth_quad_mesh()`.
+ *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
  * \tparam Kernel the kernel of the reference surface
  * \param reference the surface the vertices stay on (may be `nullptr`: the moves stay in the tangent plane)
@@ -93,6 +97,7 @@ CGAL_QMP_NAMED_PARAMETER(shape_objective)
  *   \cgalParamNBegin{vertex_is_constrained_map} \cgalParamDescription{constrained vertices never move} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
  *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`, the error bound, relative to the reference's `d_B`} \cgalParamDefault{infinite (no bound)} \cgalParamNEnd
  * \cgalNamedParamsEnd
  *
  * \returns the number of vertex moves.
@@ -160,6 +165,14 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
     dir_cos[k] = std::cos(0.25 * 3.14159265358979323846 * k);
     dir_sin[k] = std::sin(0.25 * 3.14159265358979323846 * k);
   }
+
+  // the error bound (max_relative_error E, see smooth_quad_mesh())
+  const double error_fraction =
+      choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
+  internal::Erosion_guard<Kernel> error_bound(reference, 0.,
+                                              reference && std::isfinite(error_fraction)
+                                                  ? error_fraction * reference->bbox_diagonal()
+                                                  : std::numeric_limits<double>::infinity());
 
   std::size_t moves = 0;
   const std::vector<vertex_descriptor> vs(vertices(pmesh).begin(), vertices(pmesh).end());
@@ -262,6 +275,14 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
       }
       const Point bp = to_p(best);
       if(!internal::ring_valid_at(v, bp, ring, ring_normals, pmesh, vpm, gt, internal::no_quality_test)) continue;
+      if(error_bound.active())
+      {
+        error_bound.set_before(ring_points);
+        for(std::size_t i = 0; i < ring_points.size(); ++i)
+          for(int k = 0; k < 4; ++k)
+            if(ring_slots[i] & (1u << k)) ring_points[i][std::size_t(k)] = bp;
+        if(!error_bound.keeps(ring_points)) continue;
+      }
       put(vpm, v, bp);
       ++moved;
     }

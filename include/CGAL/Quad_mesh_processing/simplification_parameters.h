@@ -46,8 +46,12 @@ using namespace CGAL::parameters;
 CGAL_QMP_NAMED_PARAMETER(target_face_count)
 /// \ingroup PkgQuadMeshProcessingRef
 /// error bound of the simplification algorithms (`double`), relative to the
-/// bounding-box diagonal of the input: a deletion whose new vertex positions are
-/// farther than this from the input surface is refused. Default: infinite.
+/// bounding-box diagonal of the input. `qcoarsen()` refuses a deletion whose new vertex
+/// positions are farther than this from the input surface (a bound on the vertex error);
+/// `simplify_quad_mesh()` bounds the distance both ways: it refuses every change that would
+/// leave a vertex of the input, or a sample point of a new quad, farther than this from the
+/// other surface (see its "Stop" paragraph), and its smoothing and shape passes keep the bound
+/// too (`smooth_quad_mesh()`, `improve_quad_shapes()`). Default: infinite.
 CGAL_QMP_NAMED_PARAMETER(max_relative_error)
 /// \ingroup PkgQuadMeshProcessingRef
 /// whether the simplification algorithms work on a copy of the mesh laid out in a spatially

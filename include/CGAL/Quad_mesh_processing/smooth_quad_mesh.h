@@ -6,6 +6,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_SMOOTH_QUAD_MESH_H
 
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/simplification_parameters.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 #include <CGAL/Quad_mesh_processing/internal/erosion_guard.h>
@@ -17,6 +18,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -136,6 +138,12 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  * by QMS to 17,000 quads had one spine 0.0024 `d_B` from the mesh before the
  * smoothing and 0.033 after it. The test bounds the distance from the reference's
  * vertices to the mesh, which the projection onto the reference does not see.
+ *
+ * Error bound (with a reference and a finite `max_relative_error` E, as passed by
+ * `simplify_quad_mesh()`): a move is also refused when a vertex of the reference within
+ * `E d_B` of the quads around the moved vertex would be farther than that after the move, or
+ * when the centroid or an edge midpoint of one of these quads would be farther than `E d_B`
+ * from the reference (and than the farthest of them before the move).
  * Vertices are visited in the order of `vertices(pmesh)` (Gauss-Seidel), so
  * the result is deterministic.
  *
@@ -149,6 +157,7 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  *   \cgalParamNBegin{vertex_is_constrained_map} \cgalParamDescription{vertices that must not move} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{face_weight_map} \cgalParamDescription{`Quad_mesh_processing::parameters::face_weight_map()`} \cgalParamDefault{1} \cgalParamNEnd
  *   \cgalParamNBegin{max_relative_erosion} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_erosion()`, relative to the reference's `d_B`} \cgalParamDefault{0 (no erosion test)} \cgalParamNEnd
+ *   \cgalParamNBegin{max_relative_error} \cgalParamDescription{`Quad_mesh_processing::parameters::max_relative_error()`, the error bound, relative to the reference's `d_B`} \cgalParamDefault{infinite (no bound)} \cgalParamNEnd
  * \cgalNamedParamsEnd
  * \returns the number of accepted vertex moves over all iterations.
  */
@@ -189,8 +198,14 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
 
   // the erosion test: the vertices of the reference within e d_B of the ring before a move must
   // stay within it after the move
+  // (and, with max_relative_error E, within E d_B, and the ring quads within E d_B of the reference)
   const double erosion_fraction = choose_parameter(get_parameter(np, internal_np::max_relative_erosion), 0.);
-  internal::Erosion_guard<Kernel> erosion(reference, reference ? erosion_fraction * reference->bbox_diagonal() : 0.);
+  const double error_fraction =
+      choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
+  const double ref_diag = reference ? reference->bbox_diagonal() : 0.;
+  internal::Erosion_guard<Kernel> erosion(reference, erosion_fraction * ref_diag,
+                                          std::isfinite(error_fraction) ? error_fraction * ref_diag
+                                                                        : std::numeric_limits<double>::infinity());
   std::vector<std::array<Point, 4>> ring_quads;
   auto ring_points = [&]() -> const std::vector<std::array<Point, 4>>& {
     ring_quads.clear();

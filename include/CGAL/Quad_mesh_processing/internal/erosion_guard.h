@@ -24,16 +24,52 @@ namespace CGAL {
 namespace Quad_mesh_processing {
 namespace internal {
 
-// A quad as the fan of four triangles around its centroid, in the reference's kernel.
+// Is the quad q split along its diagonal q[0] q[2] by `PMP::triangulate_faces()`? (CGAL's rule,
+// in double precision: the diagonal whose two triangles have the larger dot product of their
+// unnormalized normals.) The Hausdorff error of the package is measured on that triangulation.
+template <typename Point>
+bool split_along_02(const std::array<Point, 4>& q)
+{
+  double p[4][3];
+  for(int i = 0; i < 4; ++i)
+  {
+    p[i][0] = CGAL::to_double(q[i].x());
+    p[i][1] = CGAL::to_double(q[i].y());
+    p[i][2] = CGAL::to_double(q[i].z());
+  }
+  auto cross_dot = [&](int a, int b, int c, int d, int e, int f, int g, int h) {
+    // ((p[b] - p[a]) x (p[d] - p[c])) . ((p[f] - p[e]) x (p[h] - p[g]))
+    double u[3], v[3], w[3], x[3];
+    for(int k = 0; k < 3; ++k)
+    {
+      u[k] = p[b][k] - p[a][k];
+      v[k] = p[d][k] - p[c][k];
+      w[k] = p[f][k] - p[e][k];
+      x[k] = p[h][k] - p[g][k];
+    }
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const double m[3] = { w[1] * x[2] - w[2] * x[1], w[2] * x[0] - w[0] * x[2], w[0] * x[1] - w[1] * x[0] };
+    return n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
+  };
+  // as in triangulate_faces(): p1p3 = (p2 - p1) x (p3 - p2) . (p0 - p3) x (p1 - p0),
+  // p0p2 = (p1 - p0) x (p1 - p2) . (p3 - p2) x (p3 - p0)
+  const double p1p3 = cross_dot(1, 2, 2, 3, 3, 0, 0, 1);
+  const double p0p2 = cross_dot(0, 1, 2, 1, 2, 3, 0, 3);
+  return p0p2 > p1p3;
+}
+
+// A quad as triangles, in the reference's kernel: the fan of four triangles around its
+// centroid (`split == false`), or the two triangles of `PMP::triangulate_faces()`.
 template <typename Kernel>
 struct Fan_quad
 {
   typedef typename Kernel::Point_3 Point_3;
   std::array<typename Kernel::Triangle_3, 4> t;
+  std::size_t n = 4; // the triangles t[0 .. n)
   CGAL::Bbox_3 box;
 
   template <typename Point>
-  explicit Fan_quad(const std::array<Point, 4>& q)
+  explicit Fan_quad(const std::array<Point, 4>& q, bool split = false)
   {
     std::array<Point_3, 4> c;
     double m[3] = { 0., 0., 0. };
@@ -43,9 +79,26 @@ struct Fan_quad
       for(int k = 0; k < 3; ++k) m[k] += 0.25 * CGAL::to_double(c[i][k]);
       box += c[i].bbox();
     }
+    if(split)
+    {
+      n = 2;
+      if(split_along_02(q))
+      {
+        t[0] = typename Kernel::Triangle_3(c[0], c[1], c[2]);
+        t[1] = typename Kernel::Triangle_3(c[0], c[2], c[3]);
+      }
+      else
+      {
+        t[0] = typename Kernel::Triangle_3(c[1], c[2], c[3]);
+        t[1] = typename Kernel::Triangle_3(c[1], c[3], c[0]);
+      }
+      return;
+    }
     const Point_3 mc(m[0], m[1], m[2]);
     for(int i = 0; i < 4; ++i) t[i] = typename Kernel::Triangle_3(c[i], c[(i + 1) % 4], mc);
   }
+  const typename Kernel::Triangle_3* begin() const { return t.data(); }
+  const typename Kernel::Triangle_3* end() const { return t.data() + n; }
 };
 
 // The squared distance from x to the nearest of the quads (infinite without quads).
@@ -54,83 +107,235 @@ double squared_distance_to_quads(const typename Kernel::Point_3& x, const std::v
 {
   double best = std::numeric_limits<double>::infinity();
   for(const Fan_quad<Kernel>& f : quads)
-    for(const auto& t : f.t) best = (std::min)(best, CGAL::to_double(CGAL::squared_distance(x, t)));
+    for(const auto& t : f) best = (std::min)(best, CGAL::to_double(CGAL::squared_distance(x, t)));
   return best;
 }
 
-// Is x within distance e of one of the quads? (the boxes first, and the first triangle within e)
+// Is x within distance e of the quad f? (its box first, then its triangles)
+template <typename Kernel>
+bool within_quad(const typename Kernel::Point_3& x, const Fan_quad<Kernel>& f, double e)
+{
+  const double px = CGAL::to_double(x.x()), py = CGAL::to_double(x.y()), pz = CGAL::to_double(x.z());
+  const CGAL::Bbox_3& b = f.box;
+  if(px < b.xmin() - e || px > b.xmax() + e || py < b.ymin() - e || py > b.ymax() + e || pz < b.zmin() - e ||
+     pz > b.zmax() + e)
+    return false;
+  const double e2 = e * e;
+  for(const auto& t : f)
+    if(CGAL::to_double(CGAL::squared_distance(x, t)) <= e2) return true;
+  return false;
+}
+
+// Is x within distance e of one of the quads?
 template <typename Kernel>
 bool within_quads(const typename Kernel::Point_3& x, const std::vector<Fan_quad<Kernel>>& quads, double e)
 {
-  const double e2 = e * e;
-  const double px = CGAL::to_double(x.x()), py = CGAL::to_double(x.y()), pz = CGAL::to_double(x.z());
   for(const Fan_quad<Kernel>& f : quads)
-  {
-    const CGAL::Bbox_3& b = f.box;
-    if(px < b.xmin() - e || px > b.xmax() + e || py < b.ymin() - e || py > b.ymax() + e || pz < b.zmin() - e ||
-       pz > b.zmax() + e)
-      continue;
-    for(const auto& t : f.t)
-      if(CGAL::to_double(CGAL::squared_distance(x, t)) <= e2) return true;
-  }
+    if(within_quad<Kernel>(x, f, e)) return true;
   return false;
 }
 
 // The erosion test: every vertex of `ref` within e of the quads `before` is within e of the
-// quads `after` (the two ranges cover the same region of the mesh). A measurement in double
-// precision (a bound on the error, not a validity decision).
+// quads `after` (the two ranges cover the same region of the mesh), each quad as the fan of four
+// triangles around its centroid. A measurement in double precision (a bound on the error, not a
+// validity decision).
+//
+// With a finite `bound` E as well (the error bound of the simplification algorithms,
+// `max_relative_error`), the same holds for the vertices of `ref` within E, with each quad as the
+// two triangles of `PMP::triangulate_faces()` (the triangulation on which the package measures
+// its Hausdorff error), and the quads `after` must be within E of `ref` at their sample points
+// (25 points on these triangles, their corners included). Applied to every change of a mesh that starts within E of
+// `ref` both ways (the input itself, whose triangles are those of `ref`, or its linear split), it
+// keeps the vertices of `ref` within E of the mesh and the samples of the mesh within E of `ref`.
 template <typename Kernel>
 class Erosion_guard
 {
 public:
   typedef typename Kernel::Point_3 Point_3;
 
-  // no test without a reference or with e <= 0
-  Erosion_guard(const Reference_surface<Kernel>* ref, double e) : ref_(e > 0. ? ref : nullptr), e_(e) {}
+  // no test without a reference, or with e <= 0 and no bound below the reference's d_B (a larger
+  // bound holds for every mesh in the reference's bounding box, and its search radius would
+  // gather every vertex of the reference at every test)
+  Erosion_guard(const Reference_surface<Kernel>* ref, double e, double bound = std::numeric_limits<double>::infinity())
+    : e_(e > 0. ? e : 0.), bound_(ref && bound < ref->bbox_diagonal() ? bound : std::numeric_limits<double>::infinity())
+  {
+    ref_ = (e_ > 0. || std::isfinite(bound_)) ? ref : nullptr;
+  }
 
   bool active() const { return ref_ != nullptr; }
   double bound() const { return e_; }
+  double error_bound() const { return bound_; }
 
-  // Gathers the vertices of the reference within e of `before` (the quads before the move).
+  // Takes `before`, the quads before the change. The vertices of the reference within e (and
+  // within the bound) of them are gathered by the first call of keeps() that needs them.
   template <typename QuadRange>
   void set_before(const QuadRange& before)
   {
-    covered_.clear();
+    before_.clear();
+    gathered_.clear();
+    is_gathered_ = false;
     if(!ref_) return;
-    quads_.clear();
-    CGAL::Bbox_3 box;
-    for(const auto& q : before)
-    {
-      quads_.emplace_back(q);
-      box += quads_.back().box;
-    }
-    if(quads_.empty()) return;
-    const Point_3 c(0.5 * (box.xmin() + box.xmax()), 0.5 * (box.ymin() + box.ymax()), 0.5 * (box.zmin() + box.zmax()));
-    const double r = 0.5 * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                     CGAL::square(box.zmax() - box.zmin()));
-    near_.clear();
-    ref_->vertices_within(c, r + e_, near_);
-    for(const Point_3& y : near_)
-      if(within_quads<Kernel>(y, quads_, e_)) covered_.push_back(y);
+    for(const auto& q : before) before_.push_back(to_points(q));
   }
 
-  // true iff every vertex gathered by set_before() is within e of `after`
+  // true iff every vertex of the reference within e (within the bound) of `before` is within e
+  // (within the bound) of `after`, and, with a bound, the samples of `after` are within it
   template <typename QuadRange>
   bool keeps(const QuadRange& after)
   {
-    if(!ref_ || covered_.empty()) return true;
-    quads_.clear();
-    for(const auto& q : after) quads_.emplace_back(q);
-    for(const Point_3& y : covered_)
-      if(!within_quads<Kernel>(y, quads_, e_)) return false;
+    if(!ref_) return true;
+    if(bounded())
+      for(const auto& q : after)
+        if(!samples_within(to_points(q), bound_)) return false;
+    if(!is_gathered_) gather();
+    if(gathered_.empty()) return true;
+    for(Gathered& g : gathered_) g.got = 0;
+    load(after);
+    for(std::size_t i = 0; i < fans_.size(); ++i)
+      for(int level = 0; level < 2; ++level)
+      {
+        if(level == 0 ? !(e_ > 0.) : !bounded()) continue;
+        const unsigned char bit = level == 0 ? 1 : 2;
+        near_.clear();
+        near_quad(fans_[i].box, level == 0 ? e_ : bound_);
+        for(const Point_3& y : near_)
+        {
+          const auto it = std::lower_bound(gathered_.begin(), gathered_.end(), y,
+                                           [](const Gathered& x, const Point_3& p) { return less_xyz(x.p, p); });
+          if(it == gathered_.end() || less_xyz(y, it->p)) continue;
+          if(!(it->need & bit) || (it->got & bit)) continue;
+          if(within_quad<Kernel>(y, level == 0 ? fans_[i] : splits_[i], level == 0 ? e_ : bound_)) it->got |= bit;
+        }
+      }
+    for(const Gathered& g : gathered_)
+      if(g.need & ~g.got) return false;
     return true;
   }
 
 private:
+  bool bounded() const { return std::isfinite(bound_); }
+
+  // the vertices of the reference within e (and within the bound) of the quads before_: those
+  // near each quad (a kd-tree query), tested against that quad, one entry per point
+  void gather()
+  {
+    is_gathered_ = true;
+    gathered_.clear();
+    load(before_);
+    for(std::size_t i = 0; i < fans_.size(); ++i)
+    {
+      if(e_ > 0.)
+      {
+        near_.clear();
+        near_quad(fans_[i].box, e_);
+        for(const Point_3& y : near_)
+          if(within_quad<Kernel>(y, fans_[i], e_)) gathered_.push_back(Gathered{ y, 1, 0 });
+      }
+      if(bounded())
+      {
+        near_.clear();
+        near_quad(fans_[i].box, bound_);
+        for(const Point_3& y : near_)
+          if(within_quad<Kernel>(y, splits_[i], bound_)) gathered_.push_back(Gathered{ y, 2, 0 });
+      }
+    }
+    std::sort(gathered_.begin(), gathered_.end(), [](const Gathered& x, const Gathered& y) { return less_xyz(x.p, y.p); });
+    std::size_t n = 0;
+    for(std::size_t i = 0; i < gathered_.size(); ++i)
+    {
+      if(n > 0 && !less_xyz(gathered_[n - 1].p, gathered_[i].p)) gathered_[n - 1].need |= gathered_[i].need;
+      else gathered_[n++] = gathered_[i];
+    }
+    gathered_.resize(n);
+  }
+
+  template <typename Point>
+  static std::array<Point_3, 4> to_points(const std::array<Point, 4>& q)
+  {
+    std::array<Point_3, 4> c;
+    for(std::size_t i = 0; i < 4; ++i)
+      c[i] = Point_3(CGAL::to_double(q[i].x()), CGAL::to_double(q[i].y()), CGAL::to_double(q[i].z()));
+    return c;
+  }
+
+  // the quads of `range` as fans (their boxes are used for the queries) and, with a bound, as
+  // the two triangles of triangulate_faces()
+  template <typename QuadRange>
+  void load(const QuadRange& range)
+  {
+    fans_.clear();
+    splits_.clear();
+    for(const auto& q : range)
+    {
+      fans_.emplace_back(q);
+      if(bounded()) splits_.emplace_back(q, true);
+    }
+  }
+
+  // The samples of q: the points of the two triangles of triangulate_faces() at the barycentric
+  // coordinates (i/4, j/4, k/4), each point of the diagonal once (its corners included).
+  static std::array<Point_3, 25> samples(const std::array<Point_3, 4>& q)
+  {
+    const bool d02 = split_along_02(q);
+    const std::array<std::array<std::size_t, 3>, 2> tri =
+        d02 ? std::array<std::array<std::size_t, 3>, 2>{ { { { 0, 1, 2 } }, { { 0, 2, 3 } } } }
+            : std::array<std::array<std::size_t, 3>, 2>{ { { { 1, 2, 3 } }, { { 1, 3, 0 } } } };
+    std::array<Point_3, 25> s;
+    std::size_t n = 0;
+    for(std::size_t t = 0; t < 2; ++t)
+      for(int i = 0; i <= 4; ++i)
+        for(int j = 0; i + j <= 4; ++j)
+        {
+          const int k = 4 - i - j;
+          if(t == 1 && k == 0) continue; // on the diagonal tri[1][0] tri[1][1], done in the first
+          const Point_3& a = q[tri[t][0]];
+          const Point_3& b = q[tri[t][1]];
+          const Point_3& c = q[tri[t][2]];
+          const double wa = 0.25 * i, wb = 0.25 * j, wc = 0.25 * k;
+          s[n++] = Point_3(wa * a.x() + wb * b.x() + wc * c.x(), wa * a.y() + wb * b.y() + wc * c.y(),
+                           wa * a.z() + wb * b.z() + wc * c.z());
+        }
+    return s;
+  }
+  bool samples_within(const std::array<Point_3, 4>& q, double r) const
+  {
+    for(const Point_3& x : samples(q))
+      if(!ref_->is_within(x, r)) return false;
+    return true;
+  }
+
+  // a vertex of the reference gathered by set_before(): the levels it must keep (1: e, 2: the
+  // bound) and those keeps() found
+  struct Gathered
+  {
+    Point_3 p;
+    unsigned char need, got;
+  };
+  static bool less_xyz(const Point_3& a, const Point_3& b)
+  {
+    const double ax = CGAL::to_double(a.x()), bx = CGAL::to_double(b.x());
+    if(ax != bx) return ax < bx;
+    const double ay = CGAL::to_double(a.y()), by = CGAL::to_double(b.y());
+    if(ay != by) return ay < by;
+    return CGAL::to_double(a.z()) < CGAL::to_double(b.z());
+  }
+  // appends to near_ the vertices of the reference that may be within `level` of a quad with
+  // the box b
+  void near_quad(const CGAL::Bbox_3& b, double level)
+  {
+    const Point_3 c(0.5 * (b.xmin() + b.xmax()), 0.5 * (b.ymin() + b.ymax()), 0.5 * (b.zmin() + b.zmax()));
+    const double r = 0.5 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                                     CGAL::square(b.zmax() - b.zmin()));
+    ref_->vertices_within(c, r + level, near_);
+  }
+
   const Reference_surface<Kernel>* ref_;
-  double e_;
-  std::vector<Fan_quad<Kernel>> quads_;
-  std::vector<Point_3> near_, covered_;
+  double e_, bound_;
+  std::vector<Fan_quad<Kernel>> fans_, splits_; // the quads of the last set_before() or keeps()
+  std::vector<std::array<Point_3, 4>> before_;  // the corners of `before`
+  bool is_gathered_ = false;                    // gathered_ holds the vertices near before_
+  std::vector<Point_3> near_;
+  std::vector<Gathered> gathered_;
 };
 
 } // namespace internal

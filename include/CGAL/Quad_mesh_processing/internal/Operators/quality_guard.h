@@ -277,6 +277,77 @@ Quality_change plan_quality(const Polychord_collapse_plan<PolygonMesh, Point>& p
   return polychord_collapse_quality(plan, pm, vpm);
 }
 
+// The quads a planned deletion replaces (`before`, with their corners) and the quads it leaves
+// in their place (`after`, at the planned positions), as corner arrays: the measure of the
+// error bound of the simplification algorithms (Erosion_guard). For a quad vertex merge, the
+// quads around the merged pair, the merged quad and the quads through removed doublets before;
+// the quads around the merged vertex and the quads merged from the doublets after.
+template <typename PolygonMesh, typename VPM, typename Point>
+void planned_quads(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
+                   std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
+{
+  typedef boost::graph_traits<PolygonMesh> GTr;
+  before.clear();
+  after.clear();
+  const typename GTr::face_descriptor f0 = face(plan.h, pm);
+  std::vector<typename GTr::face_descriptor> seen;
+  for(auto x : { plan.a, plan.c })
+    for(auto k : CGAL::halfedges_around_target(x, pm))
+    {
+      if(is_border(k, pm)) continue;
+      const typename GTr::face_descriptor g = face(k, pm);
+      if(std::find(seen.begin(), seen.end(), g) != seen.end()) continue;
+      seen.push_back(g);
+      std::array<Point, 4> p, pn;
+      bool through_doublet = false;
+      auto t = halfedge(g, pm);
+      for(std::size_t i = 0; i < 4; ++i, t = next(t, pm))
+      {
+        const auto w = target(t, pm);
+        if((plan.doublet_b && w == plan.b) || (plan.doublet_d && w == plan.d)) through_doublet = true;
+        p[i] = get(vpm, w);
+        pn[i] = (w == plan.a || w == plan.c) ? plan.position : p[i];
+      }
+      before.push_back(p);
+      if(g != f0 && !through_doublet) after.push_back(pn);
+    }
+  for(int i = 0; i < 2; ++i)
+  {
+    if(!(i == 0 ? plan.doublet_b : plan.doublet_d)) continue;
+    const auto& m = i == 0 ? plan.merged_b : plan.merged_d;
+    after.push_back({ { plan.position, Point(get(vpm, m[1])), Point(get(vpm, m[2])), Point(get(vpm, m[3])) } });
+  }
+}
+
+// For a polychord collapse: the strip and the faces around the merged vertices before, the faces
+// that replace them after.
+template <typename PolygonMesh, typename VPM, typename Point>
+void planned_quads(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
+                   std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
+{
+  before.clear();
+  after.clear();
+  for(const auto* faces : { &plan.strip_faces, &plan.region })
+    for(auto f : *faces)
+      if(is_quad_face(f, pm)) before.push_back(quad_points<VPM>(f, pm, vpm));
+  auto position_of = [&](std::size_t r) -> Point {
+    auto it = plan.position.find(r);
+    return it != plan.position.end() ? it->second : Point(get(vpm, plan.local[r]));
+  };
+  for(const auto& F : plan.final_faces)
+    after.push_back({ { position_of(F[0]), position_of(F[1]), position_of(F[2]), position_of(F[3]) } });
+}
+
+// For an edge rotation: the plan's old and new quads (the rotated pair and the outside quads
+// whose corners move).
+template <typename PolygonMesh, typename VPM, typename Point>
+void planned_quads(const Edge_rotation_plan<PolygonMesh, Point>& plan, const PolygonMesh&, const VPM&,
+                   std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
+{
+  before = plan.old_quads;
+  after = plan.new_quads;
+}
+
 } // namespace Operators
 } // namespace internal
 } // namespace Quad_mesh_processing
