@@ -630,6 +630,14 @@ void test_geometric_error()
     QMP_EXPECT(thrown, what << ": geometric_error_scale " << k << " is rejected");
     QMP_EXPECT_EQ(count_faces(bad), f0, what << ": the rejected call leaves the mesh unchanged");
   }
+  for(const double k : { -1e-2, std::numeric_limits<double>::quiet_NaN() })
+  {
+    bool thrown = false;
+    try { QMP::qcoarsen(bad, QMP::parameters::target_face_count(target, QMP::parameters::max_relative_error(k))); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    QMP_EXPECT(thrown, what << ": max_relative_error " << k << " is rejected");
+    QMP_EXPECT_EQ(count_faces(bad), f0, what << ": the rejected call leaves the mesh unchanged");
+  }
 }
 
 // The fast default attributes of qcoarsen() (curvature at a face cover, degree-2 jets) on a torus

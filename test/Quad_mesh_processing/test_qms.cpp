@@ -20,6 +20,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -398,6 +399,17 @@ void test_error_bound()
             << ", " << r.error_bound_refusals << " refusals" << std::endl;
   QMP_EXPECT(worst_in <= E * dB * (1. + 1e-9), what << ": input vertex " << worst_in / dB << " d_B from the result");
   QMP_EXPECT(worst_sample <= E * dB * (1. + 1e-9), what << ": a sample " << worst_sample / dB << " d_B from the input");
+
+  // a negative or NaN bound is refused with a clear error, the mesh untouched
+  for(const double bad : { -0.01, std::numeric_limits<double>::quiet_NaN() })
+  {
+    Mesh b = input;
+    bool thrown = false;
+    try { QMP::simplify_quad_mesh(b, QMP::parameters::target_face_count(target, QMP::parameters::max_relative_error(bad))); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    QMP_EXPECT(thrown, what << ": max_relative_error " << bad << " accepted");
+    QMP_EXPECT_EQ(count_faces(b), count_faces(input), what << ": the mesh changed");
+  }
 }
 
 int main()

@@ -315,7 +315,8 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * \returns a `Simplification_report`.
  * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`:
  *         empty, non-finite, non-manifold, not quad-only, degenerate), or if
- *         `irregular_vertex_factor` is below 1 or `geometric_error_scale` below 0 or not finite;
+ *         `irregular_vertex_factor` is below 1, `geometric_error_scale` below 0 or not finite, or
+ *         `max_relative_error` negative or NaN;
  *         `pmesh` is then unchanged.
  */
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PolygonMesh,
@@ -338,6 +339,8 @@ Simplification_report qcoarsen(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = par
   internal::qCoarsen::Settings s;
   s.target = choose_parameter(get_parameter(np, internal_np::target_face_count), std::size_t(0));
   s.max_error = choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
+  if(!(s.max_error >= 0.))
+    throw Bad_input_error(Bad_input_error::OTHER, "qcoarsen: max_relative_error must be a number >= 0");
   s.a = choose_parameter(get_parameter(np, internal_np::cost_offset), 0.01);
   s.beta = choose_parameter(get_parameter(np, internal_np::valence_penalty), 100.);
   s.irregular_factor = choose_parameter(get_parameter(np, internal_np::irregular_vertex_factor), 8.);

@@ -293,6 +293,8 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   auto ecm = choose_parameter<No_ecm>(get_parameter(np, internal_np::edge_is_constrained));
   const std::size_t target_faces = choose_parameter(get_parameter(np, internal_np::target_face_count), std::size_t(0));
   const double max_err = choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
+  if(!(max_err >= 0.))
+    throw Bad_input_error(Bad_input_error::OTHER, "simplify_quad_mesh: max_relative_error must be a number >= 0");
   const double aq = choose_parameter(get_parameter(np, internal_np::alpha_q), 0.05);
   const double ad = choose_parameter(get_parameter(np, internal_np::alpha_d), 0.05);
   const double av = choose_parameter(get_parameter(np, internal_np::alpha_v), 0.9);
@@ -958,7 +960,8 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  * the copy) or, for faces created during the run, by the order in which they
  * are reached from the changed vertices.
  *
- * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`).
+ * \throws Bad_input_error if `pmesh` is not a valid quad mesh (`require_valid_quad_mesh()`), or
+ * if `max_relative_error` is negative or NaN (`pmesh` is then unchanged).
  */
 template <typename PolygonMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Quad_simplification_report simplify_quad_mesh(PolygonMesh& pmesh, const CGAL_NP_CLASS& np = parameters::default_values())
