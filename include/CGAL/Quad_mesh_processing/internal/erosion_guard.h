@@ -8,6 +8,11 @@
 // distance of the moved vertices and of the quad centroids to the input does not see it.
 // The test looks the other way, from the input to the quads: the vertices of the input that
 // were within `e` of the old quads must be within `e` of the new ones.
+//
+// With a bound E (`max_relative_error` of simplify_quad_mesh()), the same guard tests every
+// change of the mesh both ways, on the triangulation of PMP::triangulate_faces(): the input's
+// vertices within E of the old quads stay within E of the new ones, and the samples of the new
+// quads are within E of the input.
 
 #ifndef CGAL_QUAD_MESH_PROCESSING_INTERNAL_EROSION_GUARD_H
 #define CGAL_QUAD_MESH_PROCESSING_INTERNAL_EROSION_GUARD_H
