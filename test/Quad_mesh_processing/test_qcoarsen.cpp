@@ -622,22 +622,19 @@ void test_geometric_error()
   std::cout << what << ": Hausdorff " << e1 << " d_B with the factor, " << e0 << " without" << std::endl;
   // measured 0.0136 and 0.0302 d_B (both mesh types)
   QMP_EXPECT(e1 < 0.6 * e0, what << ": the factor should lower the Hausdorff error by 40 %: " << e1 << " vs " << e0);
+  auto expect_rejected = [&](const auto& np, const std::string& setting) {
+    bool thrown = false;
+    try { QMP::qcoarsen(bad, np); }
+    catch(const QMP::Bad_input_error&) { thrown = true; }
+    QMP_EXPECT(thrown, what << ": " << setting << " is rejected");
+    QMP_EXPECT_EQ(count_faces(bad), f0, what << ": the rejected call leaves the mesh unchanged");
+  };
   for(const double k : { -1e-4, std::numeric_limits<double>::quiet_NaN() })
-  {
-    bool thrown = false;
-    try { QMP::qcoarsen(bad, QMP::parameters::target_face_count(target, QMP::parameters::geometric_error_scale(k))); }
-    catch(const QMP::Bad_input_error&) { thrown = true; }
-    QMP_EXPECT(thrown, what << ": geometric_error_scale " << k << " is rejected");
-    QMP_EXPECT_EQ(count_faces(bad), f0, what << ": the rejected call leaves the mesh unchanged");
-  }
+    expect_rejected(QMP::parameters::target_face_count(target, QMP::parameters::geometric_error_scale(k)),
+                    "geometric_error_scale " + std::to_string(k));
   for(const double k : { -1e-2, std::numeric_limits<double>::quiet_NaN() })
-  {
-    bool thrown = false;
-    try { QMP::qcoarsen(bad, QMP::parameters::target_face_count(target, QMP::parameters::max_relative_error(k))); }
-    catch(const QMP::Bad_input_error&) { thrown = true; }
-    QMP_EXPECT(thrown, what << ": max_relative_error " << k << " is rejected");
-    QMP_EXPECT_EQ(count_faces(bad), f0, what << ": the rejected call leaves the mesh unchanged");
-  }
+    expect_rejected(QMP::parameters::target_face_count(target, QMP::parameters::max_relative_error(k)),
+                    "max_relative_error " + std::to_string(k));
 }
 
 // The fast default attributes of qcoarsen() (curvature at a face cover, degree-2 jets) on a torus

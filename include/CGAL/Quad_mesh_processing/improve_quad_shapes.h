@@ -169,10 +169,7 @@ std::size_t improve_quad_shapes(PolygonMesh& pmesh, const Reference_surface<Kern
   // the error bound (max_relative_error E, see smooth_quad_mesh())
   const double error_fraction =
       choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
-  internal::Erosion_guard<Kernel> error_bound(reference, 0.,
-                                              reference && std::isfinite(error_fraction)
-                                                  ? error_fraction * reference->bbox_diagonal()
-                                                  : std::numeric_limits<double>::infinity());
+  auto error_bound = internal::Erosion_guard<Kernel>::relative(reference, 0., error_fraction);
 
   std::size_t moves = 0;
   const std::vector<vertex_descriptor> vs(vertices(pmesh).begin(), vertices(pmesh).end());

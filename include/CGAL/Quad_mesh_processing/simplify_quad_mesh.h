@@ -494,8 +494,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   // the new quads within E d_B of the input (see Erosion_guard), so that the whole run keeps the
   // two within E d_B of each other. The flag tells a refusal by the bound from one by the guard.
   typedef typename boost::property_traits<decltype(vpm)>::value_type Mesh_point;
-  internal::Erosion_guard<Traits> error_bound(&reference, 0., std::isfinite(max_err) ? max_err * diag
-                                                                                    : std::numeric_limits<double>::infinity());
+  auto error_bound = internal::Erosion_guard<Traits>::relative(&reference, 0., max_err);
   std::vector<std::array<Mesh_point, 4>> quads_before, quads_after;
   auto within_bound = [&](const auto& plan) {
     if(!error_bound.active()) return true;

@@ -142,8 +142,9 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  * Error bound (with a reference and a finite `max_relative_error` E, as passed by
  * `simplify_quad_mesh()`): a move is also refused when a vertex of the reference within
  * `E d_B` of the quads around the moved vertex would be farther than that after the move, or
- * when the centroid or an edge midpoint of one of these quads would be farther than `E d_B`
- * from the reference (and than the farthest of them before the move).
+ * when one of 25 sample points of one of these quads (on the two triangles of
+ * `PMP::triangulate_faces()`, at the barycentric coordinates (i/4, j/4, k/4)) would be farther
+ * than `E d_B` from the reference. A bound of `d_B` or more is not tested.
  * Vertices are visited in the order of `vertices(pmesh)` (Gauss-Seidel), so
  * the result is deterministic.
  *
@@ -202,10 +203,7 @@ std::size_t smooth_quad_mesh(PolygonMesh& pmesh, const Reference_surface<Kernel>
   const double erosion_fraction = choose_parameter(get_parameter(np, internal_np::max_relative_erosion), 0.);
   const double error_fraction =
       choose_parameter(get_parameter(np, internal_np::max_relative_error), std::numeric_limits<double>::infinity());
-  const double ref_diag = reference ? reference->bbox_diagonal() : 0.;
-  internal::Erosion_guard<Kernel> erosion(reference, erosion_fraction * ref_diag,
-                                          std::isfinite(error_fraction) ? error_fraction * ref_diag
-                                                                        : std::numeric_limits<double>::infinity());
+  auto erosion = internal::Erosion_guard<Kernel>::relative(reference, erosion_fraction, error_fraction);
   std::vector<std::array<Point, 4>> ring_quads;
   auto ring_points = [&]() -> const std::vector<std::array<Point, 4>>& {
     ring_quads.clear();

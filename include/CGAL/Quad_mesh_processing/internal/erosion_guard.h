@@ -167,9 +167,16 @@ public:
     ref_ = (e_ > 0. || std::isfinite(bound_)) ? ref : nullptr;
   }
 
+  // the guard with e and the bound given relative to the reference's d_B (an infinite or NaN
+  // `bound_fraction`: no bound)
+  static Erosion_guard relative(const Reference_surface<Kernel>* ref, double e_fraction, double bound_fraction)
+  {
+    const double d = ref ? ref->bbox_diagonal() : 0.;
+    return Erosion_guard(ref, e_fraction * d,
+                         std::isfinite(bound_fraction) ? bound_fraction * d : std::numeric_limits<double>::infinity());
+  }
+
   bool active() const { return ref_ != nullptr; }
-  double bound() const { return e_; }
-  double error_bound() const { return bound_; }
 
   // Takes `before`, the quads before the change. The vertices of the reference within e (and
   // within the bound) of them are gathered by the first call of keeps() that needs them.
@@ -189,29 +196,32 @@ public:
   bool keeps(const QuadRange& after)
   {
     if(!ref_) return true;
-    if(bounded())
-      for(const auto& q : after)
-        if(!samples_within(to_points(q), bound_)) return false;
+    fans_.clear();
+    splits_.clear();
+    for(const auto& q : after)
+    {
+      fans_.emplace_back(q);
+      if(!bounded()) continue;
+      splits_.emplace_back(q, true);
+      if(!samples_within(splits_.back(), bound_)) return false;
+    }
     if(!is_gathered_) gather();
     if(gathered_.empty()) return true;
     for(Gathered& g : gathered_) g.got = 0;
-    load(after);
     for(std::size_t i = 0; i < fans_.size(); ++i)
-      for(int level = 0; level < 2; ++level)
+    {
+      near_.clear();
+      near_quad(fans_[i].box);
+      for(const Point_3& y : near_)
       {
-        if(level == 0 ? !(e_ > 0.) : !bounded()) continue;
-        const unsigned char bit = level == 0 ? 1 : 2;
-        near_.clear();
-        near_quad(fans_[i].box, level == 0 ? e_ : bound_);
-        for(const Point_3& y : near_)
-        {
-          const auto it = std::lower_bound(gathered_.begin(), gathered_.end(), y,
-                                           [](const Gathered& x, const Point_3& p) { return less_xyz(x.p, p); });
-          if(it == gathered_.end() || less_xyz(y, it->p)) continue;
-          if(!(it->need & bit) || (it->got & bit)) continue;
-          if(within_quad<Kernel>(y, level == 0 ? fans_[i] : splits_[i], level == 0 ? e_ : bound_)) it->got |= bit;
-        }
+        const auto it = std::lower_bound(gathered_.begin(), gathered_.end(), y,
+                                         [](const Gathered& x, const Point_3& p) { return less_xyz(x.p, p); });
+        if(it == gathered_.end() || less_xyz(y, it->p)) continue;
+        const unsigned char missing = static_cast<unsigned char>(it->need & ~it->got);
+        if((missing & 1) && within_quad<Kernel>(y, fans_[i], e_)) it->got |= 1;
+        if((missing & 2) && within_quad<Kernel>(y, splits_[i], bound_)) it->got |= 2;
       }
+    }
     for(const Gathered& g : gathered_)
       if(g.need & ~g.got) return false;
     return true;
@@ -221,27 +231,25 @@ private:
   bool bounded() const { return std::isfinite(bound_); }
 
   // the vertices of the reference within e (and within the bound) of the quads before_: those
-  // near each quad (a kd-tree query), tested against that quad, one entry per point
+  // near each quad (one kd-tree query at the larger level), tested against that quad, one entry
+  // per point with the union of its levels
   void gather()
   {
     is_gathered_ = true;
     gathered_.clear();
-    load(before_);
-    for(std::size_t i = 0; i < fans_.size(); ++i)
+    for(const std::array<Point_3, 4>& q : before_)
     {
-      if(e_ > 0.)
+      const Fan_quad<Kernel> fan(q);
+      near_.clear();
+      near_quad(fan.box);
+      if(near_.empty()) continue;
+      const Fan_quad<Kernel> split = bounded() ? Fan_quad<Kernel>(q, true) : fan;
+      for(const Point_3& y : near_)
       {
-        near_.clear();
-        near_quad(fans_[i].box, e_);
-        for(const Point_3& y : near_)
-          if(within_quad<Kernel>(y, fans_[i], e_)) gathered_.push_back(Gathered{ y, 1, 0 });
-      }
-      if(bounded())
-      {
-        near_.clear();
-        near_quad(fans_[i].box, bound_);
-        for(const Point_3& y : near_)
-          if(within_quad<Kernel>(y, splits_[i], bound_)) gathered_.push_back(Gathered{ y, 2, 0 });
+        unsigned char need = 0;
+        if(e_ > 0. && within_quad<Kernel>(y, fan, e_)) need |= 1;
+        if(bounded() && within_quad<Kernel>(y, split, bound_)) need |= 2;
+        if(need) gathered_.push_back(Gathered{ y, need, 0 });
       }
     }
     std::sort(gathered_.begin(), gathered_.end(), [](const Gathered& x, const Gathered& y) { return less_xyz(x.p, y.p); });
@@ -263,49 +271,26 @@ private:
     return c;
   }
 
-  // the quads of `range` as fans (their boxes are used for the queries) and, with a bound, as
-  // the two triangles of triangulate_faces()
-  template <typename QuadRange>
-  void load(const QuadRange& range)
+  // Are the samples of the quad `split` (its two triangles of triangulate_faces(), the diagonal
+  // t[0][0] t[0][2] = t[1][0] t[1][1]) within r of the reference? The samples are the points at
+  // the barycentric coordinates (i/4, j/4, k/4) of both triangles, the diagonal's once (the corners
+  // included): 25 points.
+  bool samples_within(const Fan_quad<Kernel>& split, double r) const
   {
-    fans_.clear();
-    splits_.clear();
-    for(const auto& q : range)
-    {
-      fans_.emplace_back(q);
-      if(bounded()) splits_.emplace_back(q, true);
-    }
-  }
-
-  // The samples of q: the points of the two triangles of triangulate_faces() at the barycentric
-  // coordinates (i/4, j/4, k/4), each point of the diagonal once (its corners included).
-  static std::array<Point_3, 25> samples(const std::array<Point_3, 4>& q)
-  {
-    const bool d02 = split_along_02(q);
-    const std::array<std::array<std::size_t, 3>, 2> tri =
-        d02 ? std::array<std::array<std::size_t, 3>, 2>{ { { { 0, 1, 2 } }, { { 0, 2, 3 } } } }
-            : std::array<std::array<std::size_t, 3>, 2>{ { { { 1, 2, 3 } }, { { 1, 3, 0 } } } };
-    std::array<Point_3, 25> s;
-    std::size_t n = 0;
     for(std::size_t t = 0; t < 2; ++t)
+    {
+      const Point_3 a = split.t[t][0], b = split.t[t][1], c = split.t[t][2];
       for(int i = 0; i <= 4; ++i)
         for(int j = 0; i + j <= 4; ++j)
         {
           const int k = 4 - i - j;
-          if(t == 1 && k == 0) continue; // on the diagonal tri[1][0] tri[1][1], done in the first
-          const Point_3& a = q[tri[t][0]];
-          const Point_3& b = q[tri[t][1]];
-          const Point_3& c = q[tri[t][2]];
+          if(t == 1 && k == 0) continue; // on the diagonal, done in the first triangle
           const double wa = 0.25 * i, wb = 0.25 * j, wc = 0.25 * k;
-          s[n++] = Point_3(wa * a.x() + wb * b.x() + wc * c.x(), wa * a.y() + wb * b.y() + wc * c.y(),
-                           wa * a.z() + wb * b.z() + wc * c.z());
+          const Point_3 x(wa * a.x() + wb * b.x() + wc * c.x(), wa * a.y() + wb * b.y() + wc * c.y(),
+                          wa * a.z() + wb * b.z() + wc * c.z());
+          if(!ref_->is_within(x, r)) return false;
         }
-    return s;
-  }
-  bool samples_within(const std::array<Point_3, 4>& q, double r) const
-  {
-    for(const Point_3& x : samples(q))
-      if(!ref_->is_within(x, r)) return false;
+    }
     return true;
   }
 
@@ -324,10 +309,11 @@ private:
     if(ay != by) return ay < by;
     return CGAL::to_double(a.z()) < CGAL::to_double(b.z());
   }
-  // appends to near_ the vertices of the reference that may be within `level` of a quad with
-  // the box b
-  void near_quad(const CGAL::Bbox_3& b, double level)
+  // appends to near_ the vertices of the reference that may be within the larger level of a quad
+  // with the box b
+  void near_quad(const CGAL::Bbox_3& b)
   {
+    const double level = (std::max)(e_, bounded() ? bound_ : 0.);
     const Point_3 c(0.5 * (b.xmin() + b.xmax()), 0.5 * (b.ymin() + b.ymax()), 0.5 * (b.zmin() + b.zmax()));
     const double r = 0.5 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
                                      CGAL::square(b.zmax() - b.zmin()));
@@ -336,7 +322,7 @@ private:
 
   const Reference_surface<Kernel>* ref_;
   double e_, bound_;
-  std::vector<Fan_quad<Kernel>> fans_, splits_; // the quads of the last set_before() or keeps()
+  std::vector<Fan_quad<Kernel>> fans_, splits_; // the quads `after` of the last keeps()
   std::vector<std::array<Point_3, 4>> before_;  // the corners of `before`
   bool is_gathered_ = false;                    // gathered_ holds the vertices near before_
   std::vector<Point_3> near_;

@@ -157,26 +157,37 @@ Quality_change diagonal_collapse_quality(const Diagonal_collapse_plan<PolygonMes
       static_cast<const Static_boolean_property_map<typename boost::graph_traits<PolygonMesh>::edge_descriptor, false>*>(nullptr));
 }
 
-// The quads of a planned polychord collapse: before, the strip and the faces around the merged
-// vertices (every quad with a moving corner); after, the faces that replace them, at the
-// planned positions.
+// The quads a planned deletion replaces (`before`, with their corners) and the quads it leaves
+// in their place (`after`, at the planned positions), as corner arrays: the measure of the
+// quality guard and of the error bound of the simplification algorithms (Erosion_guard). For a
+// polychord collapse: before, the strip and the faces around the merged vertices (every quad with
+// a moving corner); after, the faces that replace them.
 template <typename PolygonMesh, typename VPM, typename Point>
-Quality_change polychord_collapse_quality(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm,
-                                          const VPM& vpm)
+void planned_quads(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
+                   std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
 {
-  Quality_change q;
+  before.clear();
+  after.clear();
   for(const auto* faces : { &plan.strip_faces, &plan.region })
     for(auto f : *faces)
-      if(is_quad_face(f, pm)) q.before = (std::min)(q.before, scaled_jacobian(quad_points<VPM>(f, pm, vpm)));
+      if(is_quad_face(f, pm)) before.push_back(quad_points<VPM>(f, pm, vpm));
   auto position_of = [&](std::size_t r) -> Point {
     auto it = plan.position.find(r);
     return it != plan.position.end() ? it->second : Point(get(vpm, plan.local[r]));
   };
   for(const auto& F : plan.final_faces)
-  {
-    const std::array<Point, 4> p = { position_of(F[0]), position_of(F[1]), position_of(F[2]), position_of(F[3]) };
-    q.after = (std::min)(q.after, scaled_jacobian(p));
-  }
+    after.push_back({ { position_of(F[0]), position_of(F[1]), position_of(F[2]), position_of(F[3]) } });
+}
+
+template <typename PolygonMesh, typename VPM, typename Point>
+Quality_change polychord_collapse_quality(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm,
+                                          const VPM& vpm)
+{
+  std::vector<std::array<Point, 4>> before, after;
+  planned_quads(plan, pm, vpm, before, after);
+  Quality_change q;
+  for(const auto& p : before) q.before = (std::min)(q.before, scaled_jacobian(p));
+  for(const auto& p : after) q.after = (std::min)(q.after, scaled_jacobian(p));
   return q;
 }
 
@@ -277,9 +288,8 @@ Quality_change plan_quality(const Polychord_collapse_plan<PolygonMesh, Point>& p
   return polychord_collapse_quality(plan, pm, vpm);
 }
 
-// The quads a planned deletion replaces (`before`, with their corners) and the quads it leaves
-// in their place (`after`, at the planned positions), as corner arrays: the measure of the
-// error bound of the simplification algorithms (Erosion_guard). For a quad vertex merge, the
+// The quads of a planned quad vertex merge (see the polychord collapse's planned_quads(); the
+// quality guard measures diagonal_collapse_quality() instead, without the merged quad): the
 // quads around the merged pair, the merged quad and the quads through removed doublets before;
 // the quads around the merged vertex and the quads merged from the doublets after.
 template <typename PolygonMesh, typename VPM, typename Point>
@@ -317,25 +327,6 @@ void planned_quads(const Diagonal_collapse_plan<PolygonMesh, Point>& plan, const
     const auto& m = i == 0 ? plan.merged_b : plan.merged_d;
     after.push_back({ { plan.position, Point(get(vpm, m[1])), Point(get(vpm, m[2])), Point(get(vpm, m[3])) } });
   }
-}
-
-// For a polychord collapse: the strip and the faces around the merged vertices before, the faces
-// that replace them after.
-template <typename PolygonMesh, typename VPM, typename Point>
-void planned_quads(const Polychord_collapse_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
-                   std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
-{
-  before.clear();
-  after.clear();
-  for(const auto* faces : { &plan.strip_faces, &plan.region })
-    for(auto f : *faces)
-      if(is_quad_face(f, pm)) before.push_back(quad_points<VPM>(f, pm, vpm));
-  auto position_of = [&](std::size_t r) -> Point {
-    auto it = plan.position.find(r);
-    return it != plan.position.end() ? it->second : Point(get(vpm, plan.local[r]));
-  };
-  for(const auto& F : plan.final_faces)
-    after.push_back({ { position_of(F[0]), position_of(F[1]), position_of(F[2]), position_of(F[3]) } });
 }
 
 // For an edge rotation: the plan's old and new quads (the rotated pair and the outside quads
