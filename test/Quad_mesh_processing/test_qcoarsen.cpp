@@ -5,6 +5,7 @@
 // Polyhedron_3: valid quad-only manifold, same topology, no inverted quad,
 // monotone face count, stop conditions, determinism, cancel.
 
+#include "test_error_bound.h"
 #include "test_mesh_types.h"
 
 #include <CGAL/Quad_mesh_processing/Bad_input_error.h>
@@ -637,6 +638,36 @@ void test_geometric_error()
                     "max_relative_error " + std::to_string(k));
 }
 
+// The error bound (max_relative_error E), as in test_qms: a grid with a blade simplified to 1/4
+// loses the blade without the bound; with it, every vertex of the input is within E d_B of the
+// result and the 25 samples of every quad are within E d_B of the input, after every operation,
+// rotation, local and final smoothing and shape pass.
+template <class Mesh>
+void test_error_bound()
+{
+  const std::string what = std::string("qCoarsen error bound, grid 16x16 with a blade, ") + mesh_name<Mesh>();
+  Mesh input, free;
+  qmp_test::make_blade_grid(input);
+  free = input;
+  const std::size_t target = count_faces(input) / 4;
+  run_checked(free, what + " without the bound", target, QMP::parameters::target_face_count(target));
+  const double e_free = QMP::hausdorff_error(input, free, 20000).relative;
+  const double E = 0.02;
+  QMP_EXPECT(e_free > 2. * E, what << ": without the bound the blade is cut (" << e_free << " d_B)");
+
+  Mesh m = input;
+  QMP::Simplification_report r;
+  run_checked(m, what, target, QMP::parameters::target_face_count(target, QMP::parameters::max_relative_error(E)), &r);
+  QMP_EXPECT(r.error_bound_refusals > 0, what << ": the bound refused nothing");
+  QMP_EXPECT(count_faces(m) < count_faces(input), what << ": nothing was simplified");
+  const qmp_test::Bound_distances d = qmp_test::bound_distances(input, m);
+  std::cout << what << ": Hausdorff " << e_free << " d_B without the bound, " << QMP::hausdorff_error(input, m, 20000).relative
+            << " with E = " << E << "; farthest input vertex " << d.input_vertex << ", farthest sample " << d.sample << ", "
+            << r.error_bound_refusals << " refusals" << std::endl;
+  QMP_EXPECT(d.input_vertex <= E * (1. + 1e-9), what << ": input vertex " << d.input_vertex << " d_B from the result");
+  QMP_EXPECT(d.sample <= E * (1. + 1e-9), what << ": a sample " << d.sample << " d_B from the input");
+}
+
 // The fast default attributes of qcoarsen() (curvature at a face cover, degree-2 jets) on a torus
 // R = 2, r = 0.7: every face gets an importance in [1, 3] and a unit tangent vector along a principal
 // direction (toroidal or poloidal: the alignment term of the cost is invariant under 90-degree turns).
@@ -973,6 +1004,7 @@ void run_all()
   test_parameters<Mesh>();
   test_fast_attributes<Mesh>();
   test_geometric_error<Mesh>();
+  test_error_bound<Mesh>();
   test_shape_iterations<Mesh>();
   test_torus<Mesh>();
   test_torus_regular_steps<Mesh>();

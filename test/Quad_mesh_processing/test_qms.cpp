@@ -3,6 +3,7 @@
 // QMS (simplify_quad_mesh): exact results on generated meshes, feature
 // preservation, validity after every run, determinism and cancellation.
 
+#include "test_error_bound.h"
 #include "test_mesh_types.h"
 
 #include <CGAL/Quad_mesh_processing/generators.h>
@@ -12,9 +13,6 @@
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -340,22 +338,9 @@ template <class Mesh>
 void test_error_bound()
 {
   const std::string what = std::string("QMS error bound, grid 16x16 with a blade, ") + mesh_name<Mesh>();
-  typedef CGAL::Surface_mesh<Point_3> Tri;
-  typedef CGAL::AABB_face_graph_triangle_primitive<Tri> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> Tree;
   Mesh input;
-  QMP::make_quad_grid(16, 16, input, 16., 16.);
-  for(auto v : vertices(input))
-  {
-    const Point_3 p = get(CGAL::vertex_point, input, v);
-    if(p.y() == 8. && p.x() >= 4. && p.x() <= 12.) put(get(CGAL::vertex_point, input), v, Point_3(p.x(), p.y(), 3.));
-  }
+  qmp_test::make_blade_grid(input);
   const std::size_t target = count_faces(input) / 4;
-  Tri tin;
-  CGAL::copy_face_graph(input, tin);
-  CGAL::Polygon_mesh_processing::triangulate_faces(tin);
-  Tree in_tree(faces(tin).first, faces(tin).second, tin);
-  const double dB = std::sqrt(CGAL::squared_distance(Point_3(0., 0., 0.), Point_3(16., 16., 3.)));
 
   Mesh free = input;
   QMP::simplify_quad_mesh(free, QMP::parameters::target_face_count(target));
@@ -368,37 +353,13 @@ void test_error_bound()
   expect_valid(m, 1, 1, what);
   QMP_EXPECT(r.error_bound_refusals > 0, what << ": the bound refused nothing");
   QMP_EXPECT(count_faces(m) < count_faces(input), what << ": nothing was simplified");
-  Tri tout;
-  CGAL::copy_face_graph(m, tout);
-  CGAL::Polygon_mesh_processing::triangulate_faces(tout);
-  Tree out_tree(faces(tout).first, faces(tout).second, tout);
-  double worst_in = 0., worst_sample = 0.;
-  for(auto v : vertices(input))
-    worst_in = (std::max)(worst_in, std::sqrt(CGAL::to_double(out_tree.squared_distance(get(CGAL::vertex_point, input, v)))));
-  for(auto f : faces(m))
-  {
-    std::array<Point_3, 4> q;
-    std::size_t i = 0;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m)) q[i++] = get(CGAL::vertex_point, m, v);
-    const bool d02 = QMP::internal::split_along_02(q);
-    const std::array<std::size_t, 3> t0 = d02 ? std::array<std::size_t, 3>{ { 0, 1, 2 } } : std::array<std::size_t, 3>{ { 1, 2, 3 } };
-    const std::array<std::size_t, 3> t1 = d02 ? std::array<std::size_t, 3>{ { 0, 2, 3 } } : std::array<std::size_t, 3>{ { 1, 3, 0 } };
-    for(const auto& t : { t0, t1 })
-      for(int a = 0; a <= 4; ++a)
-        for(int b = 0; a + b <= 4; ++b)
-        {
-          const double wa = 0.25 * a, wb = 0.25 * b, wc = 1. - wa - wb;
-          const Point_3 x(wa * q[t[0]].x() + wb * q[t[1]].x() + wc * q[t[2]].x(), wa * q[t[0]].y() + wb * q[t[1]].y() + wc * q[t[2]].y(),
-                          wa * q[t[0]].z() + wb * q[t[1]].z() + wc * q[t[2]].z());
-          worst_sample = (std::max)(worst_sample, std::sqrt(CGAL::to_double(in_tree.squared_distance(x))));
-        }
-  }
+  const qmp_test::Bound_distances d = qmp_test::bound_distances(input, m);
   const double e_bound = QMP::hausdorff_error(input, m, 20000).relative;
   std::cout << what << ": " << count_faces(m) << " faces (target " << target << "), Hausdorff " << e_free << " d_B without the bound, "
-            << e_bound << " with E = " << E << "; farthest input vertex " << worst_in / dB << ", farthest sample " << worst_sample / dB
+            << e_bound << " with E = " << E << "; farthest input vertex " << d.input_vertex << ", farthest sample " << d.sample
             << ", " << r.error_bound_refusals << " refusals" << std::endl;
-  QMP_EXPECT(worst_in <= E * dB * (1. + 1e-9), what << ": input vertex " << worst_in / dB << " d_B from the result");
-  QMP_EXPECT(worst_sample <= E * dB * (1. + 1e-9), what << ": a sample " << worst_sample / dB << " d_B from the input");
+  QMP_EXPECT(d.input_vertex <= E * (1. + 1e-9), what << ": input vertex " << d.input_vertex << " d_B from the result");
+  QMP_EXPECT(d.sample <= E * (1. + 1e-9), what << ": a sample " << d.sample << " d_B from the input");
 
   // a negative or NaN bound is refused with a clear error, the mesh untouched
   for(const double bad : { -0.01, std::numeric_limits<double>::quiet_NaN() })

@@ -115,7 +115,8 @@ int run(int argc, char** argv)
             .edge_is_constrained_map(ecm).number_of_iterations(unsigned(smoothing)).visitor(Qcoarsen_progress(&bar)));
     counts = "\"quad_edge_merges\": " + std::to_string(r.qe_merges) + ", \"diagonal_collapses\": " + std::to_string(r.qu_merges) +
              ", \"edge_rotations\": " + std::to_string(r.edge_rotations) +
-             ", \"partition_seam_edges\": " + std::to_string(r.partition_seam_edges);
+             ", \"partition_seam_edges\": " + std::to_string(r.partition_seam_edges) +
+             ", \"error_bound_refusals\": " + std::to_string(r.error_bound_refusals);
   }
   bar.done();
   const double t_simplify = timer.seconds();

@@ -45,7 +45,7 @@ struct Simplification_report
   std::size_t qu_merges = 0;          ///< applied `collapse_diagonal()`
   /// refusals by the operators, indexed by `Operation_status` (index 0, `applied`, stays 0)
   std::array<std::size_t, 8> refusals{ {} };
-  std::size_t error_bound_refusals = 0; ///< candidates refused because a new position exceeded `max_relative_error`
+  std::size_t error_bound_refusals = 0; ///< candidates and rotations refused by the error bound (`max_relative_error`)
   std::size_t quality_refusals = 0;   ///< quMerge and qeMerge candidates refused by the quality guard (scaled Jacobian, see `qcoarsen()`)
   std::size_t edge_rotations = 0;     ///< applied `rotate_quad_edge()` (valence-improving rotations, see `qcoarsen()`)
   std::size_t rotation_refusals = 0;  ///< valence-improving rotations refused by `rotate_quad_edge()`

@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -51,9 +52,12 @@ public:
   bool go_further() const { return !found_; }
   void intersection(const Point&, const Primitive& pr)
   {
-    if(CGAL::squared_distance(ball_.center(), CGAL::internal::Primitive_helper<AABBTraits>::get_datum(pr, traits_)) <=
-       ball_.squared_radius())
+    const auto t = CGAL::internal::Primitive_helper<AABBTraits>::get_datum(pr, traits_);
+    if(CGAL::squared_distance(ball_.center(), t) <= ball_.squared_radius())
+    {
       found_ = true;
+      triangle_ = t;
+    }
   }
   // the squared distance from the center to the box, in double precision (a measurement: the
   // filtered predicate CGAL::do_intersect(Sphere_3, Bbox_3) cost most of the traversal)
@@ -65,9 +69,12 @@ public:
     return dx * dx + dy * dy + dz * dz <= r2_;
   }
   bool is_found() const { return found_; }
+  // the primitive's datum within the ball (when is_found())
+  const typename AABBTraits::Primitive::Datum& found() const { return triangle_; }
 
 private:
   Sphere ball_;
+  typename AABBTraits::Primitive::Datum triangle_;
   const AABBTraits& traits_;
   double cx_, cy_, cz_, r2_;
   bool found_ = false;
@@ -194,6 +201,23 @@ public:
     typedef typename Tri_tree::AABB_traits Traits;
     internal::Within_distance_traits<Traits> traits(typename Traits::Sphere_3(p, typename Kernel::FT(r * r)), tri_tree_->traits());
     tri_tree_->traversal(p, traits);
+    return traits.is_found();
+  }
+
+  /*!
+   * `is_within(p, r)` with a hint, for many queries at nearby points: `true` at once if `p` is
+   * within `r` of the triangle `hint` holds; otherwise the traversal, which puts the triangle it
+   * finds, if any, into `hint` (empty at the first query).
+   */
+  bool is_within(const Point_3& p, double r, std::optional<typename Kernel::Triangle_3>& hint) const
+  {
+    if(!(r >= 0.)) return false;
+    const double r2 = r * r;
+    if(hint && CGAL::to_double(CGAL::squared_distance(p, *hint)) <= r2) return true;
+    typedef typename Tri_tree::AABB_traits Traits;
+    internal::Within_distance_traits<Traits> traits(typename Traits::Sphere_3(p, typename Kernel::FT(r2)), tri_tree_->traits());
+    tri_tree_->traversal(p, traits);
+    if(traits.is_found()) hint = traits.found();
     return traits.is_found();
   }
 

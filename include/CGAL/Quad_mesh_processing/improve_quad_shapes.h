@@ -83,8 +83,8 @@ CGAL_QMP_NAMED_PARAMETER(shape_objective)
  * elephant at 1/4 of its split, after qCoarsen's smoothing, median 0.931, then
  * 0.955 after two sweeps of this mode, with the same Hausdorff error.
  *
- * With a reference and a finite `max_relative_error` E (as passed by `simplify_quad_mesh()`), a
- * move is also refused when it would break the error bound of `smooth_quad_mesh()`.
+ * With a reference and a finite `max_relative_error` E (as passed by `simplify_quad_mesh()` and
+ * `qcoarsen()`), a move is also refused when it would break the error bound of `smooth_quad_mesh()`.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)
  * \tparam Kernel the kernel of the reference surface

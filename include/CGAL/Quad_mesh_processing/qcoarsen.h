@@ -185,12 +185,25 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  *
  * <b>Stop.</b> The loop ends when the face count is at most `target_face_count`
  * (within one operation: a qeMerge removes up to 4 faces), when no candidate is
- * left, or when the visitor cancels. `max_relative_error` bounds, cheaply, the
- * distance of the new vertex positions (merged vertices) to the input surface (an
- * AABB tree of the input, `Reference_surface`), checked before each operation
- * (`Simplification_report::max_vertex_error` is only measured when the bound is set);
- * this is not a full Hausdorff distance (one-ring vertices relaxed by qeMerge and the
- * final smoothing are not checked against it; the final smoothing projects onto the input).
+ * left, or when the visitor cancels.
+ *
+ * <b>Error bound.</b> With `max_relative_error` E (relative to `d_B`), every change of the
+ * mesh keeps it within `E d_B` of the input both ways, as in `simplify_quad_mesh()`, in the
+ * sense of `hausdorff_error()` (each quad as the two triangles of `PMP::triangulate_faces()`):
+ * a qeMerge, a quMerge, a rotation (of the updates, of the sweeps and of the chains of
+ * `improve_valences_by_edge_rotations()`), a move of the local smoothing, of the final
+ * smoothing and of the shape passes is refused when a vertex of the input within `E d_B` of the
+ * quads it replaces would be farther than that from the new quads, or when one of 25 sample
+ * points of a new quad (barycentric coordinates (i/4, j/4, k/4) of its two triangles) would be
+ * farther than `E d_B` from the input. The merged vertices' new positions are tested first
+ * (`Simplification_report::max_vertex_error` is only measured with the bound). So the result
+ * keeps every input vertex within `E d_B` of it and its samples within `E d_B` of the input;
+ * between the samples the distance can be larger. Measured on the linear split of CGAL's
+ * `elephant.off` (16,674 quads) to 1/4 with E = 0.01: Hausdorff error 0.0095 `d_B`, 93.87 %
+ * ideal vertices, 12.5 s (without the bound 0.0074 `d_B`, 93.78 %, 1.7 s; the same split read
+ * back from a file: 0.0134 `d_B` without the bound, 0.0100 with it). The bound costs time,
+ * mostly in the rotation chains, whose every tentative rotation it tests. A mesh with a bound is
+ * not partitioned (see below).
  *
  * <b>Smoothing.</b> After each operation, `local_smoothing_iterations` Gauss-Seidel passes of
  * the seed's importance-weighted centroidal smoothing (4.3.3.1) move the vertices of the

@@ -140,7 +140,7 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  * vertices to the mesh, which the projection onto the reference does not see.
  *
  * Error bound (with a reference and a finite `max_relative_error` E, as passed by
- * `simplify_quad_mesh()`): a move is also refused when a vertex of the reference within
+ * `simplify_quad_mesh()` and `qcoarsen()`): a move is also refused when a vertex of the reference within
  * `E d_B` of the quads around the moved vertex would be farther than that after the move, or
  * when one of 25 sample points of one of these quads (on the two triangles of
  * `PMP::triangulate_faces()`, at the barycentric coordinates (i/4, j/4, k/4)) would be farther

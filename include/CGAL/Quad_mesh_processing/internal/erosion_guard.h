@@ -9,7 +9,7 @@
 // The test looks the other way, from the input to the quads: the vertices of the input that
 // were within `e` of the old quads must be within `e` of the new ones.
 //
-// With a bound E (`max_relative_error` of simplify_quad_mesh()), the same guard tests every
+// With a bound E (`max_relative_error` of simplify_quad_mesh() and qcoarsen()), the same guard tests every
 // change of the mesh both ways, on the triangulation of PMP::triangulate_faces(): the input's
 // vertices within E of the old quads stay within E of the new ones, and the samples of the new
 // quads are within E of the input.
@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -131,6 +132,15 @@ bool within_quad(const typename Kernel::Point_3& x, const Fan_quad<Kernel>& f, d
   return false;
 }
 
+// Is x in the box b? (the first of the two passes of Erosion_guard's searches: the quads whose
+// box holds a point are the likeliest to be within the distance of it)
+template <typename Point_3>
+bool in_box(const Point_3& x, const CGAL::Bbox_3& b)
+{
+  const double px = CGAL::to_double(x.x()), py = CGAL::to_double(x.y()), pz = CGAL::to_double(x.z());
+  return px >= b.xmin() && px <= b.xmax() && py >= b.ymin() && py <= b.ymax() && pz >= b.zmin() && pz <= b.zmax();
+}
+
 // Is x within distance e of one of the quads?
 template <typename Kernel>
 bool within_quads(const typename Kernel::Point_3& x, const std::vector<Fan_quad<Kernel>>& quads, double e)
@@ -196,32 +206,41 @@ public:
   bool keeps(const QuadRange& after)
   {
     if(!ref_) return true;
+    // (the fans only for the erosion level, the split triangles only for the bound)
     fans_.clear();
     splits_.clear();
+    boxes_.clear();
     for(const auto& q : after)
     {
-      fans_.emplace_back(q);
-      if(!bounded()) continue;
-      splits_.emplace_back(q, true);
-      if(!samples_within(splits_.back(), bound_)) return false;
+      if(e_ > 0.) fans_.emplace_back(q);
+      if(bounded())
+      {
+        splits_.emplace_back(q, true);
+        if(!samples_within(splits_.back(), bound_)) return false;
+      }
+      boxes_.push_back(e_ > 0. ? fans_.back().box : splits_.back().box);
     }
     if(!is_gathered_) gather();
     if(gathered_.empty()) return true;
     for(Gathered& g : gathered_) g.got = 0;
-    for(std::size_t i = 0; i < fans_.size(); ++i)
-    {
-      near_.clear();
-      near_quad(fans_[i].box);
-      for(const Point_3& y : near_)
+    // the gathered vertices (sorted by x) in the slab of each quad's box, widened by the larger level
+    const double level = (std::max)(e_, bounded() ? bound_ : 0.);
+    // in two passes: first each quad against the vertices in its box, then against the others
+    for(int pass = 0; pass < 2; ++pass)
+      for(std::size_t i = 0; i < boxes_.size(); ++i)
       {
-        const auto it = std::lower_bound(gathered_.begin(), gathered_.end(), y,
-                                         [](const Gathered& x, const Point_3& p) { return less_xyz(x.p, p); });
-        if(it == gathered_.end() || less_xyz(y, it->p)) continue;
-        const unsigned char missing = static_cast<unsigned char>(it->need & ~it->got);
-        if((missing & 1) && within_quad<Kernel>(y, fans_[i], e_)) it->got |= 1;
-        if((missing & 2) && within_quad<Kernel>(y, splits_[i], bound_)) it->got |= 2;
+        const double margin = pass == 0 ? 0. : level;
+        const double lo = boxes_[i].xmin() - margin, hi = boxes_[i].xmax() + margin;
+        auto it = std::lower_bound(gathered_.begin(), gathered_.end(), lo,
+                                   [](const Gathered& x, double v) { return CGAL::to_double(x.p.x()) < v; });
+        for(; it != gathered_.end() && CGAL::to_double(it->p.x()) <= hi; ++it)
+        {
+          const unsigned char missing = static_cast<unsigned char>(it->need & ~it->got);
+          if(!missing || in_box(it->p, boxes_[i]) != (pass == 0)) continue;
+          if((missing & 1) && within_quad<Kernel>(it->p, fans_[i], e_)) it->got |= 1;
+          if((missing & 2) && within_quad<Kernel>(it->p, splits_[i], bound_)) it->got |= 2;
+        }
       }
-    }
     for(const Gathered& g : gathered_)
       if(g.need & ~g.got) return false;
     return true;
@@ -230,28 +249,54 @@ public:
 private:
   bool bounded() const { return std::isfinite(bound_); }
 
-  // the vertices of the reference within e (and within the bound) of the quads before_: those
-  // near each quad (one kd-tree query at the larger level), tested against that quad, one entry
-  // per point with the union of its levels
+  // the vertices of the reference within e (and within the bound) of the quads before_, one entry
+  // per point with the union of its levels, sorted: one kd-tree query at the larger level around
+  // all the quads when they are close together (a ring), else one per quad (a long strip)
   void gather()
   {
     is_gathered_ = true;
     gathered_.clear();
+    if(before_.empty()) return;
+    before_fans_.clear();
+    before_splits_.clear();
+    before_boxes_.clear();
+    CGAL::Bbox_3 all;
+    double largest = 0.;
     for(const std::array<Point_3, 4>& q : before_)
     {
-      const Fan_quad<Kernel> fan(q);
-      near_.clear();
-      near_quad(fan.box);
-      if(near_.empty()) continue;
-      const Fan_quad<Kernel> split = bounded() ? Fan_quad<Kernel>(q, true) : fan;
-      for(const Point_3& y : near_)
-      {
-        unsigned char need = 0;
-        if(e_ > 0. && within_quad<Kernel>(y, fan, e_)) need |= 1;
-        if(bounded() && within_quad<Kernel>(y, split, bound_)) need |= 2;
-        if(need) gathered_.push_back(Gathered{ y, need, 0 });
-      }
+      if(e_ > 0.) before_fans_.emplace_back(q);
+      if(bounded()) before_splits_.emplace_back(q, true);
+      before_boxes_.push_back(e_ > 0. ? before_fans_.back().box : before_splits_.back().box);
+      all += before_boxes_.back();
+      largest = (std::max)(largest, diagonal(before_boxes_.back()));
     }
+    // the levels of y that the quads [i, j) give it
+    const unsigned char all_levels = static_cast<unsigned char>((e_ > 0. ? 1 : 0) | (bounded() ? 2 : 0));
+    // (in two passes: first the quads whose box holds y, then the others)
+    auto add = [&](const Point_3& y, std::size_t i, std::size_t j) {
+      unsigned char need = 0;
+      for(int pass = 0; pass < 2; ++pass)
+        for(std::size_t k = i; k < j && need != all_levels; ++k)
+        {
+          if(in_box(y, before_boxes_[k]) != (pass == 0)) continue;
+          if(!(need & 1) && e_ > 0. && within_quad<Kernel>(y, before_fans_[k], e_)) need |= 1;
+          if(!(need & 2) && bounded() && within_quad<Kernel>(y, before_splits_[k], bound_)) need |= 2;
+        }
+      if(need) gathered_.push_back(Gathered{ y, need, 0 });
+    };
+    if(diagonal(all) <= 3. * largest)
+    {
+      near_.clear();
+      near_quad(all);
+      for(const Point_3& y : near_) add(y, 0, before_boxes_.size());
+    }
+    else
+      for(std::size_t i = 0; i < before_boxes_.size(); ++i)
+      {
+        near_.clear();
+        near_quad(before_boxes_[i]);
+        for(const Point_3& y : near_) add(y, i, i + 1);
+      }
     std::sort(gathered_.begin(), gathered_.end(), [](const Gathered& x, const Gathered& y) { return less_xyz(x.p, y.p); });
     std::size_t n = 0;
     for(std::size_t i = 0; i < gathered_.size(); ++i)
@@ -275,7 +320,7 @@ private:
   // t[0][0] t[0][2] = t[1][0] t[1][1]) within r of the reference? The samples are the points at
   // the barycentric coordinates (i/4, j/4, k/4) of both triangles, the diagonal's once (the corners
   // included): 25 points.
-  bool samples_within(const Fan_quad<Kernel>& split, double r) const
+  bool samples_within(const Fan_quad<Kernel>& split, double r)
   {
     for(std::size_t t = 0; t < 2; ++t)
     {
@@ -288,7 +333,7 @@ private:
           const double wa = 0.25 * i, wb = 0.25 * j, wc = 0.25 * k;
           const Point_3 x(wa * a.x() + wb * b.x() + wc * c.x(), wa * a.y() + wb * b.y() + wc * c.y(),
                           wa * a.z() + wb * b.z() + wc * c.z());
-          if(!ref_->is_within(x, r)) return false;
+          if(!ref_->is_within(x, r, hint_)) return false;
         }
     }
     return true;
@@ -301,6 +346,10 @@ private:
     Point_3 p;
     unsigned char need, got;
   };
+  static double diagonal(const CGAL::Bbox_3& b)
+  {
+    return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
+  }
   static bool less_xyz(const Point_3& a, const Point_3& b)
   {
     const double ax = CGAL::to_double(a.x()), bx = CGAL::to_double(b.x());
@@ -323,7 +372,11 @@ private:
   const Reference_surface<Kernel>* ref_;
   double e_, bound_;
   std::vector<Fan_quad<Kernel>> fans_, splits_; // the quads `after` of the last keeps()
+  std::vector<CGAL::Bbox_3> boxes_;              // their boxes
   std::vector<std::array<Point_3, 4>> before_;  // the corners of `before`
+  std::vector<Fan_quad<Kernel>> before_fans_, before_splits_; // gather()'s quads
+  std::vector<CGAL::Bbox_3> before_boxes_;                   // their boxes
+  std::optional<typename Kernel::Triangle_3> hint_; // the triangle of the reference found last by samples_within()
   bool is_gathered_ = false;                    // gathered_ holds the vertices near before_
   std::vector<Point_3> near_;
   std::vector<Gathered> gathered_;

@@ -248,6 +248,38 @@ Quality_change local_rebuild_quality(const Local_rebuild<PolygonMesh, Point>& pl
   return q;
 }
 
+// For a local rebuild (the quad edge merge): before, the replaced region and the outside quads
+// with a moving corner (each once); after, the new quads and those outside quads with their
+// corners at the planned positions. Call after plan.validate().
+template <typename PolygonMesh, typename VPM, typename Point>
+void planned_quads(const Local_rebuild<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
+                   std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
+{
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  before.clear();
+  after.clear();
+  for(face_descriptor f : plan.region) before.push_back(quad_points<VPM>(f, pm, vpm));
+  for(const auto& Q : plan.quads)
+    after.push_back({ { plan.pos[std::size_t(Q[0])], plan.pos[std::size_t(Q[1])], plan.pos[std::size_t(Q[2])],
+                        plan.pos[std::size_t(Q[3])] } });
+  std::vector<face_descriptor> outside;
+  for(std::size_t i = 0; i < plan.vd.size(); ++i)
+  {
+    if(!plan.moved[i] || plan.is_new(int(i)) || plan.removed[i]) continue;
+    for(auto h : CGAL::halfedges_around_target(plan.vd[i], pm))
+    {
+      if(is_border(h, pm)) continue;
+      const face_descriptor g = face(h, pm);
+      if(std::find(plan.region.begin(), plan.region.end(), g) != plan.region.end() ||
+         std::find(outside.begin(), outside.end(), g) != outside.end())
+        continue;
+      outside.push_back(g);
+      before.push_back(quad_points<VPM>(g, pm, vpm));
+      after.push_back(plan.new_corners(g, pm, vpm));
+    }
+  }
+}
+
 // The two quads of a planned edge rotation and the outside quads whose corners move, and the
 // structural corners of the two old and the two new quads (the moved
 // ends are neither feature nor border vertices, so the outside quads have none that moves).

@@ -20,6 +20,7 @@
 #include <CGAL/Quad_mesh_processing/improve_valences.h>
 #include <CGAL/Quad_mesh_processing/smooth_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
+#include <CGAL/Quad_mesh_processing/internal/erosion_guard.h>
 
 #include <CGAL/Random.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -261,6 +262,9 @@ public:
       else
 #endif
         ref_.reset(new Reference_surface<GT>(pm_, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_)));
+      // the error bound (built here, with the reference, when it is finite)
+      if(std::isfinite(s_.max_error) && ref_)
+        bound_.reset(new Erosion_guard<GT>(Erosion_guard<GT>::relative(ref_.get(), 0., s_.max_error)));
     }
     report_.time_attributes = seconds_since(t0_);
   }
@@ -322,11 +326,14 @@ public:
       // passes after a round of rotations, see below)
       auto frozen = get(CGAL::dynamic_vertex_property_t<bool>(), pm_);
       for(vertex_descriptor v : vertices(pm_)) put(frozen, v, false);
+      // (the smoothing and shape passes keep the error bound too)
       auto smooth = [&](unsigned int iterations) {
         return smooth_quad_mesh(
             pm_, ref_.get(),
-            parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-                .vertex_is_constrained_map(frozen).number_of_iterations(iterations));
+            parameters::max_relative_error(
+                s_.max_error,
+                parameters::face_weight_map(fw).vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
+                    .vertex_is_constrained_map(frozen).number_of_iterations(iterations)));
       };
       report_.smoothing_moves = smooth(s_.smoothing_iterations);
       // Then rounds of the rotations, with detours, on the smoothed mesh, whose quads pass the
@@ -341,13 +348,16 @@ public:
       auto shapes = [&]() {
         report_.shape_moves += improve_quad_shapes(
             pm_, ref_.get(),
-            parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_).vertex_is_constrained_map(frozen));
+            parameters::max_relative_error(s_.max_error, parameters::vertex_point_map(vpm_).geom_traits(gt_)
+                                                             .edge_is_constrained_map(ecm_).vertex_is_constrained_map(frozen)));
         if(s_.shape_iterations > 0)
           report_.shape_moves += improve_quad_shapes(
               pm_, ref_.get(),
-              parameters::shape_objective(Shape_objective::mean_quad,
-                                          parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_)
-                                              .vertex_is_constrained_map(frozen).number_of_iterations(s_.shape_iterations)));
+              parameters::shape_objective(
+                  Shape_objective::mean_quad,
+                  parameters::max_relative_error(s_.max_error, parameters::vertex_point_map(vpm_).geom_traits(gt_)
+                                                                   .edge_is_constrained_map(ecm_).vertex_is_constrained_map(frozen)
+                                                                   .number_of_iterations(s_.shape_iterations))));
       };
       // A round of rotations, then, when it applied some, the passes: one more smoothing pass
       // and the shape passes on the whole mesh, or, with `local_passes` (every round but the
@@ -787,11 +797,27 @@ public:
   }
 
   // the chordal-error guard of the rotations of improve_valences_by_edge_rotations_if(), its
-  // floor no higher than max_relative_error
-  Rotation_error_guard<GT> rotation_guard() const
+  // floor no higher than max_relative_error, and the error bound
+  auto rotation_guard()
   {
-    return Rotation_error_guard<GT>(ref_.get(), diag_,
-                                    (std::min)(Rotation_error_guard<GT>::floor_fraction, s_.max_error));
+    const Rotation_error_guard<GT> chordal(ref_.get(), diag_,
+                                           (std::min)(Rotation_error_guard<GT>::floor_fraction, s_.max_error));
+    return [this, chordal](const auto& plan) { return chordal(plan) && within_bound(plan); };
+  }
+
+  // The error bound (max_relative_error E, see Erosion_guard): does the planned change keep the
+  // input's vertices that were within E d_B of the quads it replaces within E d_B of the new ones,
+  // and the samples of the new quads within E d_B of the input? Every change of the mesh passes
+  // it, so that the mesh and the input stay within E d_B of each other.
+  template <typename Plan>
+  bool within_bound(const Plan& plan)
+  {
+    if(!bound_) return true;
+    Operators::planned_quads(plan, pm_, vpm_, quads_before_, quads_after_);
+    bound_->set_before(quads_before_);
+    if(bound_->keeps(quads_after_)) return true;
+    ++report_.error_bound_refusals;
+    return false;
   }
 
   // ---------------------------------------------------------------- geometry helpers
@@ -1355,6 +1381,7 @@ public:
           relax);
       if(!r) { ++report_.rotation_refusals; continue; }
       if(!Operators::edge_rotation_quality(plan, pm_, vpm_, ecm_).acceptable(rotation_quality_)) { ++report_.rotation_quality_refusals; continue; }
+      if(!within_bound(plan)) continue;
       Operators::apply_rotate_quad_edge(plan, pm_, vpm_);
       for(std::size_t i : { std::size_t(0), std::size_t(3), std::size_t(s), std::size_t(s) + 3 }) refresh_info(plan.hex[i]);
       if(touched) touched->insert(touched->end(), plan.hex.begin(), plan.hex.end());
@@ -1450,6 +1477,12 @@ public:
       c = mul(c, 1. / w);
       const Vec p = P(v);
       if(normalize(n)) c = relax_on_quadric(v, p, c, n);
+      if(bound_) // the error bound, against the ring before the move
+      {
+        quads_before_.clear();
+        for(face_descriptor f : ring_) quads_before_.push_back(Operators::quad_points(f, pm_, vpm_));
+        bound_->set_before(quads_before_);
+      }
       for(double step : { 1., 0.5, 0.25 })
       {
         const Vec q = add(p, mul(sub(c, p), step));
@@ -1460,6 +1493,12 @@ public:
         bool valid = true;
         for(std::size_t i = 0; i < ring_.size() && valid; ++i)
           valid = Operators::is_valid_new_quad(Operators::quad_points(ring_[i], pm_, vpm_), ring_n_[i], gt_);
+        if(valid && bound_)
+        {
+          quads_after_.clear();
+          for(face_descriptor f : ring_) quads_after_.push_back(Operators::quad_points(f, pm_, vpm_));
+          valid = bound_->keeps(quads_after_);
+        }
         if(valid) break;
         put(vpm_, v, old);
       }
@@ -1529,7 +1568,7 @@ public:
     }
     const Vec pos{ { CGAL::to_double(plan.position.x()), CGAL::to_double(plan.position.y()),
                      CGAL::to_double(plan.position.z()) } };
-    if(std::isfinite(s_.max_error) && !check_error(pos)) return false;
+    if(bound_ && (!check_error(pos) || !within_bound(plan))) return false;
     const Quadric q = (*quadrics_)[plan.a] + (*quadrics_)[plan.c];
     const double imp = 0.5 * (get(imp_, plan.a) + get(imp_, plan.c));
     Vec al = get(align_, plan.a);
@@ -1565,7 +1604,7 @@ public:
         if(Operators::is_feature_vertex(w, pm_, ecm_)) return P(w);
       return mul(add(add(P(x), P(y)), P(z)), 1. / 3.);
     };
-    if(std::isfinite(s_.max_error) && (!check_error(group_pos(d, a, e)) || !check_error(group_pos(c, b, g))))
+    if(bound_ && (!check_error(group_pos(d, a, e)) || !check_error(group_pos(c, b, g))))
       return false;
     const Quadric qa = (*quadrics_)[a] + (*quadrics_)[d] + (*quadrics_)[e];
     const Quadric qb = (*quadrics_)[b] + (*quadrics_)[c] + (*quadrics_)[g];
@@ -1573,19 +1612,20 @@ public:
     const double ib = (get(imp_, b) + get(imp_, c) + get(imp_, g)) / 3.;
     std::vector<face_descriptor> before;
     faces_around({ a, b, c, d, e, g }, before);
-    bool quality_refused = false;
+    bool quality_refused = false, bound_refused = false;
     std::size_t removed = 0; // faces removed by the committed plan
     const Operation_result r = Operators::merge_quad_edge_if(
         h, pm_, parameters::vertex_point_map(vpm_).geom_traits(gt_).edge_is_constrained_map(ecm_),
-        [this, &removed, &quality_refused](const auto& plan) {
+        [this, &removed, &quality_refused, &bound_refused](const auto& plan) {
           quality_refused = !qe_quality_ok(plan);
+          bound_refused = !quality_refused && !within_bound(plan);
           removed = plan.region.size() - plan.quads.size();
-          return !quality_refused;
+          return !quality_refused && !bound_refused;
         });
     if(!r)
     {
       if(quality_refused) ++report_.quality_refusals;
-      else refused(true, r);
+      else if(!bound_refused) refused(true, r);
       return false;
     }
     invalidate(before); // the removed faces (their descriptors may be recycled: new faces get new versions below)
@@ -1654,6 +1694,8 @@ private:
   EStamp estamp_;
   std::unique_ptr<Quad_quadrics<PolygonMesh>> quadrics_;
   std::unique_ptr<Reference_surface<GT>> ref_;
+  std::unique_ptr<Erosion_guard<GT>> bound_;                   // the error bound (finite max_relative_error only)
+  std::vector<std::array<Point, 4>> quads_before_, quads_after_; // within_bound()'s buffers
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::task_group ref_task_; // builds ref_ (see init_attributes())
 #endif
