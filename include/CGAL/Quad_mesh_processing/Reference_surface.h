@@ -197,11 +197,8 @@ public:
    */
   bool is_within(const Point_3& p, double r) const
   {
-    if(!(r >= 0.)) return false;
-    typedef typename Tri_tree::AABB_traits Traits;
-    internal::Within_distance_traits<Traits> traits(typename Traits::Sphere_3(p, typename Kernel::FT(r * r)), tri_tree_->traits());
-    tri_tree_->traversal(p, traits);
-    return traits.is_found();
+    std::optional<typename Kernel::Triangle_3> no_hint;
+    return is_within(p, r, no_hint);
   }
 
   /*!

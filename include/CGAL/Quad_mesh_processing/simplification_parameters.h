@@ -46,12 +46,11 @@ using namespace CGAL::parameters;
 CGAL_QMP_NAMED_PARAMETER(target_face_count)
 /// \ingroup PkgQuadMeshProcessingRef
 /// error bound of the simplification algorithms (`double`), relative to the
-/// bounding-box diagonal of the input. `qcoarsen()` refuses a deletion whose new vertex
-/// positions are farther than this from the input surface (a bound on the vertex error);
-/// `simplify_quad_mesh()` bounds the distance both ways: it refuses every change that would
-/// leave a vertex of the input, or a sample point of a new quad, farther than this from the
-/// other surface (see its "Stop" paragraph), and its smoothing and shape passes keep the bound
-/// too (`smooth_quad_mesh()`, `improve_quad_shapes()`). Default: infinite.
+/// bounding-box diagonal of the input. `simplify_quad_mesh()` and `qcoarsen()` bound the
+/// distance both ways: they refuse every change that would leave a vertex of the input, or a
+/// sample point of a new quad, farther than this from the other surface (see their "Stop" and
+/// "Error bound" paragraphs), and their smoothing and shape passes keep the bound too
+/// (`smooth_quad_mesh()`, `improve_quad_shapes()`). Default: infinite.
 CGAL_QMP_NAMED_PARAMETER(max_relative_error)
 /// \ingroup PkgQuadMeshProcessingRef
 /// whether the simplification algorithms work on a copy of the mesh laid out in a spatially

@@ -497,10 +497,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   auto error_bound = internal::Erosion_guard<Traits>::relative(&reference, 0., max_err);
   std::vector<std::array<Mesh_point, 4>> quads_before, quads_after;
   auto within_bound = [&](const auto& plan) {
-    if(!error_bound.active()) return true;
-    internal::Operators::planned_quads(plan, pmesh, vpm, quads_before, quads_after);
-    error_bound.set_before(quads_before);
-    return error_bound.keeps(quads_after);
+    return internal::Operators::plan_keeps_bound(error_bound, plan, pmesh, vpm, quads_before, quads_after);
   };
   auto guard = [&](Refusal& refused) {
     return [&, why = &refused](const auto& plan) {

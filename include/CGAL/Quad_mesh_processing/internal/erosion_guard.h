@@ -141,15 +141,6 @@ bool in_box(const Point_3& x, const CGAL::Bbox_3& b)
   return px >= b.xmin() && px <= b.xmax() && py >= b.ymin() && py <= b.ymax() && pz >= b.zmin() && pz <= b.zmax();
 }
 
-// Is x within distance e of one of the quads?
-template <typename Kernel>
-bool within_quads(const typename Kernel::Point_3& x, const std::vector<Fan_quad<Kernel>>& quads, double e)
-{
-  for(const Fan_quad<Kernel>& f : quads)
-    if(within_quad<Kernel>(x, f, e)) return true;
-  return false;
-}
-
 // The erosion test: every vertex of `ref` within e of the quads `before` is within e of the
 // quads `after` (the two ranges cover the same region of the mesh), each quad as the fan of four
 // triangles around its centroid. A measurement in double precision (a bound on the error, not a
@@ -224,12 +215,11 @@ public:
     if(gathered_.empty()) return true;
     for(Gathered& g : gathered_) g.got = 0;
     // the gathered vertices (sorted by x) in the slab of each quad's box, widened by the larger level
-    const double level = (std::max)(e_, bounded() ? bound_ : 0.);
     // in two passes: first each quad against the vertices in its box, then against the others
     for(int pass = 0; pass < 2; ++pass)
       for(std::size_t i = 0; i < boxes_.size(); ++i)
       {
-        const double margin = pass == 0 ? 0. : level;
+        const double margin = pass == 0 ? 0. : level();
         const double lo = boxes_[i].xmin() - margin, hi = boxes_[i].xmax() + margin;
         auto it = std::lower_bound(gathered_.begin(), gathered_.end(), lo,
                                    [](const Gathered& x, double v) { return CGAL::to_double(x.p.x()) < v; });
@@ -248,6 +238,8 @@ public:
 
 private:
   bool bounded() const { return std::isfinite(bound_); }
+  // the larger of the two distances tested
+  double level() const { return (std::max)(e_, bounded() ? bound_ : 0.); }
 
   // the vertices of the reference within e (and within the bound) of the quads before_, one entry
   // per point with the union of its levels, sorted: one kd-tree query at the larger level around
@@ -362,11 +354,8 @@ private:
   // with the box b
   void near_quad(const CGAL::Bbox_3& b)
   {
-    const double level = (std::max)(e_, bounded() ? bound_ : 0.);
     const Point_3 c(0.5 * (b.xmin() + b.xmax()), 0.5 * (b.ymin() + b.ymax()), 0.5 * (b.zmin() + b.zmax()));
-    const double r = 0.5 * std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
-                                     CGAL::square(b.zmax() - b.zmin()));
-    ref_->vertices_within(c, r + level, near_);
+    ref_->vertices_within(c, 0.5 * diagonal(b) + level(), near_);
   }
 
   const Reference_surface<Kernel>* ref_;

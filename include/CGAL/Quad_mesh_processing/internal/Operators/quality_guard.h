@@ -371,6 +371,19 @@ void planned_quads(const Edge_rotation_plan<PolygonMesh, Point>& plan, const Pol
   after = plan.new_quads;
 }
 
+// Does a planned change keep the error bound `bound` (an Erosion_guard; true when it is not
+// active)? Its quads before and after come from planned_quads(), into the buffers `before` and
+// `after`. The acceptance test of QMS and qCoarsen for their deletions and rotations.
+template <typename Guard, typename Plan, typename PolygonMesh, typename VPM, typename Point>
+bool plan_keeps_bound(Guard& bound, const Plan& plan, const PolygonMesh& pm, const VPM& vpm,
+                      std::vector<std::array<Point, 4>>& before, std::vector<std::array<Point, 4>>& after)
+{
+  if(!bound.active()) return true;
+  planned_quads(plan, pm, vpm, before, after);
+  bound.set_before(before);
+  return bound.keeps(after);
+}
+
 } // namespace Operators
 } // namespace internal
 } // namespace Quad_mesh_processing

@@ -812,10 +812,7 @@ public:
   template <typename Plan>
   bool within_bound(const Plan& plan)
   {
-    if(!bound_) return true;
-    Operators::planned_quads(plan, pm_, vpm_, quads_before_, quads_after_);
-    bound_->set_before(quads_before_);
-    if(bound_->keeps(quads_after_)) return true;
+    if(!bound_ || Operators::plan_keeps_bound(*bound_, plan, pm_, vpm_, quads_before_, quads_after_)) return true;
     ++report_.error_bound_refusals;
     return false;
   }
