@@ -31,6 +31,43 @@ std::map<std::size_t, std::size_t> valences(const Mesh& m)
   return h;
 }
 
+// the faces as cycles of their corner points, each starting at its smallest point, in the
+// order of the face descriptors (the grid's points are distinct)
+template <class Mesh>
+std::vector<std::vector<std::array<double, 3>>> face_cycles(const Mesh& m)
+{
+  std::vector<std::vector<std::array<double, 3>>> out;
+  for(auto f : faces(m))
+  {
+    std::vector<std::array<double, 3>> c;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+    {
+      const auto p = get(CGAL::vertex_point, m, v);
+      c.push_back({ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } });
+    }
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    out.push_back(c);
+  }
+  return out;
+}
+
+// a 16 x 16 grid after 10 to 39 random rotations of its interior edges
+template <class Mesh>
+void make_scrambled_grid(std::mt19937& rng, Mesh& m)
+{
+  QMP::make_quad_grid(16, 16, m);
+  std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> hs;
+  for(auto e : edges(m)) if(!is_border(e, m)) hs.push_back(halfedge(e, m));
+  const std::size_t wanted = 10 + rng() % 30;
+  std::size_t scrambled = 0;
+  for(std::size_t t = 0; t < 4 * wanted && scrambled < wanted; ++t)
+  {
+    const auto h = hs[rng() % hs.size()];
+    const auto dir = rng() % 2 ? QMP::Rotation_direction::clockwise : QMP::Rotation_direction::counterclockwise;
+    if(QMP::rotate_quad_edge(h, dir, m)) ++scrambled;
+  }
+}
+
 // the interior edge of the grid whose source is nearest to (x, y)
 template <class Mesh>
 typename boost::graph_traits<Mesh>::halfedge_descriptor interior_halfedge_near(const Mesh& m, double x, double y)
@@ -259,22 +296,7 @@ void test_revert_rotation()
 {
   typedef boost::graph_traits<Mesh> GTr;
   const std::string what = std::string("revert rotation on ") + mesh_name<Mesh>();
-  // the faces as cycles of their corner points (the grid's points are distinct)
-  auto cycles = [](const Mesh& m) {
-    std::vector<std::vector<std::array<double, 3>>> out;
-    for(auto f : faces(m)) // in the order of the face descriptors
-    {
-      std::vector<std::array<double, 3>> c;
-      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
-      {
-        const auto p = get(CGAL::vertex_point, m, v);
-        c.push_back({ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } });
-      }
-      std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-      out.push_back(c);
-    }
-    return out;
-  };
+  auto cycles = [](const Mesh& m) { return face_cycles(m); };
   std::size_t checked = 0;
   for(const QMP::Rotation_direction d : { QMP::Rotation_direction::counterclockwise, QMP::Rotation_direction::clockwise })
   {
@@ -311,17 +333,7 @@ void test_wide_detours()
   for(int k = 0; k < 120; ++k)
   {
     Mesh m;
-    QMP::make_quad_grid(16, 16, m);
-    std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> hs;
-    for(auto e : edges(m)) if(!is_border(e, m)) hs.push_back(halfedge(e, m));
-    const std::size_t wanted = 10 + rng() % 30;
-    std::size_t scrambled = 0;
-    for(std::size_t t = 0; t < 4 * wanted && scrambled < wanted; ++t)
-    {
-      const auto h = hs[rng() % hs.size()];
-      const auto dir = rng() % 2 ? QMP::Rotation_direction::clockwise : QMP::Rotation_direction::counterclockwise;
-      if(QMP::rotate_quad_edge(h, dir, m)) ++scrambled;
-    }
+    make_scrambled_grid(rng, m);
     Mesh narrow = m;
     QMP::improve_valences_by_edge_rotations(narrow, QMP::parameters::max_wide_detour_chain_length(0u));
     const std::size_t before = QMP::compute_statistics(narrow).valence.extraordinary;
@@ -340,13 +352,74 @@ void test_wide_detours()
     if(s1.valence.extraordinary < before) ++better;
     if(s1.valence.extraordinary == 0) ++regular;
   }
-  // (seed 23: 25 cases, 16 improved, 14 of them to the regular grid, 124 -> 57 irregular vertices)
+  // (seed 23: 25 cases, 17 improved, 15 of them to the regular grid, 124 -> 53 irregular vertices)
   QMP_EXPECT(cases >= 20, what << ": only " << cases << " cases that the other chains leave irregular");
   QMP_EXPECT(better >= 12, what << ": only " << better << " of " << cases << " cases improved");
   QMP_EXPECT(regular >= 10, what << ": only " << regular << " of " << cases << " cases made regular");
   QMP_EXPECT(2 * total_after < total_before, what << ": irregular vertices " << total_before << " -> " << total_after);
   std::cout << what << ": " << cases << " cases left irregular without them, " << better << " improved, " << regular
             << " regular; irregular vertices " << total_before << " -> " << total_after << std::endl;
+}
+
+// The deferred test of the chains (improve_valences_by_edge_rotations_if() with `defer`), on
+// scrambled grids (fixed seed) where chains apply: with step and chain tests that accept
+// everything, the result is the one of the plain call; with a chain test that refuses
+// everything, the one of the single rotations alone (no chains, every refused chain undone
+// exactly). The chain test sees the net change of each completed chain: as many quads before
+// as after, some of them changed, and the quads after are faces of the mesh at that moment.
+template <class Mesh>
+void test_deferred_chains()
+{
+  const std::string what = std::string("deferred chain test on ") + mesh_name<Mesh>();
+  std::mt19937 rng(31);
+  auto accept_all = [](const auto&) { return true; };
+  std::size_t cases = 0, with_chains = 0, offered = 0;
+  for(int k = 0; k < 40; ++k)
+  {
+    Mesh m;
+    make_scrambled_grid(rng, m);
+    const auto np = CGAL::parameters::default_values();
+    Mesh plain = m, deferred = m, refused = m, singles = m;
+    const std::size_t n_plain = QMP::internal::improve_valences_by_edge_rotations_if(plain, np, accept_all);
+    bool faces_seen = true;
+    std::size_t seen_here = 0;
+    auto chain_all = [&](const auto& before, const auto& after) {
+      ++seen_here;
+      QMP_EXPECT_EQ(before.size(), after.size(), what << ": case " << k << ": quads before and after");
+      QMP_EXPECT(before != after, what << ": case " << k << ": a chain that changes nothing");
+      const auto current = face_cycles(deferred);
+      for(const auto& q : after)
+      {
+        std::vector<std::array<double, 3>> c;
+        for(const auto& p : q) c.push_back({ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } });
+        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+        faces_seen = faces_seen && std::find(current.begin(), current.end(), c) != current.end();
+      }
+      return true;
+    };
+    const std::size_t n_deferred = QMP::internal::improve_valences_by_edge_rotations_if(
+        deferred, np, accept_all, false, accept_all, chain_all, true);
+    QMP_EXPECT(faces_seen, what << ": case " << k << ": a quad after a chain is not a face of the mesh");
+    QMP_EXPECT_EQ(n_deferred, n_plain, what << ": case " << k << ": rotations with accepting tests");
+    QMP_EXPECT(face_cycles(deferred) == face_cycles(plain), what << ": case " << k << ": result with accepting tests");
+    const std::size_t n_refused = QMP::internal::improve_valences_by_edge_rotations_if(
+        refused, np, accept_all, false, accept_all, [](const auto&, const auto&) { return false; }, true);
+    const std::size_t n_singles = QMP::internal::improve_valences_by_edge_rotations_if(
+        singles,
+        QMP::parameters::max_neutral_chain_length(
+            0u, QMP::parameters::max_detour_chain_length(0u, QMP::parameters::max_wide_detour_chain_length(0u, np))),
+        accept_all);
+    QMP_EXPECT_EQ(n_refused, n_singles, what << ": case " << k << ": rotations with every chain refused");
+    QMP_EXPECT(face_cycles(refused) == face_cycles(singles), what << ": case " << k << ": result with every chain refused");
+    const QMP::Mesh_validity v = QMP::check_mesh_validity(refused);
+    QMP_EXPECT(v.is_valid_quad_mesh(), what << ": " << v.first_problem());
+    ++cases;
+    offered += seen_here;
+    if(seen_here > 0 && n_plain > n_singles) ++with_chains;
+  }
+  QMP_EXPECT(with_chains >= 10, what << ": only " << with_chains << " of " << cases << " cases kept a chain");
+  std::cout << what << ": " << cases << " cases, " << with_chains << " with chains, " << offered << " chains tested"
+            << std::endl;
 }
 
 int main()
@@ -365,5 +438,7 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_revert_rotation<Polyhedron>());
   test_wide_detours<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_wide_detours<Polyhedron>());
+  test_deferred_chains<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_deferred_chains<Polyhedron>());
   return report("test_improve_valences");
 }

@@ -126,9 +126,19 @@ private:
 // With `wide_first`, the first sweep is a sweep of wide detours only: the caller knows that
 // the single rotations and the other chains find nothing on the mesh as it is (a call that
 // applied nothing just returned, and nothing moved since).
-template <typename PolygonMesh, typename NamedParameters, typename Accept>
+//
+// With `defer` (the overload below), the rotations of a chain pass `step_accept(plan)` instead,
+// and a completed chain is kept only when `chain_accept(before, after)` accepts its net change:
+// the corners of every quad that one of its rotations changed (the two rotated quads and, when
+// an end moves, the quads around it), as they were before the chain and as they are after it. A
+// refused chain is undone and the search goes on, as when its last rotation is refused. The
+// single rotations of the sweeps still pass `accept`. qcoarsen() tests its error bound this way
+// (a chain's intermediate states may leave the bound; its result may not), instead of on every
+// tentative rotation of the search.
+template <typename PolygonMesh, typename NamedParameters, typename Accept, typename StepAccept, typename ChainAccept>
 std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept,
-                                                  bool wide_first = false)
+                                                  bool wide_first, const StepAccept& step_accept,
+                                                  const ChainAccept& chain_accept, bool defer)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
@@ -175,20 +185,62 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   const Rotation_direction directions[2] = { Rotation_direction::counterclockwise, Rotation_direction::clockwise };
   // the vertices of the hexagons of the kept rotations, in order (for the memos below)
   std::vector<vertex_descriptor> touched;
-  // the guarded rotation (the operator applies it directly after an accepting test)
-  auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) {
+  // With `defer`: the quads that the rotations of the current chain changed, each with its
+  // corners before the chain and the index of the chain step that first changed it
+  typedef typename GTr::face_descriptor face_descriptor;
+  struct Chain_quad
+  {
+    std::size_t step;
+    face_descriptor f;
+    std::array<Point, 4> before;
+  };
+  std::vector<Chain_quad> chain_quads;
+  std::vector<std::array<Point, 4>> chain_before, chain_after;
+  std::size_t chain_steps = 0; // the rotations of the chain applied so far (the entries of `chain` below)
+  auto record_quad = [&](face_descriptor f) {
+    for(const Chain_quad& q : chain_quads)
+      if(q.f == f) return;
+    chain_quads.push_back(Chain_quad{ chain_steps, f, Operators::quad_points(f, pmesh, vpm) });
+  };
+  // the quads that the planned rotation changes (see check_rotate_quad_edge())
+  auto record_plan = [&](const auto& plan) {
+    const halfedge_descriptor h = plan.h;
+    record_quad(face(h, pmesh));
+    record_quad(face(opposite(h, pmesh), pmesh));
+    const vertex_descriptor ends[2] = { target(h, pmesh), source(h, pmesh) };
+    for(int i = 0; i < 2; ++i)
+      if(plan.end_moves[std::size_t(i)])
+        for(const halfedge_descriptor k : CGAL::halfedges_around_target(ends[i], pmesh))
+          if(!is_border(k, pmesh)) record_quad(face(k, pmesh));
+  };
+  // the net change of the chain passes chain_accept()
+  auto chain_kept = [&]() {
+    chain_before.clear();
+    chain_after.clear();
+    for(const Chain_quad& q : chain_quads)
+    {
+      chain_before.push_back(q.before);
+      chain_after.push_back(Operators::quad_points(q.f, pmesh, vpm));
+    }
+    return bool(chain_accept(chain_before, chain_after));
+  };
+  // the guarded rotation (the operator applies it directly after an accepting test); in a
+  // chain with `defer`, the test is step_accept() and the changed quads are recorded
+  auto guarded = [&](halfedge_descriptor h, Rotation_direction dir, bool in_chain) {
     return Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [&](const auto& plan) {
       const bool ok = Operators::edge_rotation_quality(plan, pmesh, vpm, ecm)
                           .acceptable(Operators::default_rotation_quality_bound) &&
-                      accept(plan);
+                      ((defer && in_chain) ? bool(step_accept(plan)) : bool(accept(plan)));
       if(ok)
       {
+        if(defer && in_chain) record_plan(plan);
         shift_valences(h, dir);
         if(detour_length >= 2 || wide_length >= 2) touched.insert(touched.end(), plan.hex.begin(), plan.hex.end());
       }
       return ok;
     });
   };
+  auto rotate = [&](halfedge_descriptor h, Rotation_direction dir) { return guarded(h, dir, false); };
   auto rotatable = [&](typename GTr::edge_descriptor e) {
     const auto h = halfedge(e, pmesh);
     return !is_border(h, pmesh) && !is_border(opposite(h, pmesh), pmesh) && !get(ecm, e);
@@ -213,7 +265,8 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   auto apply_step = [&](halfedge_descriptor h, Rotation_direction dir) {
     const Chain_step st{ h, dir, { { std::make_pair(target(h, pmesh), get(vpm, target(h, pmesh))),
                                      std::make_pair(source(h, pmesh), get(vpm, source(h, pmesh))) } } };
-    if(!rotate(h, dir)) return false;
+    chain_steps = chain.size();
+    if(!guarded(h, dir, true)) return false;
     chain.push_back(st);
     return true;
   };
@@ -222,6 +275,25 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
     revert(st.h, st.dir);
     for(const auto& vp : st.ends) put(vpm, vp.first, vp.second);
     chain.pop_back();
+    while(!chain_quads.empty() && chain_quads.back().step >= chain.size()) chain_quads.pop_back();
+  };
+  // the last rotation of a chain: with `defer`, applied as a step, then the whole chain is
+  // tested, and undone when refused (the rotation only; the caller undoes the others)
+  auto complete_chain = [&](halfedge_descriptor g, Rotation_direction dir) {
+    if(!defer) return bool(rotate(g, dir));
+    if(!apply_step(g, dir)) return false;
+    if(!chain_kept())
+    {
+      undo_step();
+      return false;
+    }
+    chain.pop_back(); // kept: the callers count the last rotation apart from `chain`
+    return true;
+  };
+  // forgets the chain after it was kept
+  auto keep_chain = [&]() {
+    chain.clear();
+    chain_quads.clear();
   };
   // A candidate of a chain step: a rotatable edge, other than edge(h), at a corner of the two
   // quads of h (each once), with the valence change of its rotation in both directions
@@ -277,7 +349,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
     return false;
   };
   auto guarded_moves = make_chain_moves([&]() { return chain.size(); },
-                                        [&](halfedge_descriptor g, Rotation_direction dir) { return bool(rotate(g, dir)); },
+                                        [&](halfedge_descriptor g, Rotation_direction dir) { return complete_chain(g, dir); },
                                         [&](halfedge_descriptor g, Rotation_direction dir, unsigned int) { return apply_step(g, dir); },
                                         [&](halfedge_descriptor, Rotation_direction) { undo_step(); });
   // Memos of the sweeps of detours and of wide detours: the search from an edge that failed
@@ -357,7 +429,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         if(extend(extend, guarded_moves, h, length - 1, f, c, slack))
         {
           applied += chain.size() + 1;
-          chain.clear();
+          keep_chain();
           searched = false;
           break;
         }
@@ -404,10 +476,11 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
     const std::size_t mark = touched.size();
     comb_undo_all();
     chain.clear();
+    chain_quads.clear();
     bool ok = true;
     for(const Comb_step& st : cchain)
       if(!apply_step(st.first, st.second)) { ok = false; break; }
-    if(ok && rotate(last.first, last.second)) return true;
+    if(ok && complete_chain(last.first, last.second)) return true;
     while(!chain.empty()) undo_step();
     touched.resize(mark);
     comb_redo_all();
@@ -482,7 +555,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
         if(extend(extend, wide_moves, h, length - 1, f, c, 2))
         {
           applied += chain.size() + 1;
-          chain.clear();
+          keep_chain();
           cchain.clear();
           searched = false;
           break;
@@ -536,6 +609,15 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
     if(applied == 0) break;
   }
   return total;
+}
+
+// every rotation of a chain passes `accept` (no deferred test)
+template <typename PolygonMesh, typename NamedParameters, typename Accept>
+std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const NamedParameters& np, const Accept& accept,
+                                                  bool wide_first = false)
+{
+  return improve_valences_by_edge_rotations_if(pmesh, np, accept, wide_first, accept,
+                                               [](const auto&, const auto&) { return true; }, false);
 }
 
 } // namespace internal

@@ -739,7 +739,8 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   // ends are two of them).
   // (no higher than max_relative_error)
   const Rotation_error_guard<Traits> error_guard(&reference, diag, (std::min)(1e-2, max_err));
-  auto rotation_guard = [&](const auto& plan) {
+  // (the feature and chordal tests; then, for a single rotation, the error bound)
+  auto rotation_step_guard = [&](const auto& plan) {
     if(use_guard)
       for(const vertex_descriptor x : plan.hex)
         for(halfedge_descriptor h : CGAL::halfedges_around_target(x, pmesh))
@@ -748,8 +749,19 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
           for(const vertex_descriptor y : CGAL::vertices_around_face(h, pmesh))
             if(Operators::is_constrained_vertex(y, pmesh, ecm)) return false;
         }
-    if(!error_guard(plan)) return false;
+    return error_guard(plan);
+  };
+  auto rotation_guard = [&](const auto& plan) {
+    if(!rotation_step_guard(plan)) return false;
     if(within_bound(plan)) return true;
+    ++report.error_bound_refusals;
+    return false;
+  };
+  // with the error bound, the rotations of a chain pass the step tests only, and the chain's
+  // net change the bound (see improve_valences_by_edge_rotations_if())
+  auto chain_bound = [&](const auto& before, const auto& after) {
+    error_bound.set_before(before);
+    if(error_bound.keeps(after)) return true;
     ++report.error_bound_refusals;
     return false;
   };
@@ -760,7 +772,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
     return improve_valences_by_edge_rotations_if(
         pmesh, parameters::max_wide_detour_chain_length(
                    wide_length, parameters::vertex_point_map(vpm).edge_is_constrained_map(ecm).geom_traits(traits)),
-        rotation_guard);
+        rotation_guard, false, rotation_step_guard, chain_bound, error_bound.active());
   };
   if(!report.cancelled && rotations)
     report.edge_rotations += rotate(wide);

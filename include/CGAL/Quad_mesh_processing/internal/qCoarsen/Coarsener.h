@@ -301,12 +301,9 @@ public:
       // on bunny00 to 10,000 quads for no more ideal vertices in the end.
       // (the reference is built by now: the queue took longer)
       wait_for_reference();
-      report_.edge_rotations += improve_valences_by_edge_rotations_if(
-          pm_,
-          parameters::max_detour_chain_length(
-              0u, parameters::max_wide_detour_chain_length(
-                      0u, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_))),
-          rotation_guard());
+      report_.edge_rotations += rotate_valences(parameters::max_detour_chain_length(
+          0u, parameters::max_wide_detour_chain_length(
+                  0u, parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_))));
     }
     report_.time_simplification = seconds_since(t1);
 
@@ -395,13 +392,11 @@ public:
           }
         const auto rotation_np = parameters::vertex_point_map(vpm_).edge_is_constrained_map(ecm_).geom_traits(gt_);
         const std::size_t late_rotations =
-            wide_round ? improve_valences_by_edge_rotations_if(
-                             pm_,
-                             parameters::max_detour_chain_length(
-                                 0u, parameters::max_wide_detour_chain_length(s_.max_wide_detour_chain_length, rotation_np)),
-                             rotation_guard(), wide_first)
-                       : improve_valences_by_edge_rotations_if(
-                             pm_, parameters::max_wide_detour_chain_length(0u, rotation_np), rotation_guard(), wide_first);
+            wide_round ? rotate_valences(parameters::max_detour_chain_length(
+                                             0u, parameters::max_wide_detour_chain_length(s_.max_wide_detour_chain_length,
+                                                                                          rotation_np)),
+                                         wide_first)
+                       : rotate_valences(parameters::max_wide_detour_chain_length(0u, rotation_np), wide_first);
         report_.edge_rotations += late_rotations;
         if(late_rotations == 0) return false;
         if(!local_passes)
@@ -797,12 +792,42 @@ public:
   }
 
   // the chordal-error guard of the rotations of improve_valences_by_edge_rotations_if(), its
-  // floor no higher than max_relative_error, and the error bound
+  // floor no higher than max_relative_error
+  Rotation_error_guard<GT> chordal_guard() const
+  {
+    return Rotation_error_guard<GT>(ref_.get(), diag_, (std::min)(Rotation_error_guard<GT>::floor_fraction, s_.max_error));
+  }
+
+  // the chordal-error guard and the error bound
   auto rotation_guard()
   {
-    const Rotation_error_guard<GT> chordal(ref_.get(), diag_,
-                                           (std::min)(Rotation_error_guard<GT>::floor_fraction, s_.max_error));
+    const Rotation_error_guard<GT> chordal = chordal_guard();
     return [this, chordal](const auto& plan) { return chordal(plan) && within_bound(plan); };
+  }
+
+  // improve_valences_by_edge_rotations_if() with rotation_guard() on its single rotations. With
+  // the error bound, the rotations of its chains pass the chordal guard only and each completed
+  // chain's net change passes the bound (a chain is refused as a whole): the bound is tested once
+  // per chain instead of on every tentative rotation of the search (elephant split at 1/4 with
+  // E = 0.01: see the manual, "The error bound of qCoarsen").
+  template <typename NamedParameters>
+  std::size_t rotate_valences(const NamedParameters& np, bool wide_first = false)
+  {
+    const Rotation_error_guard<GT> chordal = chordal_guard();
+    return improve_valences_by_edge_rotations_if(
+        pm_, np, rotation_guard(), wide_first, [chordal](const auto& plan) { return chordal(plan); },
+        [this](const auto& before, const auto& after) { return quads_within_bound(before, after); }, bool(bound_));
+  }
+
+  // the error bound on a change given by its quads before and after (see within_bound())
+  template <typename QuadRange>
+  bool quads_within_bound(const QuadRange& before, const QuadRange& after)
+  {
+    if(!bound_ || !bound_->active()) return true;
+    bound_->set_before(before);
+    if(bound_->keeps(after)) return true;
+    ++report_.error_bound_refusals;
+    return false;
   }
 
   // The error bound (max_relative_error E, see Erosion_guard): does the planned change keep the
