@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/hausdorff_error.h>
+#include <CGAL/Quad_mesh_processing/internal/quad_triangulation.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -166,6 +167,44 @@ void test_hausdorff()
   QMP_EXPECT(thrown, what << ": empty mesh throws");
 }
 
+// A square with one corner lifted: CGAL's rule for the diagonal of a quad ties there (both
+// dot products are 1), and the package's triangulation must not depend on where the face starts.
+// The four rotations of the face split along the same diagonal, and measure 0 from each other.
+template <class Mesh>
+void test_tied_quad_triangulation()
+{
+  const std::string what = std::string("tied quad on ") + mesh_name<Mesh>();
+  const std::array<std::array<double, 3>, 4> corners = { { { { 0., 0., 0. } }, { { 1., 0., 0. } }, { { 1., 1., 1. } }, { { 0., 1., 0. } } } };
+  std::vector<Mesh> rotated(4);
+  for(std::size_t r = 0; r < 4; ++r)
+  {
+    std::array<std::array<double, 3>, 4> p;
+    for(std::size_t i = 0; i < 4; ++i) p[i] = corners[(i + r) % 4];
+    make_quad(rotated[r], p);
+    std::array<Point_3, 4> q;
+    for(std::size_t i = 0; i < 4; ++i) q[i] = Point_3(p[i][0], p[i][1], p[i][2]);
+    // the diagonal through the lifted corner (1, 1, 1) and the origin, the smallest corner
+    const bool d02 = QMP::internal::split_along_02(q);
+    const std::size_t a = d02 ? 0 : 1;
+    const Point_3 u = q[a], v = q[a + 2];
+    const bool through_origin = u == Point_3(0, 0, 0) || v == Point_3(0, 0, 0);
+    QMP_EXPECT(through_origin, what << ": rotation " << r << " splits along " << u << " - " << v);
+    // the triangulated copy has that diagonal as an edge
+    Mesh t = rotated[r];
+    QMP_EXPECT(QMP::internal::triangulate_quads_consistently(t), what);
+    QMP_EXPECT_EQ(std::size_t(num_faces(t)), std::size_t(2), what << ": two triangles");
+    bool has_edge = false;
+    for(auto e : edges(t))
+    {
+      const Point_3 s = get(CGAL::vertex_point, t, source(e, t)), d = get(CGAL::vertex_point, t, target(e, t));
+      if((s == Point_3(0, 0, 0) && d == Point_3(1, 1, 1)) || (d == Point_3(0, 0, 0) && s == Point_3(1, 1, 1))) has_edge = true;
+    }
+    QMP_EXPECT(has_edge, what << ": rotation " << r << ", the diagonal is not an edge of the triangulation");
+  }
+  for(std::size_t r = 1; r < 4; ++r)
+    QMP_EXPECT_NEAR(QMP::hausdorff_error(rotated[0], rotated[r], 2000).symmetric, 0., 1e-12, what << ": rotation " << r);
+}
+
 int main()
 {
   test_trapezoid<SM>(); QMP_ALSO_ON_POLYHEDRON(test_trapezoid<Polyhedron>());
@@ -174,5 +213,6 @@ int main()
   test_valences<SM>();  QMP_ALSO_ON_POLYHEDRON(test_valences<Polyhedron>());
   test_json<SM>();      QMP_ALSO_ON_POLYHEDRON(test_json<Polyhedron>());
   test_hausdorff<SM>(); QMP_ALSO_ON_POLYHEDRON(test_hausdorff<Polyhedron>());
+  test_tied_quad_triangulation<SM>(); QMP_ALSO_ON_POLYHEDRON(test_tied_quad_triangulation<Polyhedron>());
   return qmp_test::report("test_core_statistics");
 }

@@ -10,12 +10,11 @@
 
 #include "test_mesh_types.h"
 #include <CGAL/Quad_mesh_processing/generators.h>
-#include <CGAL/Quad_mesh_processing/internal/erosion_guard.h>
+#include <CGAL/Quad_mesh_processing/internal/quad_triangulation.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
@@ -40,7 +39,7 @@ void make_blade_grid(Mesh& m)
 
 // The two distances of the error bound, relative to `input`'s bounding-box diagonal: the
 // farthest vertex of `input` from `out` (each quad as the two triangles of
-// PMP::triangulate_faces(), as the Hausdorff error is measured), and the farthest of the 25
+// internal::split_along_02(), as the Hausdorff error is measured), and the farthest of the 25
 // samples of every quad of `out` (the bound's test points: barycentric coordinates (i/4, j/4, k/4)
 // of both triangles) from the triangulated `input`.
 struct Bound_distances
@@ -56,7 +55,7 @@ Bound_distances bound_distances(const Mesh& input, const Mesh& out)
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> Tree;
   auto triangulated = [](const Mesh& m, Tri& t) {
     CGAL::copy_face_graph(m, t);
-    CGAL::Polygon_mesh_processing::triangulate_faces(t);
+    CGAL::Quad_mesh_processing::internal::triangulate_quads_consistently(t);
   };
   Tri tin, tout;
   triangulated(input, tin);

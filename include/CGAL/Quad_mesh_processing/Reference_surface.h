@@ -18,7 +18,7 @@
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/squared_distance_3.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Quad_mesh_processing/internal/quad_triangulation.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Named_function_parameters.h>
@@ -160,7 +160,7 @@ public:
   }
   explicit Reference_surface(Copy&& c) : mesh_(std::move(c.mesh)), segments_(std::move(c.segments))
   {
-    if(!CGAL::is_triangle_mesh(*mesh_)) CGAL::Polygon_mesh_processing::triangulate_faces(*mesh_);
+    if(!CGAL::is_triangle_mesh(*mesh_)) internal::triangulate_quads_consistently(*mesh_);
     tri_tree_.reset(new Tri_tree(faces(*mesh_).first, faces(*mesh_).second, *mesh_));
     tri_tree_->accelerate_distance_queries();
     // the vertices, for vertices_within() (built now: queries may come from several threads)

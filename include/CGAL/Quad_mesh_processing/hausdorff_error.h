@@ -11,7 +11,7 @@
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Quad_mesh_processing/internal/quad_triangulation.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -45,7 +45,7 @@ void triangulated_copy(const PolygonMesh& pm, VPM vpm, TriangleMesh& tm)
 {
   CGAL::copy_face_graph(pm, tm, parameters::vertex_point_map(vpm));
   if(!CGAL::is_triangle_mesh(tm))
-    CGAL::Polygon_mesh_processing::triangulate_faces(tm);
+    internal::triangulate_quads_consistently(tm);
 }
 
 } // namespace internal
@@ -56,7 +56,13 @@ void triangulated_copy(const PolygonMesh& pm, VPM vpm, TriangleMesh& tm)
  * computes the symmetric Hausdorff distance between the polygon meshes `a`
  * (the input, whose bounding-box diagonal normalizes the result) and `b`,
  * with `CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance()`
- * applied in both directions to triangulated copies of the meshes.
+ * applied in both directions to triangulated copies of the meshes. Each quad
+ * is split along the diagonal that `CGAL::Polygon_mesh_processing::triangulate_faces()`
+ * chooses (the one whose two triangles have the larger dot product of their
+ * unnormalized normals); when both diagonals tie (a planar rectangle, a square
+ * with one corner lifted), along the one through the lexicographically smallest
+ * corner, so that the result does not depend on the halfedge a face starts at.
+ * Other faces are triangulated by `triangulate_faces()`.
  *
  * Each mesh is sampled at its vertices, along its edges and with
  * `samples_per_mesh` random points on its faces (uniform by area, seed

@@ -189,7 +189,7 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  *
  * <b>Error bound.</b> With `max_relative_error` E (relative to `d_B`), every change of the
  * mesh keeps it within `E d_B` of the input both ways, as in `simplify_quad_mesh()`, in the
- * sense of `hausdorff_error()` (each quad as the two triangles of `PMP::triangulate_faces()`):
+ * sense of `hausdorff_error()` (each quad as the two triangles that `hausdorff_error()` makes of it):
  * a qeMerge, a quMerge, a rotation (of the updates, of the sweeps and of the chains of
  * `improve_valences_by_edge_rotations()`), a move of the local smoothing, of the final
  * smoothing and of the shape passes is refused when a vertex of the input within `E d_B` of the

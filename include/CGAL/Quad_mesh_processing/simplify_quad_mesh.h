@@ -893,8 +893,8 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  * With `max_relative_error` E (relative to the input's bounding-box diagonal
  * `d_B`, and below 1), every change of the mesh keeps it within `E d_B` of the
  * input both ways, in the sense of the Hausdorff error the package measures
- * (`hausdorff_error()`, each quad as the two triangles of
- * `PMP::triangulate_faces()`): a deletion, a rotation, a smoothing or shape
+ * (`hausdorff_error()`, each quad as the two triangles that it
+ * makes of it): a deletion, a rotation, a smoothing or shape
  * move is refused when a vertex of the input within `E d_B` of the quads it
  * replaces would be farther than that from the quads that replace them, or when
  * one of 25 sample points of a new quad (on its two triangles, at the

@@ -143,7 +143,7 @@ bool ring_valid_at(typename boost::graph_traits<Mesh>::vertex_descriptor v, cons
  * `simplify_quad_mesh()` and `qcoarsen()`): a move is also refused when a vertex of the reference within
  * `E d_B` of the quads around the moved vertex would be farther than that after the move, or
  * when one of 25 sample points of one of these quads (on the two triangles of
- * `PMP::triangulate_faces()`, at the barycentric coordinates (i/4, j/4, k/4)) would be farther
+ * `hausdorff_error()`, at the barycentric coordinates (i/4, j/4, k/4)) would be farther
  * than `E d_B` from the reference. A bound of `d_B` or more is not tested.
  * Vertices are visited in the order of `vertices(pmesh)` (Gauss-Seidel), so
  * the result is deterministic.

@@ -10,7 +10,8 @@
 // were within `e` of the old quads must be within `e` of the new ones.
 //
 // With a bound E (`max_relative_error` of simplify_quad_mesh() and qcoarsen()), the same guard tests every
-// change of the mesh both ways, on the triangulation of PMP::triangulate_faces(): the input's
+// change of the mesh both ways, on the triangulation of split_along_02() (quad_triangulation.h,
+// the one on which the package measures distances): the input's
 // vertices within E of the old quads stay within E of the new ones, and the samples of the new
 // quads are within E of the input.
 
@@ -18,6 +19,7 @@
 #define CGAL_QUAD_MESH_PROCESSING_INTERNAL_EROSION_GUARD_H
 
 #include <CGAL/Quad_mesh_processing/Reference_surface.h>
+#include <CGAL/Quad_mesh_processing/internal/quad_triangulation.h>
 
 #include <algorithm>
 #include <array>
@@ -30,42 +32,8 @@ namespace CGAL {
 namespace Quad_mesh_processing {
 namespace internal {
 
-// Is the quad q split along its diagonal q[0] q[2] by `PMP::triangulate_faces()`? (CGAL's rule,
-// in double precision: the diagonal whose two triangles have the larger dot product of their
-// unnormalized normals.) The Hausdorff error of the package is measured on that triangulation.
-template <typename Point>
-bool split_along_02(const std::array<Point, 4>& q)
-{
-  double p[4][3];
-  for(int i = 0; i < 4; ++i)
-  {
-    p[i][0] = CGAL::to_double(q[i].x());
-    p[i][1] = CGAL::to_double(q[i].y());
-    p[i][2] = CGAL::to_double(q[i].z());
-  }
-  auto cross_dot = [&](int a, int b, int c, int d, int e, int f, int g, int h) {
-    // ((p[b] - p[a]) x (p[d] - p[c])) . ((p[f] - p[e]) x (p[h] - p[g]))
-    double u[3], v[3], w[3], x[3];
-    for(int k = 0; k < 3; ++k)
-    {
-      u[k] = p[b][k] - p[a][k];
-      v[k] = p[d][k] - p[c][k];
-      w[k] = p[f][k] - p[e][k];
-      x[k] = p[h][k] - p[g][k];
-    }
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-    const double m[3] = { w[1] * x[2] - w[2] * x[1], w[2] * x[0] - w[0] * x[2], w[0] * x[1] - w[1] * x[0] };
-    return n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
-  };
-  // as in triangulate_faces(): p1p3 = (p2 - p1) x (p3 - p2) . (p0 - p3) x (p1 - p0),
-  // p0p2 = (p1 - p0) x (p1 - p2) . (p3 - p2) x (p3 - p0)
-  const double p1p3 = cross_dot(1, 2, 2, 3, 3, 0, 0, 1);
-  const double p0p2 = cross_dot(0, 1, 2, 1, 2, 3, 0, 3);
-  return p0p2 > p1p3;
-}
-
 // A quad as triangles, in the reference's kernel: the fan of four triangles around its
-// centroid (`split == false`), or the two triangles of `PMP::triangulate_faces()`.
+// centroid (`split == false`), or the two triangles of split_along_02().
 template <typename Kernel>
 struct Fan_quad
 {
@@ -148,8 +116,8 @@ bool in_box(const Point_3& x, const CGAL::Bbox_3& b)
 //
 // With a finite `bound` E as well (the error bound of the simplification algorithms,
 // `max_relative_error`), the same holds for the vertices of `ref` within E, with each quad as the
-// two triangles of `PMP::triangulate_faces()` (the triangulation on which the package measures
-// its Hausdorff error), and the quads `after` must be within E of `ref` at their sample points
+// two triangles of split_along_02() (the triangulation on which the package measures
+// its Hausdorff error and builds `ref`), and the quads `after` must be within E of `ref` at their sample points
 // (25 points on these triangles, their corners included). Applied to every change of a mesh that starts within E of
 // `ref` both ways (the input itself, whose triangles are those of `ref`, or its linear split), it
 // keeps the vertices of `ref` within E of the mesh and the samples of the mesh within E of `ref`.
@@ -308,7 +276,7 @@ private:
     return c;
   }
 
-  // Are the samples of the quad `split` (its two triangles of triangulate_faces(), the diagonal
+  // Are the samples of the quad `split` (its two triangles of split_along_02(), the diagonal
   // t[0][0] t[0][2] = t[1][0] t[1][1]) within r of the reference? The samples are the points at
   // the barycentric coordinates (i/4, j/4, k/4) of both triangles, the diagonal's once (the corners
   // included): 25 points.
