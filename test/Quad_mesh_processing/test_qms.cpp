@@ -9,6 +9,7 @@
 #include <CGAL/Quad_mesh_processing/generators.h>
 #include <CGAL/Quad_mesh_processing/hausdorff_error.h>
 #include <CGAL/Quad_mesh_processing/linear_quad_split.h>
+#include <CGAL/Quad_mesh_processing/Reference_surface.h>
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/simplify_quad_mesh.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
@@ -134,8 +135,26 @@ void test_irregular()
             << r.polychord_collapses << " polychord + " << r.diagonal_collapses << " diagonal collapses" << std::endl;
 }
 
+// The largest distance of a quad centroid of `m` to `input`, relative to the input's bounding-box
+// diagonal (the measure of the rotations' error guard).
+template <class Mesh>
+double worst_centroid_distance(const Mesh& input, const Mesh& m)
+{
+  const QMP::Reference_surface<Kernel> reference(input);
+  double worst = 0.;
+  for(auto f : faces(m))
+  {
+    double c[3] = { 0., 0., 0. };
+    for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+      for(int i = 0; i < 3; ++i) c[i] += 0.25 * get(CGAL::vertex_point, m, v)[i];
+    worst = (std::max)(worst, reference.squared_distance(Point_3(c[0], c[1], c[2])));
+  }
+  return std::sqrt(worst) / reference.bbox_diagonal();
+}
+
 // The rotations after the collapses (edge_rotations, default true): the same collapses, then
-// rotations that only cancel extraordinary vertices, within the error guard's floor.
+// rotations that only cancel extraordinary vertices, within the error guard's floor (0.01 d_B,
+// or the worst quad centroid after the collapses if farther).
 template <class Mesh>
 void test_rotations()
 {
@@ -157,18 +176,27 @@ void test_rotations()
   const auto s_off = QMP::compute_statistics(off), s_on = QMP::compute_statistics(on);
   QMP_EXPECT(s_on.valence.extraordinary < s_off.valence.extraordinary,
              what << ": " << s_off.valence.extraordinary << " -> " << s_on.valence.extraordinary << " extraordinary vertices");
-  // each rotation keeps its new quads' centroids within 0.01 d_B of the input or no farther
-  // than before; the smoothing moves the vertices back onto it
+  // each rotation keeps the centroids of its two new quads within the floor of the input or no
+  // farther than before (the quads around a moved end are not checked: without the smoothing,
+  // the worst centroid of the Surface_mesh torus goes from 0.043 to 0.061 d_B), and the
+  // smoothing moves the vertices back onto the input; the error may grow by up to the floor
+  // (measured on the mesh after the same collapses, without rotations and smoothing)
+  Mesh collapsed;
+  CGAL::copy_face_graph(input, collapsed);
+  QMP::simplify_quad_mesh(collapsed, QMP::parameters::edge_rotations(false, QMP::parameters::target_face_count(std::size_t(144)).number_of_iterations(0)));
+  const double floor = (std::max)(0.01, worst_centroid_distance(input, collapsed));
   const double h_off = QMP::hausdorff_error(input, off).relative, h_on = QMP::hausdorff_error(input, on).relative;
-  QMP_EXPECT(h_on <= h_off + 0.01, what << ": Hausdorff " << h_off << " -> " << h_on << " d_B");
+  QMP_EXPECT(h_on <= h_off + floor, what << ": Hausdorff " << h_off << " -> " << h_on << " d_B, floor " << floor);
   std::cout << what << ": " << r_on.edge_rotations << " rotations, extraordinary vertices " << s_off.valence.extraordinary
             << " -> " << s_on.valence.extraordinary << ", Hausdorff " << h_off << " -> " << h_on << " d_B, SJ min "
-            << s_off.scaled_jacobian.min << " -> " << s_on.scaled_jacobian.min << std::endl;
+            << s_off.scaled_jacobian.min << " -> " << s_on.scaled_jacobian.min << ", floor " << floor << " d_B" << std::endl;
 }
 
 // The third run of rotations, on the shaped mesh (after the smoothing and the shape passes):
 // on the split triangulated 24 x 16 torus to a quarter, QMS left 52 extraordinary vertices
-// without it (measured on Surface_mesh at commit a45d99e~1) and 48 with it.
+// without it (measured on Surface_mesh at commit a45d99e~1) and 48 with it; 38 (Surface_mesh)
+// and 39 (Polyhedron_3) since the floor of the rotations' guard is the worst quad centroid after
+// the collapses (0.01 d_B before).
 template <class Mesh>
 void test_shaped_rotations()
 {
@@ -181,7 +209,7 @@ void test_shaped_rotations()
   QMP_EXPECT_EQ(count_faces(m), std::size_t(576), what);
   expect_valid(m, 0, 0, what);
   const auto s = QMP::compute_statistics(m);
-  QMP_EXPECT(s.valence.extraordinary <= std::size_t(50), what << ": " << s.valence.extraordinary << " extraordinary vertices");
+  QMP_EXPECT(s.valence.extraordinary <= std::size_t(44), what << ": " << s.valence.extraordinary << " extraordinary vertices");
   std::cout << what << ": " << r.edge_rotations << " rotations, " << s.valence.extraordinary << " extraordinary vertices, SJ min "
             << s.scaled_jacobian.min << std::endl;
 }

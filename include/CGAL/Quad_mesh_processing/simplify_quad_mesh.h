@@ -728,17 +728,30 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   // Valence-improving rotations (not in the seed), with the chordal-error guard of qCoarsen,
   // before the smoothing and again on the smoothed mesh, whose quads pass the quality guard of
   // more chains; one more smoothing pass then puts the moved ends back on the input.
-  // The floor of the guard is 0.01 d_B, the Hausdorff bound of issue 4 (a floor of 0.006 d_B
-  // kept most rotations out of these coarser meshes: spot at 1/4, 84 extraordinary vertices
-  // after the collapses, 74 after the rotations with 0.006, 67 with 0.01, 51 without a guard
-  // but Hausdorff 0.039 -> 0.067 d_B; a floor at the worst quad centroid's distance before
-  // the rotations (0.032 d_B on spot) gave the same as no guard: the error grows where the
-  // input leaves the new quads, which the centroids do not see).
+  // The floor of the guard is 0.01 d_B (the Hausdorff bound of issue 4), or the largest
+  // distance of a quad centroid to the input after the collapses if larger: the rotations may
+  // then bring a quad's centroid as far from the input as the farthest one already is. (Spot at
+  // 1/4 kept 84 extraordinary vertices after the collapses, 74 after the rotations with a
+  // floor of 0.006, 67 with 0.01, 51 without a guard but with a Hausdorff error of 0.067 d_B
+  // instead of 0.039; this worst-centroid floor then gave the same as no guard. Since the
+  // erosion test of the smoothing, no guard gives spot 40 irregular vertices at 0.040 d_B
+  // instead of 50 at 0.037 with the 0.01 floor, but a fixed floor of 0.02 doubled bob's error
+  // (0.0061 -> 0.0116 d_B, the same 16 irregular vertices); the worst centroid of bob after
+  // its collapses is below 0.01 d_B, and bob does not change.)
   // With feature_quality_guard, a rotation may not change a quad at a feature or border vertex:
   // no constrained vertex on the quads around the six corners of the rotated pair (the moved
   // ends are two of them).
   // (no higher than max_relative_error)
-  const Rotation_error_guard<Traits> error_guard(&reference, diag, (std::min)(1e-2, max_err));
+  double worst_centroid = 0.;
+  for(face_descriptor f : faces(pmesh))
+  {
+    double c[3] = { 0., 0., 0. };
+    for(vertex_descriptor x : CGAL::vertices_around_face(halfedge(f, pmesh), pmesh))
+      for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(get(vpm, x)[i]);
+    worst_centroid = (std::max)(worst_centroid, reference.squared_distance(Point_3(c[0], c[1], c[2])));
+  }
+  const double rotation_floor = (std::max)(1e-2, diag > 0. ? std::sqrt(worst_centroid) / diag : 0.);
+  const Rotation_error_guard<Traits> error_guard(&reference, diag, (std::min)(rotation_floor, max_err));
   // (the feature and chordal tests; then, for a single rotation, the error bound)
   auto rotation_step_guard = [&](const auto& plan) {
     if(use_guard)
@@ -925,7 +938,9 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  * the mesh gets coarser. After the collapses, and again after the smoothing,
  * `improve_valences_by_edge_rotations()` cancels pairs of extraordinary vertices of opposite
  * signs with its chains of rotations; a rotation is refused when the centroid of one of its
- * new quads is farther from the input than 0.01 `d_B` and than the quads it replaces. One
+ * new quads is farther from the input than the quads it replaces and than a floor: 0.01
+ * `d_B`, or the largest distance of a quad centroid to the input after the collapses if that
+ * is larger (at most `max_relative_error`). One
  * more smoothing pass follows the second run, then the shape passes of
  * `improve_quad_shapes()`, and a third run, whose wide detours are at most 6 rotations long,
  * on the shaped mesh; if it rotates anything, one smoothing pass and the shape passes follow
