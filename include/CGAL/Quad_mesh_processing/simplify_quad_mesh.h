@@ -916,12 +916,12 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  * the input is not even planned. Since the input itself is within 0 of itself,
  * the result keeps every input vertex within `E d_B` of it and its samples
  * within `E d_B` of the input. Between the samples, the distance can be larger:
- * at E = 0.01 the measured Hausdorff error was 0.0088 on blub and 0.0061 on bob
- * at 1/4, but 0.0105 on spot, 0.0104 on libhedra's dragon and 0.0119 on
- * gargoyle (which ends at 83.7 % ideal vertices instead of 94.8 %, since the
- * bound refuses most of its polychord collapses); without it, 0.0375, 0.0138,
- * 0.0061, 0.039 and 0.032. It costs time: the dragon to 1/4 took 26 s with
- * E = 0.01 instead of 7 s.
+ * at E = 0.01 the measured Hausdorff error is 0.0088 on blub and 0.0061 on bob
+ * at 1/4, but 0.0104 on spot, 0.0100 on libhedra's dragon and 0.0104 on
+ * gargoyle (which ends at 84.6 % ideal vertices instead of 95.5 %, since the
+ * bound refuses most of its polychord collapses); without it, 0.0395, 0.0138,
+ * 0.0061, 0.039 and 0.030. It costs time: the dragon to 1/4 takes 18 s with
+ * E = 0.01 instead of 6 s.
  *
  * <b>Smoothing.</b> At the end, `smooth_quad_mesh()` relaxes the vertices
  * (`number_of_iterations` passes, default 5; 0 disables it) on the input
