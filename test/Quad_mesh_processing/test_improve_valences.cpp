@@ -296,22 +296,21 @@ void test_revert_rotation()
 {
   typedef boost::graph_traits<Mesh> GTr;
   const std::string what = std::string("revert rotation on ") + mesh_name<Mesh>();
-  auto cycles = [](const Mesh& m) { return face_cycles(m); };
   std::size_t checked = 0;
   for(const QMP::Rotation_direction d : { QMP::Rotation_direction::counterclockwise, QMP::Rotation_direction::clockwise })
   {
     Mesh m;
     QMP::make_quad_grid(5, 5, m);
-    const auto c0 = cycles(m);
+    const auto c0 = face_cycles(m);
     const auto h = interior_halfedge_near(m, 0.5, 0.5 + 1. / 10.);
     const typename GTr::vertex_descriptor a = source(h, m), b = target(h, m);
     const auto pa = get(CGAL::vertex_point, m, a), pb = get(CGAL::vertex_point, m, b);
     QMP_EXPECT(bool(QMP::rotate_quad_edge(h, d, m)), what << ": rotation refused");
-    QMP_EXPECT(cycles(m) != c0, what << ": the rotation changed nothing");
+    QMP_EXPECT(face_cycles(m) != c0, what << ": the rotation changed nothing");
     QMP::internal::Operators::revert_rotate_quad_edge(h, d, m, get(CGAL::vertex_point, m));
     put(get(CGAL::vertex_point, m), a, pa);
     put(get(CGAL::vertex_point, m), b, pb);
-    QMP_EXPECT(cycles(m) == c0, what << ": faces not restored");
+    QMP_EXPECT(face_cycles(m) == c0, what << ": faces not restored");
     QMP_EXPECT(source(h, m) == a && target(h, m) == b, what << ": the halfedge is not restored");
     QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": invalid mesh");
     QMP_EXPECT(QMP::compute_statistics(m).scaled_jacobian.min > 0.999, what << ": the grid's quads are not back");

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 #include <vector>
 #include <cstdint>
@@ -104,6 +105,26 @@ public:
     const double after = (std::max)(ref_->squared_distance(c0), ref_->squared_distance(c1));
     return after <= (std::max)(ref_->squared_distance(centroid(plan.old_quads[0])),
                                ref_->squared_distance(centroid(plan.old_quads[1])));
+  }
+
+  // The largest distance of a quad centroid of `pm` to the reference, relative to
+  // `bbox_diagonal` (0 without a reference or a diagonal): simplify_quad_mesh() raises its floor
+  // to it after the collapses.
+  template <typename PolygonMesh, typename VPM>
+  static double worst_centroid_fraction(const Reference_surface<Kernel>* reference, const PolygonMesh& pm, const VPM& vpm,
+                                        double bbox_diagonal)
+  {
+    if(!reference || !(bbox_diagonal > 0.)) return 0.;
+    double worst = 0.;
+    for(const auto f : faces(pm))
+    {
+      std::array<typename boost::property_traits<VPM>::value_type, 4> q;
+      std::size_t i = 0;
+      for(const auto x : CGAL::vertices_around_face(halfedge(f, pm), pm))
+        if(i < 4) q[i++] = get(vpm, x);
+      worst = (std::max)(worst, reference->squared_distance(centroid(q)));
+    }
+    return std::sqrt(worst) / bbox_diagonal;
   }
 
 private:

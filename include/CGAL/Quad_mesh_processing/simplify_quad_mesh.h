@@ -742,15 +742,8 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
   // no constrained vertex on the quads around the six corners of the rotated pair (the moved
   // ends are two of them).
   // (no higher than max_relative_error)
-  double worst_centroid = 0.;
-  for(face_descriptor f : faces(pmesh))
-  {
-    double c[3] = { 0., 0., 0. };
-    for(vertex_descriptor x : CGAL::vertices_around_face(halfedge(f, pmesh), pmesh))
-      for(int i = 0; i < 3; ++i) c[i] += 0.25 * CGAL::to_double(get(vpm, x)[i]);
-    worst_centroid = (std::max)(worst_centroid, reference.squared_distance(Point_3(c[0], c[1], c[2])));
-  }
-  const double rotation_floor = (std::max)(1e-2, diag > 0. ? std::sqrt(worst_centroid) / diag : 0.);
+  const double rotation_floor =
+      (std::max)(1e-2, Rotation_error_guard<Traits>::worst_centroid_fraction(&reference, pmesh, vpm, diag));
   const Rotation_error_guard<Traits> error_guard(&reference, diag, (std::min)(rotation_floor, max_err));
   // (the feature and chordal tests; then, for a single rotation, the error bound)
   auto rotation_step_guard = [&](const auto& plan) {

@@ -813,9 +813,8 @@ public:
   template <typename NamedParameters>
   std::size_t rotate_valences(const NamedParameters& np, bool wide_first = false)
   {
-    const Rotation_error_guard<GT> chordal = chordal_guard();
     return improve_valences_by_edge_rotations_if(
-        pm_, np, rotation_guard(), wide_first, [chordal](const auto& plan) { return chordal(plan); },
+        pm_, np, rotation_guard(), wide_first, chordal_guard(),
         [this](const auto& before, const auto& after) { return quads_within_bound(before, after); }, bool(bound_));
   }
 
