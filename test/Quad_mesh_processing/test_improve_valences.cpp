@@ -10,9 +10,14 @@
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/rotate_quad_edge.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/quality_guard.h>
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <string>
 #include <utility>
@@ -421,6 +426,56 @@ void test_deferred_chains()
             << std::endl;
 }
 
+// The rotations' quality guard on corners between two constrained edges: two quads {0,1,4,5},
+// {1,2,3,4} on a border bent by 14 degrees at both ends p1, p4 of their shared edge (each moved
+// out by tan(7 deg)). Either rotation of the shared edge leaves p1 in one new quad and p4 in the
+// other, each with a corner of 166 degrees between two border edges (sine 0.242), while the two
+// quads before are near rectangles: the worst quad after is above min(0.2, before) = 0.2, so only
+// the separate bound on such corners, min(0.3, 1) (none before), refuses it.
+template <class Mesh>
+void test_rotation_structural_corner()
+{
+  const std::string what = std::string("rotation onto a bent border, ") + mesh_name<Mesh>();
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  const double h = std::tan(7. * 3.14159265358979323846 / 180.);
+  std::vector<Point> pts = { Point(-1, 0, 0), Point(0, -h, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1 + h, 0), Point(-1, 1, 0) };
+  std::vector<std::vector<std::size_t>> quads = { { 0, 1, 4, 5 }, { 1, 2, 3, 4 } };
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, quads, m);
+  QMP_EXPECT(CGAL::is_valid_polygon_mesh(m) && count_faces(m) == 2, what << ": two quads");
+  halfedge_descriptor shared = boost::graph_traits<Mesh>::null_halfedge();
+  for(auto hh : halfedges(m))
+    if(!is_border_edge(hh, m)) shared = hh;
+  QMP_EXPECT(shared != boost::graph_traits<Mesh>::null_halfedge(), what << ": the shared edge");
+  const auto vpm = get(CGAL::vertex_point, m);
+  const CGAL::Constant_property_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> no_features(false);
+  for(const auto dir : { QMP::Rotation_direction::clockwise, QMP::Rotation_direction::counterclockwise })
+  {
+    bool planned = false, old_guard = false, guard = true;
+    double worst_before = 0., worst_after = 0., structural = 0.;
+    const QMP::Operation_result r = QMP::internal::Operators::rotate_quad_edge_if(shared, dir, m, CGAL::parameters::default_values(),
+                                                                                  [&](const auto& plan) {
+      planned = true;
+      const auto q = QMP::internal::Operators::edge_rotation_quality(plan, m, vpm, no_features);
+      worst_before = q.before;
+      worst_after = q.after;
+      structural = q.structural_after;
+      old_guard = q.acceptable(QMP::internal::Operators::default_rotation_quality_bound);
+      guard = QMP::internal::Operators::rotation_quality_acceptable(plan, m, vpm, no_features);
+      return false;
+    });
+    QMP_EXPECT(planned && !r, what << ": the operator plans the rotation, the test refuses it (" << r << ")");
+    QMP_EXPECT(worst_before > 0.9, what << ": near rectangles before (" << worst_before << ")");
+    QMP_EXPECT_NEAR(structural, std::sin(166. * 3.14159265358979323846 / 180.), 1e-9, what << ": the corner at p0");
+    QMP_EXPECT(worst_after >= 0.2, what << ": the worst quad after " << worst_after << " passes min(0.2, before)");
+    QMP_EXPECT(old_guard, what << ": a single bound of 0.2 accepts it");
+    QMP_EXPECT(!guard, what << ": the rotations' guard refuses the corner of 0.242 < min(0.3, 1)");
+  }
+  QMP_EXPECT_EQ(QMP::improve_valences_by_edge_rotations(m), std::size_t(0), what << ": nothing rotated");
+  QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": valid");
+}
+
 int main()
 {
   test_grid_roundtrip<SM>();
@@ -439,5 +494,7 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_wide_detours<Polyhedron>());
   test_deferred_chains<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_deferred_chains<Polyhedron>());
+  test_rotation_structural_corner<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_rotation_structural_corner<Polyhedron>());
   return report("test_improve_valences");
 }

@@ -249,8 +249,7 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
   // chain with `defer`, the test is step_accept() and the changed quads are recorded
   auto guarded = [&](halfedge_descriptor h, Rotation_direction dir, bool in_chain) {
     return Operators::rotate_quad_edge_if(h, dir, pmesh, op_np, [&](const auto& plan) {
-      const bool ok = Operators::edge_rotation_quality(plan, pmesh, vpm, ecm)
-                          .acceptable(Operators::default_rotation_quality_bound) &&
+      const bool ok = Operators::rotation_quality_acceptable(plan, pmesh, vpm, ecm) &&
                       ((defer && in_chain) ? bool(step_accept(plan)) : bool(accept(plan)));
       if(ok)
       {
@@ -708,10 +707,12 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
  * edges into quads with a flat corner (fandisk remeshed to 5,000 quads: the
  * base mesh went from no quad below 0.1 to 7, each split into children with a
  * corner of almost 180 degrees). The corners between two feature or border
- * edges of the two quads are compared on their own in the same way (as in
- * `qcoarsen()`: a bad quad must not excuse a flat corner that no smoothing can
- * move); every rotation of a chain is guarded, and undoing one restores the
- * previous quads.
+ * edges of the two quads are compared on their own (as in `qcoarsen()`: a bad
+ * quad must not excuse a flat corner that no smoothing can move), against
+ * `min(0.3, the worst of them before)`, the bound of the deletions: with 0.2,
+ * the rotations left corners of 0.23 between two feature edges on the fandisk
+ * split (see the manual); every rotation of a chain is guarded, and undoing
+ * one restores the previous quads.
  * Deterministic: edges are visited in the order of `edges(pmesh)`.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)

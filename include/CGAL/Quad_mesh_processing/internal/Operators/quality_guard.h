@@ -42,9 +42,11 @@ struct Quality_change
   // the worst corner terms of scaled_jacobian() between two constrained edges (1: none, or not measured)
   double structural_before = 1.;
   double structural_after = 1.;
-  bool acceptable(double bound = default_quality_bound) const
+  bool acceptable(double bound = default_quality_bound) const { return acceptable(bound, bound); }
+  // with a bound of its own for the structural corners
+  bool acceptable(double bound, double structural_bound) const
   {
-    return after >= (std::min)(bound, before) && structural_after >= (std::min)(bound, structural_before);
+    return after >= (std::min)(bound, before) && structural_after >= (std::min)(structural_bound, structural_before);
   }
 };
 
@@ -306,6 +308,20 @@ Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point
   return q;
 }
 
+// The quality guard of the edge rotations (improve_valences_by_edge_rotations() and qCoarsen's
+// own rotations): the two new quads and the outside quads whose corners move at least
+// min(0.2, the worst before), and the structural corners of the new quads at least min(0.3, the
+// worst of the old ones), the bound of the deletions and of the smoothing. A rotation's new
+// structural corner is as permanent as a deletion's (no smoothing moves its three vertices off
+// their curves), and 0.2 let corners of 0.245 and 0.229 through on fandisk (split, shuffled and
+// simplified by qcoarsen() to 1/4 with its sharp edges: the worst quads of the results, against
+// 0.300 with the bound of 0.3; see the manual).
+template <typename PolygonMesh, typename Point, typename VPM, typename ECM>
+bool rotation_quality_acceptable(const Edge_rotation_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
+                                 const ECM& ecm)
+{
+  return edge_rotation_quality(plan, pm, vpm, ecm).acceptable(default_rotation_quality_bound, default_quality_bound);
+}
 
 // The guard's measure of a planned deletion, by the type of its plan (QMS's acceptance test).
 template <typename PolygonMesh, typename VPM, typename Point>

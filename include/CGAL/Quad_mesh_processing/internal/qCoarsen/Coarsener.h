@@ -1373,8 +1373,8 @@ public:
   }
 
   // applies the better valence-improving rotation of edge(h) if the operator accepts it and
-  // the worst scaled Jacobian of the two new quads is at least min(rotation_quality_, the
-  // worst of the two old ones); the touched vertices are appended to touched
+  // it passes the rotations' quality guard (Operators::rotation_quality_acceptable()); the
+  // touched vertices are appended to touched
   bool try_rotate(halfedge_descriptor h, std::vector<vertex_descriptor>* touched)
   {
     if(is_border(h, pm_) || is_border(opposite(h, pm_), pm_) || get(ecm_, edge(h, pm_))) return false;
@@ -1401,7 +1401,7 @@ public:
           h, s == 1 ? Rotation_direction::counterclockwise : Rotation_direction::clockwise, pm_, vpm_, ecm_, gt_, plan,
           relax);
       if(!r) { ++report_.rotation_refusals; continue; }
-      if(!Operators::edge_rotation_quality(plan, pm_, vpm_, ecm_).acceptable(rotation_quality_)) { ++report_.rotation_quality_refusals; continue; }
+      if(!Operators::rotation_quality_acceptable(plan, pm_, vpm_, ecm_)) { ++report_.rotation_quality_refusals; continue; }
       if(!within_bound(plan)) continue;
       Operators::apply_rotate_quad_edge(plan, pm_, vpm_);
       for(std::size_t i : { std::size_t(0), std::size_t(3), std::size_t(s), std::size_t(s) + 3 }) refresh_info(plan.hex[i]);
@@ -1736,7 +1736,6 @@ private:
   Vec bbox_lo_{ { 0., 0., 0. } }, bbox_hi_{ { 0., 0., 0. } }; // the input's bounding box
   double diag_ = 1.; // its diagonal
   static constexpr double quality_bound_ = Operators::default_quality_bound;
-  static constexpr double rotation_quality_ = Operators::default_rotation_quality_bound;
   std::array<double, 17> irregular_pow_; // irregular_factor^k for k = -8..8
   std::size_t nfaces_ = 0;
   std::uint64_t version_ = 0, stamp_ = 0, update_ = 0, vstamp_count_ = 0, push_count_ = 0;
