@@ -426,6 +426,22 @@ void test_deferred_chains()
             << std::endl;
 }
 
+// Builds the two quads `quads` on the points `pts` (xy plane) into m and returns a halfedge of
+// their shared edge.
+template <class Mesh, class Point>
+typename boost::graph_traits<Mesh>::halfedge_descriptor two_quads(const std::vector<Point>& pts,
+                                                                  const std::vector<std::vector<std::size_t>>& quads,
+                                                                  Mesh& m, const std::string& what)
+{
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, quads, m);
+  QMP_EXPECT(CGAL::is_valid_polygon_mesh(m) && count_faces(m) == 2, what << ": two quads");
+  typename boost::graph_traits<Mesh>::halfedge_descriptor shared = boost::graph_traits<Mesh>::null_halfedge();
+  for(auto hh : halfedges(m))
+    if(!is_border_edge(hh, m)) shared = hh;
+  QMP_EXPECT(shared != boost::graph_traits<Mesh>::null_halfedge(), what << ": the shared edge");
+  return shared;
+}
+
 // The rotations' quality guard on corners between two constrained edges: two quads {0,1,4,5},
 // {1,2,3,4} on a border bent by 14 degrees at both ends p1, p4 of their shared edge (each moved
 // out by tan(7 deg)). Either rotation of the shared edge leaves p1 in one new quad and p4 in the
@@ -442,12 +458,7 @@ void test_rotation_structural_corner()
   std::vector<Point> pts = { Point(-1, 0, 0), Point(0, -h, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1 + h, 0), Point(-1, 1, 0) };
   std::vector<std::vector<std::size_t>> quads = { { 0, 1, 4, 5 }, { 1, 2, 3, 4 } };
   Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, quads, m);
-  QMP_EXPECT(CGAL::is_valid_polygon_mesh(m) && count_faces(m) == 2, what << ": two quads");
-  halfedge_descriptor shared = boost::graph_traits<Mesh>::null_halfedge();
-  for(auto hh : halfedges(m))
-    if(!is_border_edge(hh, m)) shared = hh;
-  QMP_EXPECT(shared != boost::graph_traits<Mesh>::null_halfedge(), what << ": the shared edge");
+  const halfedge_descriptor shared = two_quads(pts, quads, m, what);
   const auto vpm = get(CGAL::vertex_point, m);
   const CGAL::Constant_property_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> no_features(false);
   for(const auto dir : { QMP::Rotation_direction::clockwise, QMP::Rotation_direction::counterclockwise })
@@ -476,6 +487,64 @@ void test_rotation_structural_corner()
   QMP_EXPECT(QMP::check_mesh_validity(m).is_valid_quad_mesh(), what << ": valid");
 }
 
+// The count of bad corners in the rotations' guard: two quads {0,1,2,3}, {3,4,5,0} on a border
+// whose points 1, 2, 3, 4 are almost on a line, the old quad having one corner of about eps at 2.
+// The rotation onto the diagonal 1-4 makes the quad (1, 2, 3, 4), whose four corners are all
+// about eps (a quad of no width along the border: the fold of the anchor remesh), and whose worst
+// corner is the old one at 2, so min(0.2, before) accepts it; the guard refuses it for its four
+// corners below 0.2 where there was one. The other rotation (diagonal 2-5) leaves one bad corner
+// (2 eps at 3) and passes.
+template <class Mesh>
+void test_rotation_degenerate_quad()
+{
+  const std::string what = std::string("rotation into a thin quad, ") + mesh_name<Mesh>();
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  const double eps = 1e-3;
+  std::vector<Point> pts = { Point(1, 2, 0), Point(0, 0, 0), Point(1, -eps, 0), Point(2, -eps, 0), Point(3, eps, 0), Point(3, 2, 0) };
+  std::vector<std::vector<std::size_t>> quads = { { 0, 1, 2, 3 }, { 3, 4, 5, 0 } };
+  Mesh m;
+  const halfedge_descriptor shared = two_quads(pts, quads, m, what);
+  const auto vpm = get(CGAL::vertex_point, m);
+  const CGAL::Constant_property_map<typename boost::graph_traits<Mesh>::edge_descriptor, bool> no_features(false);
+  std::size_t thin = 0, other = 0;
+  for(const auto dir : { QMP::Rotation_direction::clockwise, QMP::Rotation_direction::counterclockwise })
+  {
+    bool planned = false, old_guard = false, guard = false, is_thin = false;
+    std::size_t low_before = 0, low_after = 0;
+    QMP::internal::Operators::rotate_quad_edge_if(shared, dir, m, CGAL::parameters::default_values(), [&](const auto& plan) {
+      planned = true;
+      const auto q = QMP::internal::Operators::edge_rotation_quality(plan, m, vpm, no_features);
+      old_guard = q.acceptable(QMP::internal::Operators::default_rotation_quality_bound, QMP::internal::Operators::default_quality_bound);
+      guard = QMP::internal::Operators::rotation_quality_acceptable(plan, m, vpm, no_features);
+      low_before = q.low_before;
+      low_after = q.low_after;
+      for(const auto& quad : plan.new_quads)
+      {
+        const std::array<double, 4> c = QMP::internal::corner_scaled_jacobians(quad);
+        is_thin = is_thin || (c[0] < 0.01 && c[1] < 0.01 && c[2] < 0.01 && c[3] < 0.01);
+      }
+      return false;
+    });
+    QMP_EXPECT(planned, what << ": the operator plans both rotations");
+    QMP_EXPECT(old_guard, what << ": min(bound, before) accepts both");
+    if(is_thin)
+    {
+      ++thin;
+      QMP_EXPECT_EQ(low_before, std::size_t(1), what << ": one bad corner before");
+      QMP_EXPECT_EQ(low_after, std::size_t(4), what << ": four in the thin quad");
+      QMP_EXPECT(!guard, what << ": the guard refuses the thin quad");
+    }
+    else
+    {
+      ++other;
+      QMP_EXPECT_EQ(low_after, std::size_t(1), what << ": one bad corner after the other rotation");
+      QMP_EXPECT(guard, what << ": the guard accepts the other rotation");
+    }
+  }
+  QMP_EXPECT(thin == 1 && other == 1, what << ": one rotation of each kind (" << thin << ", " << other << ")");
+}
+
 int main()
 {
   test_grid_roundtrip<SM>();
@@ -496,5 +565,7 @@ int main()
   QMP_ALSO_ON_POLYHEDRON(test_deferred_chains<Polyhedron>());
   test_rotation_structural_corner<SM>();
   QMP_ALSO_ON_POLYHEDRON(test_rotation_structural_corner<Polyhedron>());
+  test_rotation_degenerate_quad<SM>();
+  QMP_ALSO_ON_POLYHEDRON(test_rotation_degenerate_quad<Polyhedron>());
   return report("test_improve_valences");
 }

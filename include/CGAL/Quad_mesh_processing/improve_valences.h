@@ -711,8 +711,13 @@ std::size_t improve_valences_by_edge_rotations_if(PolygonMesh& pmesh, const Name
  * quad must not excuse a flat corner that no smoothing can move), against
  * `min(0.3, the worst of them before)`, the bound of the deletions: with 0.2,
  * the rotations left corners of 0.23 between two feature edges on the fandisk
- * split (see the manual); every rotation of a chain is guarded, and undoing
- * one restores the previous quads.
+ * split (see the manual). When the worst corner after is below 0.2, the
+ * number of corners below 0.2 may not grow either: a worst corner kept as bad
+ * as before does not excuse more bad corners (on the QMS base of `anchor.off`
+ * remeshed to 5,000 quads, a rotation next to a flat corner on a straight
+ * feature line made a quad of four nearly collinear vertices, whose children
+ * were folded onto their neighbours). Every rotation of a chain is guarded,
+ * and undoing one restores the previous quads.
  * Deterministic: edges are visited in the order of `edges(pmesh)`.
  *
  * \tparam PolygonMesh a model of `MutableFaceGraph` (tested with `Surface_mesh` and `Polyhedron_3`)

@@ -42,6 +42,9 @@ struct Quality_change
   // the worst corner terms of scaled_jacobian() between two constrained edges (1: none, or not measured)
   double structural_before = 1.;
   double structural_after = 1.;
+  // the corners below default_rotation_quality_bound (counted by edge_rotation_quality() only)
+  std::size_t low_before = 0;
+  std::size_t low_after = 0;
   bool acceptable(double bound = default_quality_bound) const { return acceptable(bound, bound); }
   // with a bound of its own for the structural corners
   bool acceptable(double bound, double structural_bound) const
@@ -290,8 +293,15 @@ Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point
                                      const VPM& vpm, const ECM& ecm)
 {
   Quality_change q;
-  for(const auto& p : plan.old_quads) q.before = (std::min)(q.before, scaled_jacobian(p));
-  for(const auto& p : plan.new_quads) q.after = (std::min)(q.after, scaled_jacobian(p));
+  auto measure = [](const std::array<Point, 4>& p, double& worst, std::size_t& low) {
+    for(double x : internal::corner_scaled_jacobians(p))
+    {
+      worst = (std::min)(worst, x);
+      if(x < default_rotation_quality_bound) ++low;
+    }
+  };
+  for(const auto& p : plan.old_quads) measure(p, q.before, q.low_before);
+  for(const auto& p : plan.new_quads) measure(p, q.after, q.low_after);
   std::array<bool, 6> c;
   for(std::size_t i = 0; i < 6; ++i) c[i] = is_constrained_edge(plan.H[i], pm, ecm);
   // old quads (hex0..hex3) and (hex3..hex0), new ones from hex[s] and hex[s+3]; the rotated
@@ -315,12 +325,17 @@ Quality_change edge_rotation_quality(const Edge_rotation_plan<PolygonMesh, Point
 // structural corner is as permanent as a deletion's (no smoothing moves its three vertices off
 // their curves), and 0.2 let corners of 0.245 and 0.229 through on fandisk (split, shuffled and
 // simplified by qcoarsen() to 1/4 with its sharp edges: the worst quads of the results, against
-// 0.300 with the bound of 0.3; see the manual).
+// 0.300 with the bound of 0.3; see the manual). Below 0.2, the number of corners below 0.2 may
+// not grow: next to a flat structural corner (worst before about 0), min(0.2, before) accepted a
+// new quad of four nearly collinear vertices along a straight feature line of anchor.off's remesh
+// base, whose split children were folded onto their neighbours (dihedral angles of 180 degrees).
 template <typename PolygonMesh, typename Point, typename VPM, typename ECM>
 bool rotation_quality_acceptable(const Edge_rotation_plan<PolygonMesh, Point>& plan, const PolygonMesh& pm, const VPM& vpm,
                                  const ECM& ecm)
 {
-  return edge_rotation_quality(plan, pm, vpm, ecm).acceptable(default_rotation_quality_bound, default_quality_bound);
+  const Quality_change q = edge_rotation_quality(plan, pm, vpm, ecm);
+  return q.acceptable(default_rotation_quality_bound, default_quality_bound) &&
+         (q.after >= default_rotation_quality_bound || q.low_after <= q.low_before);
 }
 
 // The guard's measure of a planned deletion, by the type of its plan (QMS's acceptance test).
