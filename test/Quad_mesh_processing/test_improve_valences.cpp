@@ -478,7 +478,7 @@ void test_rotation_structural_corner()
     });
     QMP_EXPECT(planned && !r, what << ": the operator plans the rotation, the test refuses it (" << r << ")");
     QMP_EXPECT(worst_before > 0.9, what << ": near rectangles before (" << worst_before << ")");
-    QMP_EXPECT_NEAR(structural, std::sin(166. * 3.14159265358979323846 / 180.), 1e-9, what << ": the corner at p0");
+    QMP_EXPECT_NEAR(structural, std::sin(166. * 3.14159265358979323846 / 180.), 1e-9, what << ": the corners at p1 and p4");
     QMP_EXPECT(worst_after >= 0.2, what << ": the worst quad after " << worst_after << " passes min(0.2, before)");
     QMP_EXPECT(old_guard, what << ": a single bound of 0.2 accepts it");
     QMP_EXPECT(!guard, what << ": the rotations' guard refuses the corner of 0.242 < min(0.3, 1)");

@@ -10,6 +10,7 @@
 #include <CGAL/Quad_mesh_processing/mesh_validity.h>
 #include <CGAL/Quad_mesh_processing/remesh_by_simplification.h>
 #include <CGAL/Quad_mesh_processing/statistics.h>
+#include <CGAL/Quad_mesh_processing/internal/Operators/operator_helpers.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -26,28 +27,17 @@
 namespace QMP = CGAL::Quad_mesh_processing;
 using namespace qmp_test;
 
-// The largest angle in degrees between the normals of two quads sharing an edge (the normal of
-// scaled_jacobian(): the cross product of the diagonals). A quad folded onto its neighbour (a
-// thin quad along a feature curve, split into children) gives about 180, which no per-quad
+// The largest angle in degrees between the reference normals (quad_reference_normal(): the
+// cross product of the diagonals) of two quads sharing an edge. A quad folded onto its neighbour
+// (a thin quad along a feature curve, split into children) gives about 180, which no per-quad
 // measure sees.
 template <class Mesh>
 double max_dihedral(const Mesh& m)
 {
   const auto vpm = get(CGAL::vertex_point, m);
   auto normal = [&](typename boost::graph_traits<Mesh>::face_descriptor f) {
-    std::array<std::array<double, 3>, 4> p;
-    std::size_t i = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
-    {
-      if(i < 4)
-        for(int k = 0; k < 3; ++k) p[i][std::size_t(k)] = CGAL::to_double(get(vpm, source(h, m))[k]);
-      ++i;
-    }
-    std::array<double, 3> a, b;
-    for(std::size_t k = 0; k < 3; ++k) { a[k] = p[2][k] - p[0][k]; b[k] = p[3][k] - p[1][k]; }
-    std::array<double, 3> n = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for(double& c : n) c = l > 0. ? c / l : 0.;
+    std::array<double, 3> n{ { 0., 0., 0. } };
+    QMP::internal::Operators::quad_reference_normal(QMP::internal::Operators::quad_points(f, m, vpm), n);
     return n;
   };
   double worst = 0.;
@@ -56,7 +46,8 @@ double max_dihedral(const Mesh& m)
     const auto h = halfedge(e, m);
     if(is_border_edge(h, m)) continue;
     const auto n1 = normal(face(h, m)), n2 = normal(face(opposite(h, m), m));
-    const double c = (std::max)(-1., (std::min)(1., n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]));
+    const double l = std::sqrt((n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]) * (n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]));
+    const double c = l > 0. ? (std::max)(-1., (std::min)(1., (n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) / l)) : -1.;
     worst = (std::max)(worst, std::acos(c) * 180. / 3.14159265358979323846);
   }
   return worst;
@@ -82,8 +73,8 @@ void test_torus(QMP::Simplification_method method, const char* mname)
   QMP_EXPECT(r.final_faces >= 548 && r.final_faces <= 604, what << ": " << r.final_faces << " quads for 576");
   const auto s = QMP::compute_statistics(out);
   QMP_EXPECT(s.scaled_jacobian.min > 0., what << ": SJ min " << s.scaled_jacobian.min);
-  QMP_EXPECT(max_dihedral(out) < 90., what << ": no fold (largest angle between neighbouring quads " << max_dihedral(out)
-                                           << " degrees)");
+  const double fold = max_dihedral(out);
+  QMP_EXPECT(fold < 90., what << ": no fold (largest angle between neighbouring quads " << fold << " degrees)");
   const QMP::Hausdorff_error h = QMP::hausdorff_error(input, out, 20000);
   // QMS and qCoarsen favour valences over geometry (alpha_v = 0.9): with 576 quads the tube
   // keeps few quads around, and the chordal error dominates (0.021 d_B measured with
@@ -180,8 +171,8 @@ QMP::Quad_mesh_statistics test_cube_features(double factor, bool use_default, co
     QMP_EXPECT(r.final_faces >= 570 && r.final_faces <= 630, what << ": " << r.final_faces << " quads for 600");
   const auto s = QMP::compute_statistics(out);
   QMP_EXPECT(s.scaled_jacobian.min > 0., what << ": SJ min " << s.scaled_jacobian.min);
-  QMP_EXPECT(max_dihedral(out) < 120., what << ": no fold (largest angle between neighbouring quads " << max_dihedral(out)
-                                            << " degrees; the cube's 90)");
+  const double fold = max_dihedral(out);
+  QMP_EXPECT(fold < 120., what << ": no fold (largest angle between neighbouring quads " << fold << " degrees; the cube's 90)");
   const QMP::Hausdorff_error h = QMP::hausdorff_error(input, out, 20000);
   QMP_EXPECT(h.relative < 0.02, what << ": Hausdorff " << h.relative << " d_B");
   std::cout << what << ": " << r.preprocessed_faces << " triangles -> " << r.split_faces << " -> " << r.simplified_faces
