@@ -16,7 +16,14 @@
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <algorithm>
+#include <array>
 #include <map>
+#include <random>
+#include <set>
+#include <vector>
 
 namespace qmp_test {
 
@@ -76,6 +83,49 @@ Soup to_soup(const Mesh& m)
     s.faces.push_back(F);
   }
   return s;
+}
+
+/// `out` receives `m` in another layout, the same points and faces: the vertices renumbered and
+/// the faces reordered by permutations drawn from `seed`, and each face's corner list rotated by
+/// a number of steps drawn from it (the orientation is kept). `out` must be empty.
+template <class Mesh>
+void shuffled_copy(const Mesh& m, unsigned int seed, Mesh& out)
+{
+  const Soup s = to_soup(m);
+  std::mt19937 rng(seed);
+  auto below = [&rng](std::size_t n) { return std::size_t(rng() % n); }; // not uniform: any draw will do
+  std::vector<std::size_t> index(s.points.size());
+  for(std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+  for(std::size_t i = index.size(); i > 1; --i) std::swap(index[i - 1], index[below(i)]);
+  std::vector<Point_3> points(s.points.size());
+  for(std::size_t i = 0; i < index.size(); ++i) points[index[i]] = Point_3(s.points[i][0], s.points[i][1], s.points[i][2]);
+  std::vector<std::vector<std::size_t>> faces;
+  for(const auto& f : s.faces)
+  {
+    std::vector<std::size_t> g;
+    for(std::size_t i : f) g.push_back(index[i]);
+    std::rotate(g.begin(), g.begin() + long(below(g.size())), g.end());
+    faces.push_back(g);
+  }
+  for(std::size_t i = faces.size(); i > 1; --i) std::swap(faces[i - 1], faces[below(i)]);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, out);
+}
+
+/// The faces of `m` as cycles of points, each from its smallest point, in a multiset: two meshes
+/// with the same result give the same value whatever their layouts.
+template <class Mesh>
+std::multiset<std::vector<std::array<double, 3>>> canonical_faces(const Mesh& m)
+{
+  const Soup s = to_soup(m);
+  std::multiset<std::vector<std::array<double, 3>>> r;
+  for(const auto& f : s.faces)
+  {
+    std::vector<std::array<double, 3>> c;
+    for(std::size_t i : f) c.push_back(s.points[i]);
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    r.insert(c);
+  }
+  return r;
 }
 
 /// The statistics of the package agree with the independent computation of test_util.h

@@ -588,16 +588,16 @@ void test_shape_iterations()
 // The geometric error factor of the cost (geometric_error_scale): on a flat grid with a narrow bump,
 // simplified to 1/4, the quadric error keeps the operations off the bump, so the Hausdorff error is
 // much lower than with the factor left out (0); a negative or NaN scale is rejected.
-// the 32 x 32 grid of side 32 with a Gaussian bump of height 5 centred at (10, 12)
+// the 32 x 32 grid of side 32 with a Gaussian bump of height 5 centred at (cx, cy)
 template <class Mesh>
-void make_bump_grid(Mesh& m)
+void make_bump_grid(Mesh& m, double cx = 10., double cy = 12.)
 {
   QMP::make_quad_grid(32, 32, m, 32., 32.);
   auto vpm = get(CGAL::vertex_point, m);
   for(auto v : vertices(m))
   {
     const auto p = get(vpm, v);
-    const double x = CGAL::to_double(p.x()) - 10., y = CGAL::to_double(p.y()) - 12.;
+    const double x = CGAL::to_double(p.x()) - cx, y = CGAL::to_double(p.y()) - cy;
     put(vpm, v, typename boost::property_traits<decltype(vpm)>::value_type(p.x(), p.y(), 5. * std::exp(-(x * x + y * y) / 8.)));
   }
 }
@@ -621,7 +621,9 @@ void test_geometric_error()
   const double e1 = QMP::hausdorff_error(input, with, 20000).relative;
   const double e0 = QMP::hausdorff_error(input, without, 20000).relative;
   std::cout << what << ": Hausdorff " << e1 << " d_B with the factor, " << e0 << " without" << std::endl;
-  // measured 0.0136 and 0.0302 d_B (both mesh types)
+  // measured 0.0136 and 0.0302 d_B (both mesh types) before the spatially sorted copy was made
+  // independent of the layout; since then 0.0091 and 0.0270 (Surface_mesh), 0.0080 and 0.0270
+  // (Polyhedron_3)
   QMP_EXPECT(e1 < 0.6 * e0, what << ": the factor should lower the Hausdorff error by 40 %: " << e1 << " vs " << e0);
   auto expect_rejected = [&](const auto& np, const std::string& setting) {
     bool thrown = false;
@@ -847,16 +849,99 @@ void test_spatial_sorting()
 // max_wide_detour_chain_length: the wide detours of the last round of rotations keep every
 // invariant of run_checked() and leave fewer irregular vertices than without them (the grid
 // with a bump, make_bump_grid(), to 1/4); the default is the run with 6.
+// Layout independence: the spatially sorted copy depends only on the points and the
+// connectivity, so the same mesh in another layout (vertices renumbered, faces reordered,
+// each face's corners rotated: what another file of the same mesh gives) is simplified to the
+// same faces. On a split icosahedron and, with feature edges, on the split of a triangulated
+// cube, whose planes hold runs of equal coordinates (the Hilbert sort splits such runs by the
+// order it is given). Before the orders were made canonical, the fandisk split in ten layouts
+// gave 92.37-92.94 % ideal vertices at 1/4.
+template <class Mesh>
+void test_layout_independence()
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  const std::string name = mesh_name<Mesh>();
+  auto make_icosahedron = [](Mesh& m) { QMP::make_split_icosahedron(3, m); };
+  auto make_cube = [](Mesh& m) {
+    QMP::make_quad_cube(4, m, 4.);
+    CGAL::Polygon_mesh_processing::triangulate_faces(m);
+    QMP::linear_quad_split(m);
+  };
+  for(int shape = 0; shape < 2; ++shape)
+  {
+    const bool features = shape == 1;
+    const std::string what = std::string(features ? "split cube with features" : "split icosahedron") + ", " + name;
+    Mesh base;
+    if(features) make_cube(base);
+    else make_icosahedron(base);
+    // the work copies of two layouts are the same mesh element by element
+    {
+      Mesh other;
+      shuffled_copy(base, 7u, other);
+      Mesh a = base;
+      QMP::internal::Spatially_sorted_copy<Mesh> sa(a, get(CGAL::vertex_point, a), Kernel());
+      QMP::internal::Spatially_sorted_copy<Mesh> sb(other, get(CGAL::vertex_point, other), Kernel());
+      const Soup wa = to_soup(sa.work()), wb = to_soup(sb.work());
+      QMP_EXPECT(wa.points == wb.points, what << ": the copies have their vertices in the same order");
+      QMP_EXPECT(wa.faces == wb.faces, what << ": the copies have the same faces from the same halfedges");
+      auto vertex_halfedges = [](Mesh& w) {
+        std::vector<std::array<double, 3>> r;
+        for(vertex_descriptor v : vertices(w))
+        {
+          const auto p = get(CGAL::vertex_point, w, source(halfedge(v, w), w));
+          r.push_back({ p.x(), p.y(), p.z() });
+        }
+        return r;
+      };
+      QMP_EXPECT(vertex_halfedges(sa.work()) == vertex_halfedges(sb.work()),
+                 what << ": the vertices of the copies hold the same halfedges");
+    }
+    // and the simplified meshes are the same, in four layouts
+    std::multiset<std::vector<std::array<double, 3>>> reference;
+    std::set<std::pair<std::array<double, 3>, std::array<double, 3>>> reference_features;
+    for(unsigned int seed : { 0u, 1u, 2u, 3u })
+    {
+      Mesh m;
+      if(seed == 0) m = base;
+      else shuffled_copy(base, seed, m);
+      auto ecm = get(CGAL::dynamic_edge_property_t<bool>(), m);
+      for(auto e : edges(m)) put(ecm, e, false);
+      if(features) CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 30., ecm);
+      const std::size_t goal = count_faces(m) / 4;
+      run_checked(m, what + ", layout " + std::to_string(seed), goal,
+                  QMP::parameters::target_face_count(goal, CGAL::parameters::edge_is_constrained_map(ecm)));
+      std::set<std::pair<std::array<double, 3>, std::array<double, 3>>> fe;
+      for(auto e : edges(m))
+        if(get(ecm, e))
+        {
+          const auto p = get(CGAL::vertex_point, m, source(e, m)), q = get(CGAL::vertex_point, m, target(e, m));
+          std::array<double, 3> a{ { p.x(), p.y(), p.z() } }, b{ { q.x(), q.y(), q.z() } };
+          if(b < a) std::swap(a, b);
+          fe.insert(std::make_pair(a, b));
+        }
+      if(seed == 0)
+      {
+        reference = canonical_faces(m);
+        reference_features = fe;
+        QMP_EXPECT(features == !fe.empty(), what << ": feature edges after the run");
+        continue;
+      }
+      QMP_EXPECT(canonical_faces(m) == reference, what << ": layout " << seed << " gives the faces of the first layout");
+      QMP_EXPECT(fe == reference_features, what << ": layout " << seed << " gives the feature edges of the first layout");
+    }
+  }
+}
+
 template <class Mesh>
 void test_wide_detours()
 {
-  const std::string what = std::string("wide detours, grid 32x32 with a bump, ") + mesh_name<Mesh>();
+  const std::string what = std::string("wide detours, grid 32x32 with a centred bump, ") + mesh_name<Mesh>();
   Mesh with, without, by_default, six;
-  make_bump_grid(with);
+  make_bump_grid(with, 16., 16.);
   without = with;
   by_default = with;
   six = with;
-  const std::size_t target = count_faces(with) / 4;
+  const std::size_t target = count_faces(with) / 5;
   QMP::Simplification_report r0, r1, rd, r6;
   const auto s0 = run_checked(without, what + " off", target,
                               QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(0u)), &r0);
@@ -865,10 +950,12 @@ void test_wide_detours()
   const auto s6 = run_checked(six, what + " 6", target,
                               QMP::parameters::target_face_count(target, QMP::parameters::max_wide_detour_chain_length(6u)), &r6);
   const auto sd = run_checked(by_default, what + " default", target, QMP::parameters::target_face_count(target), &rd);
-  // measured 15 -> 13 (both mesh types)
+  // measured 12 -> 5 (6) and 9 (10) on Surface_mesh, 12 -> 5 and 8 on Polyhedron_3 (the bump at
+  // (10, 12) to 1/4 gave 15 -> 13 before the spatially sorted copy was made independent of the
+  // layout, and no change since: its path now leaves no irregular vertex a wide detour removes)
   QMP_EXPECT(s1.valence.extraordinary < s0.valence.extraordinary,
              what << ": " << s0.valence.extraordinary << " -> " << s1.valence.extraordinary << " irregular vertices");
-  QMP_EXPECT(s6.valence.extraordinary <= s0.valence.extraordinary,
+  QMP_EXPECT(s6.valence.extraordinary < s0.valence.extraordinary,
              what << ": " << s0.valence.extraordinary << " -> " << s6.valence.extraordinary << " irregular vertices with 6");
   QMP_EXPECT_EQ(sd.valence.extraordinary, s6.valence.extraordinary, what << ": the default is 6");
   QMP_EXPECT_EQ(rd.edge_rotations, r6.edge_rotations, what << ": the default is 6");
@@ -1017,6 +1104,7 @@ void run_all()
   test_determinism_and_cancel<Mesh>();
   test_concurrency<Mesh>();
   test_spatial_sorting<Mesh>();
+  test_layout_independence<Mesh>();
   test_wide_detours<Mesh>();
   test_partition<Mesh>();
 }

@@ -289,6 +289,32 @@ void test_determinism_and_cancel()
                                                                    << " quads), " << name);
   }
 
+  // The same mesh in other layouts (vertices renumbered, faces reordered, corners rotated, as
+  // another file of it) gives the same faces: the spatially sorted copy depends only on the points
+  // and the connectivity. The triangulated, split cube has runs of equal coordinates, which the
+  // Hilbert sort splits by the order it is given.
+  {
+    auto make = [](Mesh& m) {
+      QMP::make_quad_cube(4, m);
+      CGAL::Polygon_mesh_processing::triangulate_faces(m);
+      QMP::linear_quad_split(m);
+    };
+    Mesh base;
+    make(base);
+    const std::size_t goal = count_faces(base) / 4;
+    Mesh first = base;
+    QMP::simplify_quad_mesh(first, QMP::parameters::target_face_count(goal));
+    const auto reference = canonical_faces(first);
+    for(unsigned int seed : { 1u, 2u, 3u })
+    {
+      Mesh m;
+      shuffled_copy(base, seed, m);
+      QMP::simplify_quad_mesh(m, QMP::parameters::target_face_count(goal));
+      QMP_EXPECT(canonical_faces(m) == reference, "layout " << seed << " gives the faces of the first layout ("
+                                                            << count_faces(m) << " and " << count_faces(first) << " quads), " << name);
+    }
+  }
+
   Mesh c;
   QMP::make_quad_cube(5, c);
   std::size_t calls = 0, last = 0;

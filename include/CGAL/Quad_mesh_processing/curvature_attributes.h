@@ -274,8 +274,9 @@ namespace Curvature {
 
 // The attributes of compute_curvature_attributes(), fast variant used by qcoarsen(): the
 // curvatures are estimated only at a set of vertices that touches every face (chosen greedily
-// in the order of faces(pmesh): the first corner of a face without estimated corner; about a
-// quarter of the vertices of a regular quad mesh), with a degree-2 jet on `neighbors`
+// in the order of faces(pmesh): for a face without an estimated corner, its corner that touches
+// the most such faces; every original vertex of a linear quad split, a sixth of its vertices,
+// and about a quarter of the vertices of a regular quad mesh), with a degree-2 jet on `neighbors`
 // neighbours (the kd-tree holds all the vertices); each face averages its estimated corners.
 template <typename PolygonMesh, typename ImportanceMap, typename AlignmentMap, typename VPM, typename Kernel>
 void fast_face_attributes(const PolygonMesh& pmesh, ImportanceMap importance, AlignmentMap alignment,
@@ -289,15 +290,30 @@ void fast_face_attributes(const PolygonMesh& pmesh, ImportanceMap importance, Al
   for(std::size_t i = 0; i < vs.size(); ++i) put(index, vs[i], i);
   const std::size_t none = std::size_t(-1);
   std::vector<std::size_t> slot(vs.size(), none), at;
+  auto covered = [&](typename boost::graph_traits<PolygonMesh>::face_descriptor f) {
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
+      if(slot[get(index, target(h, pmesh))] != none) return true;
+    return false;
+  };
   for(auto f : faces(pmesh))
   {
-    bool covered = false;
+    if(covered(f)) continue;
+    // the corner that touches the most faces without an estimated corner (the first of them
+    // from halfedge(f) on a tie)
+    std::size_t best = none, best_count = 0;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
-      if(slot[get(index, target(h, pmesh))] != none) { covered = true; break; }
-    if(covered) continue;
-    const std::size_t i = get(index, target(halfedge(f, pmesh), pmesh));
-    slot[i] = at.size();
-    at.push_back(i);
+    {
+      std::size_t count = 0;
+      for(auto g : CGAL::faces_around_target(h, pmesh))
+        if(g != boost::graph_traits<PolygonMesh>::null_face() && !covered(g)) ++count;
+      if(best == none || count > best_count)
+      {
+        best = get(index, target(h, pmesh));
+        best_count = count;
+      }
+    }
+    slot[best] = at.size();
+    at.push_back(best);
   }
   std::vector<Principal_curvatures> out;
   estimate<PolygonMesh, VPM, Kernel>(pmesh, vpm, vs, at, neighbors, 2, out);

@@ -153,8 +153,10 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  *   remaining corners). `A_a` is clamped from below to `a`.
  *
  * The default attributes are those of `compute_curvature_attributes()`, estimated faster:
- * degree-2 jets on 24 neighbours at a set of vertices touching every face (about a
- * quarter of the vertices), in parallel when TBB is available.
+ * degree-2 jets on 24 neighbours at a set of vertices touching every face, chosen greedily
+ * (for each face without one, its corner touching the most such faces: about a quarter of the
+ * vertices of a regular quad mesh, a sixth of a linear quad split, whose original vertices
+ * touch six quads), in parallel when TBB is available.
  *
  * Importance and alignment are carried by the vertices during the simplification
  * (a vertex takes the mean importance of its incident faces and the alignment of
@@ -258,7 +260,12 @@ CGAL_QMP_QC_PARAM(shape_iterations)
  * keeps the maps themselves, default-valued), and the visitor is given the working copy. With
  * `spatial_sorting(false)` the simplification runs in place and the elements it does not touch
  * keep their descriptors (a rotation that a search of the rotations applies and undoes gives
- * its two quads back with their descriptors).
+ * its two quads back with their descriptors). The copy depends only on the points and the
+ * connectivity (with distinct points): the points are sorted lexicographically before the
+ * Hilbert sort, each face of the copy starts at its first vertex in that order, and each vertex
+ * holds its border halfedge or the halfedge from its first neighbour. So the same mesh in
+ * another layout (another file of it, the vertices and faces in another order, the corners
+ * of the faces rotated) gives the same result; in place, the result depends on the layout.
  *
  * The result is deterministic: the queue breaks ties with pseudo-random numbers
  * drawn from `random_seed`, all traversals follow the mesh's own orders (with spatial

@@ -965,7 +965,7 @@ Quad_simplification_report simplify_in_place(PolygonMesh& pmesh, const NamedPara
  *   \cgalParamNBegin{max_wide_detour_chain_length} \cgalParamDescription{`Quad_mesh_processing::parameters::max_wide_detour_chain_length()` of those rotations (0 or 1: no wide detours)} \cgalParamDefault{10} \cgalParamNEnd
  *   \cgalParamNBegin{edge_is_constrained_map} \cgalParamDescription{feature edges, kept by the operators} \cgalParamDefault{none} \cgalParamNEnd
  *   \cgalParamNBegin{visitor} \cgalParamDescription{a model of the hooks of `Quad_simplification_visitor_base`} \cgalParamDefault{`Quad_simplification_visitor_base()`} \cgalParamNEnd
- *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{`Quad_mesh_processing::parameters::spatial_sorting()`: simplify a copy laid out along a Hilbert curve of the points, copied back at the end (all descriptors of `pmesh` are new afterwards, the values of its other property maps are lost); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
+ *   \cgalParamNBegin{spatial_sorting} \cgalParamDescription{`Quad_mesh_processing::parameters::spatial_sorting()`: simplify a copy laid out along a Hilbert curve of the points, copied back at the end (all descriptors of `pmesh` are new afterwards, the values of its other property maps are lost); the copy, hence the result, depends only on the points and the connectivity, not on the layout of `pmesh` (as in `qcoarsen()`); ignored with a user `vertex_point_map`} \cgalParamDefault{`true`} \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map} \cgalParamDefault{`boost::get(CGAL::vertex_point, pmesh)`} \cgalParamNEnd
  *   \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
  * \cgalNamedParamsEnd

@@ -49,11 +49,15 @@ void reserve_elements(CGAL::Surface_mesh<P>& pm, std::size_t nv, std::size_t ne,
 // `hmap` and `fmap` (read-write property maps of `in`) receive the descriptor of `out` that
 // each element became. (CGAL::copy_face_graph() cannot be used: it creates the vertices in the
 // order of the edges, not in a given order, and shifts the halfedge of every face.)
-template <typename PolygonMesh, typename VMap, typename HMap, typename FMap>
+// `face_start(f)` is the halfedge of `f` where the walk around `f` starts and that becomes the
+// halfedge of its copy, and `vertex_halfedge(v)` the halfedge of `in` whose copy becomes the
+// halfedge of the copy of `v` (each a halfedge that `in` could hold there; the overload below
+// takes those of `in`).
+template <typename PolygonMesh, typename VMap, typename HMap, typename FMap, typename FaceStart, typename VertexHalfedge>
 void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
                              const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
                              const std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order,
-                             VMap vmap, HMap hmap, FMap fmap)
+                             VMap vmap, HMap hmap, FMap fmap, FaceStart face_start, VertexHalfedge vertex_halfedge)
 {
   typedef boost::graph_traits<PolygonMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
@@ -75,7 +79,7 @@ void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
     order.push_back(opposite(h, in));
   };
   for(auto f : face_order)
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, in), in)) new_edge(h);
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(face_start(f), in)) new_edge(h);
   for(auto e : edges(in)) new_edge(halfedge(e, in));
   for(halfedge_descriptor h : order)
   {
@@ -86,20 +90,40 @@ void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
   }
   for(auto v : vertex_order)
   {
-    const halfedge_descriptor h = halfedge(v, in);
+    const halfedge_descriptor h = vertex_halfedge(v);
     set_halfedge(get(vmap, v), h == GT::null_halfedge() ? GT::null_halfedge() : get(hmap, h), out);
   }
-  for(auto f : face_order) set_halfedge(get(fmap, f), get(hmap, halfedge(f, in)), out);
+  for(auto f : face_order) set_halfedge(get(fmap, f), get(hmap, face_start(f)), out);
+}
+template <typename PolygonMesh, typename VMap, typename HMap, typename FMap>
+void copy_halfedge_structure(PolygonMesh& in, PolygonMesh& out,
+                             const std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
+                             const std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order,
+                             VMap vmap, HMap hmap, FMap fmap)
+{
+  typedef boost::graph_traits<PolygonMesh> GT;
+  copy_halfedge_structure(
+      in, out, vertex_order, face_order, vmap, hmap, fmap,
+      [&in](typename GT::face_descriptor f) { return halfedge(f, in); },
+      [&in](typename GT::vertex_descriptor v) { return halfedge(v, in); });
 }
 
 // The vertices of `pm` along a Hilbert curve of their points (`CGAL::hilbert_sort()`, median
 // policy: deterministic), and the faces by the first of their vertices in that order, then by
-// the vertex that follows it in the face. The points must be finite.
-template <typename PolygonMesh, typename VPM, typename GT>
-void spatial_orders(PolygonMesh& pm, VPM vpm, const GT&,
+// the vertex that follows it in the face. The points must be finite. `face_start` receives, for
+// each face, its halfedge whose target is that first vertex, and `vertex_halfedge`, for each
+// vertex, its incoming border halfedge if it has one, else its incoming halfedge, each from the
+// first source in the order (null for an isolated vertex): with distinct points, the orders and
+// the halfedges (so the copy that copy_halfedge_structure() makes with them) depend only on the
+// points and the connectivity, not on how the elements of `pm` are laid out or on which
+// halfedges `pm` holds.
+template <typename PolygonMesh, typename VPM, typename GT, typename FaceStart, typename VertexHalfedge>
+void spatial_orders(PolygonMesh& pm, VPM vpm, const GT& gt,
                     std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& vertex_order,
-                    std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order)
+                    std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor>& face_order,
+                    FaceStart face_start, VertexHalfedge vertex_halfedge)
 {
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
   typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
   typedef typename GT::Point_3 Point;
@@ -108,6 +132,14 @@ void spatial_orders(PolygonMesh& pm, VPM vpm, const GT&,
   std::vector<Item> items;
   items.reserve(vs.size());
   for(std::size_t i = 0; i < vs.size(); ++i) items.emplace_back(Point(get(vpm, vs[i])), i);
+  // in lexicographic order first: the median policy splits the runs of equal coordinates (the
+  // planes of CAD models) by the order it is given, which is then that of the points only
+  const auto less_xyz = gt.less_xyz_3_object();
+  std::sort(items.begin(), items.end(), [&](const Item& a, const Item& b) {
+    if(less_xyz(a.first, b.first)) return true;
+    if(less_xyz(b.first, a.first)) return false;
+    return a.second < b.second;
+  });
   typedef CGAL::First_of_pair_property_map<Item> Item_point;
   CGAL::hilbert_sort(items.begin(), items.end(), CGAL::Spatial_sort_traits_adapter_3<GT, Item_point>(Item_point()));
   vertex_order.clear();
@@ -126,12 +158,37 @@ void spatial_orders(PolygonMesh& pm, VPM vpm, const GT&,
   for(face_descriptor f : faces(pm))
   {
     Key k((std::numeric_limits<std::size_t>::max)(), 0);
+    halfedge_descriptor start = halfedge(f, pm);
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
     {
       const std::size_t r = get(rank, target(h, pm));
-      if(r < k.first) k = Key(r, get(rank, target(next(h, pm), pm)));
+      if(r < k.first)
+      {
+        k = Key(r, get(rank, target(next(h, pm), pm)));
+        start = h;
+      }
     }
+    put(face_start, f, start);
     fs.emplace_back(k, f);
+  }
+  for(vertex_descriptor v : vs)
+  {
+    halfedge_descriptor best = boost::graph_traits<PolygonMesh>::null_halfedge();
+    if(halfedge(v, pm) != best)
+    {
+      // (border first, source rank) is smallest
+      std::pair<bool, std::size_t> best_key(true, 0);
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, pm), pm))
+      {
+        const std::pair<bool, std::size_t> key(!is_border(h, pm), get(rank, source(h, pm)));
+        if(best == boost::graph_traits<PolygonMesh>::null_halfedge() || key < best_key)
+        {
+          best = h;
+          best_key = key;
+        }
+      }
+    }
+    put(vertex_halfedge, v, best);
   }
   std::stable_sort(fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   face_order.clear();
@@ -191,9 +248,13 @@ public:
   {
     std::vector<vertex_descriptor> vorder;
     std::vector<face_descriptor> forder;
-    spatial_orders(pm, vpm, gt, vorder, forder);
+    auto fstart = get(CGAL::dynamic_face_property_t<halfedge_descriptor>(), pm);
+    auto vhalfedge = get(CGAL::dynamic_vertex_property_t<halfedge_descriptor>(), pm);
+    spatial_orders(pm, vpm, gt, vorder, forder, fstart, vhalfedge);
     auto vmap = get(CGAL::dynamic_vertex_property_t<vertex_descriptor>(), pm);
-    copy_halfedge_structure(pm, work_, vorder, forder, vmap, hmap_, fmap_);
+    copy_halfedge_structure(
+        pm, work_, vorder, forder, vmap, hmap_, fmap_, [&](face_descriptor f) { return get(fstart, f); },
+        [&](vertex_descriptor v) { return get(vhalfedge, v); });
     auto wvpm = get(CGAL::vertex_point, work_);
     for(vertex_descriptor v : vorder) put(wvpm, get(vmap, v), get(vpm, v));
   }
