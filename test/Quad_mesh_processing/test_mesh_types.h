@@ -111,12 +111,11 @@ void shuffled_copy(const Mesh& m, unsigned int seed, Mesh& out)
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, out);
 }
 
-/// The faces of `m` as cycles of points, each from its smallest point, in a multiset: two meshes
-/// with the same result give the same value whatever their layouts.
-template <class Mesh>
-std::multiset<std::vector<std::array<double, 3>>> canonical_faces(const Mesh& m)
+/// The faces of a soup as cycles of points, each from its smallest point, in a multiset: two
+/// soups of the same mesh give the same value whatever their orders of points and faces and the
+/// first corner of each face.
+inline std::multiset<std::vector<std::array<double, 3>>> canonical_faces(const Soup& s)
 {
-  const Soup s = to_soup(m);
   std::multiset<std::vector<std::array<double, 3>>> r;
   for(const auto& f : s.faces)
   {
@@ -126,6 +125,13 @@ std::multiset<std::vector<std::array<double, 3>>> canonical_faces(const Mesh& m)
     r.insert(c);
   }
   return r;
+}
+
+/// The same for a mesh: two meshes with the same result give the same value whatever their layouts.
+template <class Mesh>
+std::multiset<std::vector<std::array<double, 3>>> canonical_faces(const Mesh& m)
+{
+  return canonical_faces(to_soup(m));
 }
 
 /// The statistics of the package agree with the independent computation of test_util.h

@@ -150,19 +150,7 @@ void attempt_collapse_polychord(World<Mesh>& w, std::mt19937& rng)
 template <class Mesh>
 bool canonical_equal(const Mesh& m, const Soup& s0)
 {
-  auto canon = [](const Soup& s) {
-    std::vector<std::vector<std::array<double, 3>>> r;
-    for(const auto& f : s.faces)
-    {
-      std::vector<std::array<double, 3>> c;
-      for(std::size_t i : f) c.push_back(s.points[i]);
-      std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-      r.push_back(c);
-    }
-    std::sort(r.begin(), r.end());
-    return r;
-  };
-  return canon(to_soup(m)) == canon(s0);
+  return canonical_faces(m) == canonical_faces(s0);
 }
 
 // Inserts a doublet into a random quad (split along a diagonal, split the

@@ -721,20 +721,9 @@ void test_spatial_sorting()
     // the copy and the copy back: the same soup up to the order of the elements
     Mesh m, work, back;
     QMP::make_quad_grid(7, 5, m, 7., 5.);
-    auto canonical = [](const Soup& soup) {
-      std::multiset<std::vector<std::array<double, 3>>> faces;
-      for(const auto& f : soup.faces)
-      {
-        std::vector<std::array<double, 3>> c;
-        for(std::size_t i : f) c.push_back(soup.points[i]);
-        std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end()); // the cycle from its smallest corner
-        faces.insert(c);
-      }
-      return faces;
-    };
     QMP::internal::Spatially_sorted_copy<Mesh> sorted(m, get(CGAL::vertex_point, m), Kernel());
     QMP_EXPECT(CGAL::is_valid_polygon_mesh(sorted.work()), what << ": the copy is a valid halfedge graph");
-    QMP_EXPECT(canonical(to_soup(sorted.work())) == canonical(to_soup(m)), what << ": the copy has the faces of the mesh");
+    QMP_EXPECT(canonical_faces(sorted.work()) == canonical_faces(m), what << ": the copy has the faces of the mesh");
     std::size_t first_border = 0, n = 0;
     for(vertex_descriptor v : vertices(sorted.work()))
     {
@@ -745,10 +734,10 @@ void test_spatial_sorting()
     for(vertex_descriptor v : vertices(sorted.work())) if(is_border(v, sorted.work())) ++border_vertices;
     QMP_EXPECT_EQ(first_border, border_vertices, what << ": a border vertex keeps its border halfedge");
     QMP_EXPECT_EQ(n, count_vertices(m), what << ": vertex count");
-    const auto before = canonical(to_soup(m));
+    const auto before = canonical_faces(m);
     sorted.copy_back();
     QMP_EXPECT(CGAL::is_valid_polygon_mesh(m), what << ": the copy back is a valid halfedge graph");
-    QMP_EXPECT(canonical(to_soup(m)) == before, what << ": the copy back has the same faces");
+    QMP_EXPECT(canonical_faces(m) == before, what << ": the copy back has the same faces");
   }
   {
     // in place: the faces far from every operation keep their descriptors and the values the

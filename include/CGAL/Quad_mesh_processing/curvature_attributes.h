@@ -290,30 +290,34 @@ void fast_face_attributes(const PolygonMesh& pmesh, ImportanceMap importance, Al
   for(std::size_t i = 0; i < vs.size(); ++i) put(index, vs[i], i);
   const std::size_t none = std::size_t(-1);
   std::vector<std::size_t> slot(vs.size(), none), at;
-  auto covered = [&](typename boost::graph_traits<PolygonMesh>::face_descriptor f) {
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
-      if(slot[get(index, target(h, pmesh))] != none) return true;
-    return false;
-  };
-  for(auto f : faces(pmesh))
+  typedef typename boost::graph_traits<PolygonMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<PolygonMesh>::face_descriptor face_descriptor;
+  // whether a face has an estimated corner
+  auto covered = get(CGAL::dynamic_face_property_t<bool>(), pmesh);
+  for(face_descriptor f : faces(pmesh)) put(covered, f, false);
+  for(face_descriptor f : faces(pmesh))
   {
-    if(covered(f)) continue;
+    if(get(covered, f)) continue;
     // the corner that touches the most faces without an estimated corner (the first of them
     // from halfedge(f) on a tie)
-    std::size_t best = none, best_count = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
+    halfedge_descriptor best = halfedge(f, pmesh);
+    std::size_t best_count = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pmesh), pmesh))
     {
       std::size_t count = 0;
-      for(auto g : CGAL::faces_around_target(h, pmesh))
-        if(g != boost::graph_traits<PolygonMesh>::null_face() && !covered(g)) ++count;
-      if(best == none || count > best_count)
+      for(face_descriptor g : CGAL::faces_around_target(h, pmesh))
+        if(g != boost::graph_traits<PolygonMesh>::null_face() && !get(covered, g)) ++count;
+      if(count > best_count)
       {
-        best = get(index, target(h, pmesh));
+        best = h;
         best_count = count;
       }
     }
-    slot[best] = at.size();
-    at.push_back(best);
+    const std::size_t i = get(index, target(best, pmesh));
+    slot[i] = at.size();
+    at.push_back(i);
+    for(face_descriptor g : CGAL::faces_around_target(best, pmesh))
+      if(g != boost::graph_traits<PolygonMesh>::null_face()) put(covered, g, true);
   }
   std::vector<Principal_curvatures> out;
   estimate<PolygonMesh, VPM, Kernel>(pmesh, vpm, vs, at, neighbors, 2, out);

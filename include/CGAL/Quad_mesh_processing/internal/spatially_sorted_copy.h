@@ -173,20 +173,19 @@ void spatial_orders(PolygonMesh& pm, VPM vpm, const GT& gt,
   }
   for(vertex_descriptor v : vs)
   {
-    halfedge_descriptor best = boost::graph_traits<PolygonMesh>::null_halfedge();
-    if(halfedge(v, pm) != best)
+    const halfedge_descriptor first = halfedge(v, pm);
+    halfedge_descriptor best = first;
+    if(first != boost::graph_traits<PolygonMesh>::null_halfedge())
     {
-      // (border first, source rank) is smallest
-      std::pair<bool, std::size_t> best_key(true, 0);
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, pm), pm))
-      {
-        const std::pair<bool, std::size_t> key(!is_border(h, pm), get(rank, source(h, pm)));
-        if(best == boost::graph_traits<PolygonMesh>::null_halfedge() || key < best_key)
+      // the smallest (not a border halfedge, rank of the source)
+      auto key = [&](halfedge_descriptor h) { return std::make_pair(!is_border(h, pm), get(rank, source(h, pm))); };
+      auto best_key = key(first);
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(first, pm))
+        if(key(h) < best_key)
         {
           best = h;
-          best_key = key;
+          best_key = key(h);
         }
-      }
     }
     put(vertex_halfedge, v, best);
   }
